@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.18)
+project(poise VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(POISE_WERROR "Treat warnings as errors" OFF)
+option(POISE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(POISE_BUILD_TESTS "Build the tests" ON)
+option(POISE_BUILD_BENCH "Build the benchmarks" ON)
+
+set(POISE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+if(POISE_WERROR)
+  list(APPEND POISE_WARNINGS -Werror)
+endif()
+if(POISE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where the workplace's shared folder (robots, QP benchmark instances) sits by default.
+set(POISE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared robots and benchmark data")
+
+add_subdirectory(src/poise)
+add_subdirectory(apps/poise)
+
+if(POISE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(POISE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

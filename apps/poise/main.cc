@@ -1,0 +1,32 @@
+// poise: torque-based whole-body balance control on MuJoCo, from the command line.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <functional>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "poise: torque-based whole-body balance control of legged robots on MuJoCo.\n"
+      "Runs the balance controller of Hermann & Cheaib's report (COM wrench, contact "
+      "wrench distribution, joint torques) and its extensions on a robot config."};
+  app.require_subcommand(1);
+  std::function<int()> action;
+  poise::app::AddRunCommand(app, &action);
+  poise::app::AddPresetsCommand(app, &action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : poise::app::kExitBadInput;
+  }
+  try {
+    return action();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "poise: error: %s\n", e.what());
+    return poise::app::kExitBadInput;
+  }
+}

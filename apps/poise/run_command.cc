@@ -1,0 +1,135 @@
+// `poise run` and `poise presets`.
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "poise/mujoco/robot.h"
+#include "poise/mujoco/robot_config.h"
+#include "poise/sim/csv_log.h"
+#include "poise/sim/runner.h"
+
+namespace poise::app {
+
+std::string DefaultRobotConfig() {
+  // from the repository root, or wherever the sources were built from
+  const std::string local = "models/dodo/dodo.yaml";
+  if (std::filesystem::exists(local)) return local;
+  return std::string(POISE_SOURCE_DIR) + "/" + local;
+}
+
+namespace {
+
+struct RunArgs {
+  std::string robot;
+  std::string preset;
+  double duration = 5.0;
+  std::vector<std::string> pushes;
+  std::string log;
+  int log_every = 1;
+  std::string summary;
+  bool quiet = false;
+};
+
+void WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << text << '\n';
+}
+
+int Run(const RunArgs& a) {
+  const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.robot);
+  const mujoco::Robot robot(config);
+  const control::Preset preset =
+      mujoco::FindPreset(config, a.preset.empty() ? config.default_preset : a.preset);
+  sim::RunOptions options;
+  options.duration = a.duration;
+  for (const std::string& spec : a.pushes) options.pushes.push_back(sim::ParsePush(spec));
+  sim::Runner runner(robot, preset, options);
+
+  std::unique_ptr<sim::CsvLog> log;
+  if (!a.log.empty()) log = std::make_unique<sim::CsvLog>(a.log, runner, a.log_every);
+  const sim::RunSummary summary = runner.Run([&](const sim::Runner& r) {
+    if (log) log->Write(r);
+  });
+  const std::string json = sim::ToJson(summary);
+  if (!a.summary.empty()) WriteFile(a.summary, json);
+  if (!a.quiet) {
+    std::fputs(sim::ToText(summary).c_str(), stdout);
+    if (!a.log.empty()) std::printf("log: %s\n", a.log.c_str());
+    if (!a.summary.empty()) std::printf("summary: %s\n", a.summary.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, std::function<int()>* action) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand(
+      "run",
+      "Simulate a robot balancing with a controller preset, with optional pushes; print a "
+      "summary (fell or not, COM error, recovery time) and optionally write a per-tick CSV "
+      "log and a JSON summary. A fall is the base below 60% of its standing height or "
+      "tilted past 45 degrees; recovered means the COM back within 2 cm of its target and "
+      "the base within 5 degrees, from some time after the last push to the end.");
+  run->add_option("--robot,-r", args->robot, "robot config (YAML)")
+      ->default_str(DefaultRobotConfig());
+  run->add_option("--preset,-p", args->preset,
+                  "controller preset: qp (default), report-pinv, report-qp; see `poise presets`");
+  run->add_option("--duration,-t", args->duration, "simulated time, s (> 0)")
+      ->default_val(5.0);
+  run->add_option(
+      "--push", args->pushes,
+      "a push, repeatable: KIND,dir=D,mag=M,start=S,dur=T[,body=B]. KIND force (N) or "
+      "torque (N m); D one of x, -x, y, -y, z, -z, an angle in the horizontal plane "
+      "(30deg) or a vector ax:ay:az; S start time, s; T duration, s; B a body name "
+      "(default: the whole-body COM for a force, the base for a torque). "
+      "Example: --push force,dir=y,mag=40,start=1,dur=0.1");
+  run->add_option("--log", args->log, "write a per-tick CSV log to this file");
+  run->add_option("--log-every", args->log_every, "log one tick in N (>= 1)")
+      ->default_val(1)
+      ->check(CLI::PositiveNumber);
+  run->add_option("--summary", args->summary, "write the JSON summary to this file");
+  run->add_flag("--quiet,-q", args->quiet, "print nothing on success");
+  run->callback([args, action]() {
+    if (args->robot.empty()) args->robot = DefaultRobotConfig();
+    *action = [args]() { return Run(*args); };
+  });
+}
+
+void AddPresetsCommand(CLI::App& app, std::function<int()>* action) {
+  auto robot = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(
+      "presets", "List the controller presets with their gains (with the robot's overrides).");
+  cmd->add_option("--robot,-r", *robot, "robot config (YAML)")->default_str(DefaultRobotConfig());
+  cmd->callback([robot, action]() {
+    if (robot->empty()) *robot = DefaultRobotConfig();
+    *action = [robot]() {
+      const mujoco::RobotConfig config = mujoco::LoadRobotConfig(*robot);
+      for (const control::Preset& p : config.presets) {
+        fmt::print("{}{}\n  {}\n", p.name, p.name == config.default_preset ? " (default)" : "",
+                   p.description);
+        fmt::print("  distribution {}  K_t [{} {} {}]  D_t [{} {} {}]  K_r [{} {} {}]  D_r [{} {} {}]\n",
+                   control::ToString(p.distribution), p.K_t.x(), p.K_t.y(), p.K_t.z(), p.D_t.x(),
+                   p.D_t.y(), p.D_t.z(), p.K_r.x(), p.K_r.y(), p.K_r.z(), p.D_r.x(), p.D_r.y(),
+                   p.D_r.z());
+        if (p.distribution != control::Distribution::kPseudoInverse) {
+          fmt::print("  Q {}  alpha {}  mu {}  joint damping {}\n", p.Q(0), p.alpha,
+                     p.mu > 0 ? fmt::format("{} (fixed)", p.mu)
+                              : fmt::format("model x {}", p.friction_margin),
+                     p.joint_damping);
+        }
+      }
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace poise::app

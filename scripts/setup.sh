@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs the Debian packages poise needs (only those missing), then configures and
+# builds poise into build/. Safe to run again: apt-get runs only when a package is
+# missing, and CMake rebuilds only what changed.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${POISE_BUILD_DIR:-$here/build}"
+build_type="${POISE_BUILD_TYPE:-Release}"
+
+packages=(
+  build-essential cmake pkg-config
+  libmujoco-dev libqhull-dev      # physics (find_package(mujoco) needs qhull)
+  libeigen3-dev                   # linear algebra
+  libyaml-cpp-dev                 # robot configs
+  libcli11-dev                    # command line
+  libfmt-dev                      # formatting
+  nlohmann-json3-dev              # JSON summaries
+  libgtest-dev libgmock-dev       # tests
+  libbenchmark-dev                # benchmarks
+  coinor-libclp-dev               # reference QP solver, tests only
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing missing packages: ${missing[*]}"
+  if [[ $(id -u) -ne 0 ]]; then sudo=sudo; else sudo=; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+jobs="$(nproc 2>/dev/null || echo 2)"
+cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" ${POISE_CMAKE_ARGS:-} >/dev/null
+cmake --build "$build_dir" -j "$jobs"

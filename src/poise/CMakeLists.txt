@@ -1,0 +1,15 @@
+# One static library per layer; a layer links only the layers above it.
+function(poise_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(poise_${name} STATIC ${L_SOURCES})
+  target_include_directories(poise_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(poise_${name} PRIVATE ${POISE_WARNINGS})
+  target_link_libraries(poise_${name} PUBLIC ${L_DEPS})
+  add_library(poise::${name} ALIAS poise_${name})
+endfunction()
+
+foreach(layer math qp control mujoco sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()

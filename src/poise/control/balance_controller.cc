@@ -1,0 +1,155 @@
+#include "poise/control/balance_controller.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "poise/control/torque_mapper.h"
+#include "poise/math/contact_map.h"
+
+namespace poise::control {
+
+const char* ToString(Phase p) { return p == Phase::kSettle ? "settle" : "balance"; }
+
+const char* ToString(ControlStatus s) {
+  switch (s) {
+    case ControlStatus::kOk: return "ok";
+    case ControlStatus::kInvalidState: return "invalid-state";
+    case ControlStatus::kSolverFailed: return "solver-failed";
+    case ControlStatus::kNoContact: return "no-contact";
+  }
+  return "?";
+}
+
+namespace {
+
+void ValidateInfo(const RobotInfo& info) {
+  if (!(info.mass > 0) || !std::isfinite(info.mass)) {
+    throw std::invalid_argument("robot mass must be finite and > 0");
+  }
+  const auto nu = static_cast<size_t>(info.nu);
+  if (info.nu <= 0 || info.actuated_dof.size() != nu || info.gear.size() != info.nu ||
+      info.ctrl_min.size() != info.nu || info.ctrl_max.size() != info.nu ||
+      info.q_home.size() != info.nu) {
+    throw std::invalid_argument("robot description: actuator arrays must all have nu entries");
+  }
+  if (info.contacts.empty()) {
+    throw std::invalid_argument("robot description: at least one contact is needed");
+  }
+  for (const ContactInfo& c : info.contacts) {
+    if (!(c.sole.mu > 0) || !(c.sole.half_length > 0) || !(c.sole.half_width > 0)) {
+      throw std::invalid_argument("contact '" + c.name +
+                                  "': friction and sole half sizes must be > 0");
+    }
+  }
+}
+
+void ValidateSettle(const SettleConfig& s) {
+  if (!std::isfinite(s.duration) || s.duration < 0) {
+    throw std::invalid_argument("settle.duration must be finite and >= 0");
+  }
+  if (!std::isfinite(s.kp) || s.kp < 0 || !std::isfinite(s.kd) || s.kd < 0) {
+    throw std::invalid_argument("settle.kp and settle.kd must be finite and >= 0");
+  }
+}
+
+}  // namespace
+
+BalanceController::BalanceController(RobotInfo info, Preset preset, SettleConfig settle)
+    : info_(std::move(info)), preset_(std::move(preset)), settle_(settle) {
+  ValidateInfo(info_);
+  ValidatePreset(preset_);
+  ValidateSettle(settle_);
+  distributor_ = MakeDistributor(preset_, info_);
+  const int m = static_cast<int>(info_.contacts.size());
+  G_.setZero(6, 6 * m);
+  levers_.setZero(3, m);
+}
+
+Command BalanceController::MakeCommand() const {
+  Command cmd;
+  cmd.ctrl.setZero(info_.nu);
+  cmd.ctrl_unclamped.setZero(info_.nu);
+  cmd.tau.setZero(info_.nv);
+  cmd.distribution.wrenches.setZero(6 * static_cast<Eigen::Index>(info_.contacts.size()));
+  return cmd;
+}
+
+void BalanceController::Reset() { balancing_ = false; }
+
+void BalanceController::SetPreset(const Preset& preset) {
+  ValidatePreset(preset);
+  distributor_ = MakeDistributor(preset, info_);
+  preset_ = preset;
+}
+
+void BalanceController::Settle(const RobotState& state, Command* cmd) const {
+  // tau = kp (q_home - q) - kd v   (report Fig. 3)
+  cmd->tau.setZero();
+  for (int k = 0; k < info_.nu; ++k) {
+    const double tau_k =
+        settle_.kp * (info_.q_home(k) - state.q_joint(k)) - settle_.kd * state.v_joint(k);
+    cmd->tau(info_.actuated_dof[k]) = tau_k;
+  }
+  cmd->saturated = TorquesToControls(info_, cmd->tau, &cmd->ctrl_unclamped, &cmd->ctrl);
+}
+
+void BalanceController::Compute(const RobotState& state, Command* cmd) {
+  const auto start = std::chrono::steady_clock::now();
+  cmd->status = ControlStatus::kOk;
+  cmd->distribution.status = DistributionStatus::kOk;
+  cmd->distribution.qp_status = qp::Status::kSolved;
+  cmd->distribution.qp_iterations = 0;
+
+  if (!state.AllFinite()) {
+    // refuse to act on a broken state: zero torques (finite by construction)
+    cmd->status = ControlStatus::kInvalidState;
+    cmd->tau.setZero();
+    cmd->ctrl.setZero();
+    cmd->ctrl_unclamped.setZero();
+    cmd->saturated = 0;
+  } else if (!balancing_ && state.time < settle_.duration) {
+    cmd->phase = Phase::kSettle;
+    cmd->wrench_desired.setZero();
+    cmd->distribution.wrenches.setZero();
+    Settle(state, cmd);
+  } else {
+    if (!balancing_) {
+      // capture the targets at the end of the settle phase (report Fig. 8)
+      targets_.p_WCom = state.p_WCom;
+      targets_.q_WB = state.q_WB.normalized();
+      targets_.w_WB.setZero();
+      balancing_ = true;
+    }
+    cmd->phase = Phase::kBalance;
+    // step 1: desired COM wrench
+    cmd->wrench_desired = DesiredComWrench(info_, preset_, targets_, state);
+    // step 2: contact map (eq. 9) from the COM-to-contact lever arms, then distribution
+    for (size_t i = 0; i < state.contacts.size(); ++i) {
+      levers_.col(static_cast<Eigen::Index>(i)) = state.contacts[i].p_WC - state.p_WCom;
+    }
+    math::FillContactMap(levers_, &G_);
+    distributor_->Distribute(cmd->wrench_desired, G_, state, &cmd->distribution);
+    if (cmd->distribution.status == DistributionStatus::kSolverFailed) {
+      cmd->status = ControlStatus::kSolverFailed;
+    } else if (cmd->distribution.status == DistributionStatus::kNoContact) {
+      cmd->status = ControlStatus::kNoContact;
+    }
+    // step 3: torques, plus optional joint damping
+    ContactWrenchesToTorques(state, cmd->distribution.wrenches, &cmd->tau);
+    for (int k = 0; k < info_.nu; ++k) {
+      cmd->tau(info_.actuated_dof[k]) -= preset_.joint_damping * state.v_joint(k);
+    }
+    cmd->saturated = TorquesToControls(info_, cmd->tau, &cmd->ctrl_unclamped, &cmd->ctrl);
+    if (!cmd->ctrl.allFinite()) {
+      cmd->status = ControlStatus::kInvalidState;
+      cmd->ctrl.setZero();
+    }
+  }
+  cmd->compute_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+          .count();
+}
+
+}  // namespace poise::control

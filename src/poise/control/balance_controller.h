@@ -1,0 +1,86 @@
+#pragma once
+// The balance controller: a settle phase, then the report's three steps every tick.
+//
+//   settle   joint PD to the standing keyframe (report Fig. 3), then capture the targets
+//   step 1   desired COM wrench F_d (eq. 3-5)
+//   step 2   contact wrenches F_c with G F_c ~ F_d (eq. 9-13)
+//   step 3   joint torques tau = -sum J_i^T F_i (eq. 14), clamped to the actuator limits
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "poise/control/distributor.h"
+#include "poise/control/preset.h"
+#include "poise/control/robot_state.h"
+#include "poise/control/wrench_law.h"
+#include "poise/math/types.h"
+
+namespace poise::control {
+
+struct SettleConfig {
+  double duration = 0.2;  // s of joint PD before balancing starts (report: 200 steps)
+  double kp = 50.0;       // N m/rad
+  double kd = 1.0;        // N m s/rad
+};
+
+enum class Phase { kSettle, kBalance };
+const char* ToString(Phase p);
+
+enum class ControlStatus {
+  kOk,
+  kInvalidState,   // a non-finite state: zero torques were commanded
+  kSolverFailed,   // the distribution failed; last tick's contact wrenches were reused
+  kNoContact,      // no active contact
+};
+const char* ToString(ControlStatus s);
+
+// The controller's output for one tick, sized by BalanceController::MakeCommand().
+struct Command {
+  Phase phase = Phase::kSettle;
+  ControlStatus status = ControlStatus::kOk;
+  Eigen::VectorXd ctrl;             // (nu) actuator controls, within their ranges
+  Eigen::VectorXd ctrl_unclamped;   // (nu) before clamping
+  int saturated = 0;                // actuators clamped this tick
+  Eigen::VectorXd tau;              // (nv) generalized forces of step 3 (base rows unused)
+  Vector6d wrench_desired = Vector6d::Zero();  // F_d of step 1, about the COM, in W
+  DistributionResult distribution;  // step 2 result
+  double compute_us = 0;            // wall time of Compute(), microseconds
+};
+
+class BalanceController {
+ public:
+  // Validates the preset and the settle gains; throws std::invalid_argument naming the
+  // bad field.
+  BalanceController(RobotInfo info, Preset preset, SettleConfig settle = {});
+
+  // One control tick. Never throws; torques are always finite.
+  void Compute(const RobotState& state, Command* cmd);
+
+  // Sizes a Command for this robot.
+  Command MakeCommand() const;
+  // Back to the settle phase (targets are captured again).
+  void Reset();
+  // Switches the preset live (validated as in the constructor); keeps the targets.
+  void SetPreset(const Preset& preset);
+
+  const RobotInfo& info() const { return info_; }
+  const Preset& preset() const { return preset_; }
+  const BalanceTargets& targets() const { return targets_; }
+  bool balancing() const { return balancing_; }
+
+ private:
+  void Settle(const RobotState& state, Command* cmd) const;
+
+  RobotInfo info_;
+  Preset preset_;
+  SettleConfig settle_;
+  std::unique_ptr<WrenchDistributor> distributor_;
+  BalanceTargets targets_;
+  bool balancing_ = false;
+  // workspace
+  Matrix6Xd G_;
+  Eigen::Matrix3Xd levers_;
+};
+
+}  // namespace poise::control

@@ -1,0 +1,193 @@
+#include "poise/control/distributor.h"
+
+#include <Eigen/Cholesky>
+
+#include "poise/math/wrench_cone.h"
+
+namespace poise::control {
+
+const char* ToString(DistributionStatus s) {
+  switch (s) {
+    case DistributionStatus::kOk: return "ok";
+    case DistributionStatus::kNoContact: return "no-contact";
+    case DistributionStatus::kSolverFailed: return "solver-failed";
+  }
+  return "?";
+}
+
+namespace {
+
+void FinishResult(const Vector6d& F_d, const Matrix6Xd& G, DistributionResult* out) {
+  out->achieved.noalias() = G * out->wrenches;
+  out->force_residual = (F_d.head<3>() - out->achieved.head<3>()).norm();
+  out->moment_residual = (F_d.tail<3>() - out->achieved.tail<3>()).norm();
+}
+
+int CountActive(const RobotState& state) {
+  int k = 0;
+  for (const ContactState& c : state.contacts) k += c.active ? 1 : 0;
+  return k;
+}
+
+// F_c = G^T (G G^T)^-1 F_d   (report eq. 10), over the active contacts only: columns of
+// inactive contacts are zeroed, which gives them zero wrench.
+class PseudoInverseDistributor final : public WrenchDistributor {
+ public:
+  explicit PseudoInverseDistributor(int m) : G_active_(6, 6 * m) {}
+
+  void Distribute(const Vector6d& F_d, const Matrix6Xd& G, const RobotState& state,
+                  DistributionResult* out) override {
+    out->qp_status = qp::Status::kSolved;
+    out->qp_iterations = 0;
+    if (CountActive(state) == 0) {
+      out->wrenches.setZero();
+      out->status = DistributionStatus::kNoContact;
+      FinishResult(F_d, G, out);
+      return;
+    }
+    G_active_ = G;
+    for (size_t i = 0; i < state.contacts.size(); ++i) {
+      if (!state.contacts[i].active) G_active_.middleCols<6>(6 * i).setZero();
+    }
+    // one contact's Ad^T is invertible, so G G^T is positive definite with any contact
+    const Matrix6d GGt = G_active_ * G_active_.transpose();
+    llt_.compute(GGt);
+    const Vector6d y = llt_.solve(F_d);
+    out->wrenches.noalias() = G_active_.transpose() * y;
+    out->status = DistributionStatus::kOk;
+    FinishResult(F_d, G, out);
+  }
+
+ private:
+  Matrix6Xd G_active_;
+  Eigen::LLT<Matrix6d> llt_;
+};
+
+// min (F_d - G F)^T Q (F_d - G F) + alpha F^T F  subject to per-contact rows C_i F_i >= d_i
+// (report eq. 11), written as  min 1/2 x^T H x + g^T x  with  H = G^T Q G + alpha I,
+// g = -G^T Q F_d, over the wrenches of the active contacts.
+class QpDistributor final : public WrenchDistributor {
+ public:
+  QpDistributor(const Preset& preset, const RobotInfo& info)
+      : preset_(preset), m_(static_cast<int>(info.contacts.size())) {
+    rows_ = preset.distribution == Distribution::kReportQp ? kReportRows : math::kSoleConeRows;
+    for (const ContactInfo& c : info.contacts) {
+      math::SoleLimits sole = c.sole;
+      sole.mu = preset.mu > 0 ? preset.mu : c.sole.mu * preset.friction_margin;
+      soles_.push_back(sole);
+    }
+    // one workspace per number of active contacts, so nothing is allocated per tick
+    for (int k = 1; k <= m_; ++k) {
+      Workspace w{qp::DenseQpSolver(6 * k, 0, rows_ * k)};
+      w.G.setZero(6, 6 * k);
+      w.H.setZero(6 * k, 6 * k);
+      w.g.setZero(6 * k);
+      w.A.setZero(0, 6 * k);
+      w.b.setZero(0);
+      w.C.setZero(rows_ * k, 6 * k);
+      w.d.setZero(rows_ * k);
+      w.x.setZero(6 * k);
+      work_.push_back(std::move(w));
+    }
+    previous_.setZero(6 * m_);
+  }
+
+  void Distribute(const Vector6d& F_d, const Matrix6Xd& G, const RobotState& state,
+                  DistributionResult* out) override {
+    const int k = CountActive(state);
+    out->wrenches.setZero();
+    if (k == 0) {
+      out->status = DistributionStatus::kNoContact;
+      out->qp_status = qp::Status::kSolved;
+      out->qp_iterations = 0;
+      FinishResult(F_d, G, out);
+      return;
+    }
+    Workspace& w = work_[k - 1];
+    // gather the active contacts' blocks of G and their constraint rows
+    int j = 0;
+    for (int i = 0; i < m_; ++i) {
+      if (!state.contacts[i].active) continue;
+      w.G.middleCols<6>(6 * j) = G.middleCols<6>(6 * i);
+      FillRows(i, state.contacts[i], j, &w);
+      ++j;
+    }
+    // H = G^T Q G + alpha I,  g = -G^T Q F_d
+    w.H.noalias() = w.G.transpose() * preset_.Q.asDiagonal() * w.G;
+    w.H.diagonal().array() += preset_.alpha;
+    w.g.noalias() = -(w.G.transpose() * preset_.Q.cwiseProduct(F_d));
+    const qp::Result r = w.solver.Solve(w.H, w.g, w.A, w.b, w.C, w.d, &w.x);
+    out->qp_status = r.status;
+    out->qp_iterations = r.iterations;
+    if (r.status == qp::Status::kSolved) {
+      j = 0;
+      for (int i = 0; i < m_; ++i) {
+        if (!state.contacts[i].active) continue;
+        out->wrenches.segment<6>(6 * i) = w.x.segment<6>(6 * j);
+        ++j;
+      }
+      previous_ = out->wrenches;
+      out->status = DistributionStatus::kOk;
+    } else {
+      // keep last tick's wrenches on contacts that are still active
+      for (int i = 0; i < m_; ++i) {
+        if (state.contacts[i].active) out->wrenches.segment<6>(6 * i) = previous_.segment<6>(6 * i);
+      }
+      out->status = DistributionStatus::kSolverFailed;
+    }
+    FinishResult(F_d, G, out);
+  }
+
+ private:
+  // The report's Fig. 13 rows for one foot, on world components (f_x f_y f_z m_x m_y m_z),
+  // each two-sided bound l <= a x <= u split into a x >= l and -a x >= -u:
+  //   0 <= f_z <= 1e7,  -1e7 <= f_x + f_y - mu f_z <= 0,  0 <= f_x + f_y + mu f_z <= 1e7.
+  // This bounds the sum f_x + f_y, not each component, exactly as printed.
+  static constexpr int kReportRows = 6;
+  static constexpr double kReportBound = 1e7;
+
+  struct Workspace {
+    qp::DenseQpSolver solver;
+    Matrix6Xd G;
+    Eigen::MatrixXd H, A, C;
+    Eigen::VectorXd g, b, d, x;
+  };
+
+  void FillRows(int contact, const ContactState& c, int slot, Workspace* w) const {
+    auto C = w->C.block(rows_ * slot, 6 * slot, rows_, 6);
+    auto d = w->d.segment(rows_ * slot, rows_);
+    if (preset_.distribution == Distribution::kReportQp) {
+      const double mu = soles_[contact].mu;
+      C.setZero();
+      C.row(0) << 0, 0, 1, 0, 0, 0;
+      C.row(1) << 0, 0, -1, 0, 0, 0;
+      C.row(2) << 1, 1, -mu, 0, 0, 0;
+      C.row(3) << -1, -1, mu, 0, 0, 0;
+      C.row(4) << 1, 1, mu, 0, 0, 0;
+      C.row(5) << -1, -1, -mu, 0, 0, 0;
+      d << 0, -kReportBound, -kReportBound, 0, 0, -kReportBound;
+    } else {
+      C = math::SoleConeRowsWorld(soles_[contact], c.R_WC);
+      d.setZero();
+    }
+  }
+
+  Preset preset_;
+  int m_;
+  int rows_;
+  std::vector<math::SoleLimits> soles_;
+  std::vector<Workspace> work_;
+  Eigen::VectorXd previous_;
+};
+
+}  // namespace
+
+std::unique_ptr<WrenchDistributor> MakeDistributor(const Preset& preset, const RobotInfo& info) {
+  const int m = static_cast<int>(info.contacts.size());
+  if (preset.distribution == Distribution::kPseudoInverse) {
+    return std::make_unique<PseudoInverseDistributor>(m);
+  }
+  return std::make_unique<QpDistributor>(preset, info);
+}
+
+}  // namespace poise::control

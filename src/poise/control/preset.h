@@ -1,0 +1,52 @@
+#pragma once
+// Controller presets: a named set of gains, weights and a wrench distribution method.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "poise/math/types.h"
+
+namespace poise::control {
+
+// How step 2 distributes the desired COM wrench over the contacts.
+enum class Distribution {
+  kPseudoInverse,  // F_c = G^+ F_COM   (report eq. 10)
+  kReportQp,       // report eq. 11 with the constraint matrix exactly as in its Fig. 13
+  kSoleQp,         // eq. 11 with a per-contact friction pyramid and the CoP inside each sole
+};
+const char* ToString(Distribution d);
+
+struct Preset {
+  std::string name;
+  std::string description;
+  Distribution distribution = Distribution::kSoleQp;
+  // step 1 gains, diagonal, on world axes (report eq. 3-5)
+  Eigen::Vector3d K_t = Eigen::Vector3d::Zero();  // N/m
+  Eigen::Vector3d D_t = Eigen::Vector3d::Zero();  // N s/m
+  Eigen::Vector3d K_r = Eigen::Vector3d::Zero();  // N m (per unit of quaternion error)
+  Eigen::Vector3d D_r = Eigen::Vector3d::Zero();  // N m s/rad
+  // step 2 weights (report eq. 11): Q diagonal on the wrench error, alpha on |F_c|^2
+  Vector6d Q = Vector6d::Ones();
+  double alpha = 0;
+  // friction: a fixed coefficient (the report's mu = 0.1), or, when mu <= 0, the model's
+  // coefficient times friction_margin
+  double mu = 0;
+  double friction_margin = 0.8;
+  // joint velocity damping added to the step 3 torques, N m s/rad (0 = none, as the report)
+  double joint_damping = 0;
+};
+
+// The presets poise ships: report-pinv, report-qp (both the report's values as printed),
+// and qp (the default).
+std::vector<Preset> BuiltinPresets();
+// The built-in preset of that name; throws std::invalid_argument listing the known names.
+Preset FindBuiltinPreset(const std::string& name);
+inline constexpr const char* kDefaultPreset = "qp";
+
+// Throws std::invalid_argument naming the preset and the field when a gain or weight is
+// negative or not finite, or the method's required weights are missing.
+void ValidatePreset(const Preset& preset);
+
+}  // namespace poise::control

@@ -1,0 +1,25 @@
+#include "poise/control/robot_state.h"
+
+#include <cmath>
+
+namespace poise::control {
+
+void RobotState::Resize(const RobotInfo& info) {
+  J_WCom.setZero(3, info.nv);
+  q_joint.setZero(info.nu);
+  v_joint.setZero(info.nu);
+  contacts.resize(info.contacts.size());
+  for (ContactState& c : contacts) c.J_WC.setZero(6, info.nv);
+}
+
+bool RobotState::AllFinite() const {
+  bool ok = std::isfinite(time) && p_WCom.allFinite() && v_WCom.allFinite() &&
+            J_WCom.allFinite() && q_WB.coeffs().allFinite() && w_WB.allFinite() &&
+            q_joint.allFinite() && v_joint.allFinite();
+  for (const ContactState& c : contacts) {
+    ok = ok && c.p_WC.allFinite() && c.R_WC.allFinite() && c.J_WC.allFinite();
+  }
+  return ok;
+}
+
+}  // namespace poise::control

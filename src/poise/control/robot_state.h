@@ -1,0 +1,64 @@
+#pragma once
+// The plain, MuJoCo-free description of a robot and of its state at one control tick.
+//
+// Frames: W world (z up, gravity along -z), B floating base, C_i contact frame i (origin at
+// the sole centre, z the sole normal). Wrenches are (force; moment), SI units.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "poise/math/types.h"
+#include "poise/math/wrench_cone.h"
+
+namespace poise::control {
+
+// A foot contact as described once by the robot config.
+struct ContactInfo {
+  std::string name;              // e.g. "left"
+  math::SoleLimits sole;         // sole half sizes and the model's friction coefficient
+};
+
+// What the controller knows about the robot and never changes while it runs.
+struct RobotInfo {
+  double mass = 0;                         // total mass, kg
+  double gravity = 9.81;                   // |g|, m/s^2, acting along -z of W
+  int nv = 0;                              // generalized velocities (6 for the free base + joints)
+  int nu = 0;                              // actuators (one per actuated joint)
+  std::vector<std::string> actuator_names; // (nu)
+  std::vector<int> actuated_dof;           // (nu) velocity index each actuator drives
+  Eigen::VectorXd gear;                    // (nu) joint torque = gear * ctrl
+  Eigen::VectorXd ctrl_min, ctrl_max;      // (nu) actuator control range (ctrl units)
+  Eigen::VectorXd q_home;                  // (nu) joint positions of the standing keyframe
+  std::vector<ContactInfo> contacts;       // (m) foot contacts
+};
+
+// One contact at one tick.
+struct ContactState {
+  Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();  // contact frame origin in W
+  Eigen::Matrix3d R_WC = Eigen::Matrix3d::Identity();
+  MatrixXdR J_WC;                                  // (6 x nv) rows: linear (3), angular (3)
+  bool active = true;                              // whether it may carry load this tick
+};
+
+// The robot's state at one tick, filled by an adapter (MuJoCo or hardware). Sized once by
+// Resize(); filling it must not allocate.
+struct RobotState {
+  double time = 0;                                  // s
+  Eigen::Vector3d p_WCom = Eigen::Vector3d::Zero(); // whole-body COM in W
+  Eigen::Vector3d v_WCom = Eigen::Vector3d::Zero(); // its velocity, J_WCom * v
+  MatrixXdR J_WCom;                                 // (3 x nv) whole-body COM Jacobian
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  // base orientation
+  Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();   // base angular velocity, in W
+  Eigen::VectorXd q_joint;                          // (nu) actuated joint positions
+  Eigen::VectorXd v_joint;                          // (nu) actuated joint velocities
+  std::vector<ContactState> contacts;               // (m)
+
+  void Resize(const RobotInfo& info);
+  // True when every number in the state is finite.
+  bool AllFinite() const;
+};
+
+}  // namespace poise::control

@@ -1,0 +1,64 @@
+#pragma once
+// The MuJoCo adapter: a loaded model with its robot config resolved to ids, and the
+// translation between mjData and the controller's RobotState / Command.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+#include "poise/control/balance_controller.h"
+#include "poise/control/robot_state.h"
+#include "poise/mujoco/model.h"
+#include "poise/mujoco/robot_config.h"
+
+namespace poise::mujoco {
+
+class Robot {
+ public:
+  // Loads the model and resolves every name in the config against it. Throws ConfigError
+  // naming the key and the missing or unsuitable element, or std::runtime_error for a
+  // model that does not load.
+  explicit Robot(RobotConfig config);
+
+  const mjModel* model() const { return model_.get(); }
+  const RobotConfig& config() const { return config_; }
+  const control::RobotInfo& info() const { return info_; }
+  int base_body() const { return base_body_; }
+  const std::vector<int>& contact_sites() const { return contact_sites_; }
+  // Body ids of each contact's foot (the site's body).
+  const std::vector<int>& foot_bodies() const { return foot_bodies_; }
+  // Actuator id (in the model) of each controlled actuator, (nu).
+  const std::vector<int>& actuator_ids() const { return actuator_ids_; }
+
+  // Resets d to the standing keyframe and computes its kinematics.
+  void ResetToKeyframe(mjData* d) const;
+
+  // Fills the state from d, whose position and velocity stages must be current (after
+  // mj_forward or mj_step1). mjData is not const because MuJoCo's subtree COM Jacobian
+  // uses its stack. Does not allocate once s is sized with s->Resize(info()).
+  void ExtractState(mjData* d, control::RobotState* s) const;
+
+  // Writes the command's controls to d->ctrl (other actuators of the model get 0).
+  void ApplyControls(const control::Command& cmd, mjData* d) const;
+
+  // The ground reactions MuJoCo's contact solver produced at each foot, as wrenches
+  // (force; moment about the contact frame origin) in W, (6m). Also returns, in
+  // *contact_points (m), how many contact points each foot has.
+  void MeasureContactWrenches(const mjData* d, Eigen::VectorXd* wrenches,
+                              Eigen::VectorXi* contact_points = nullptr) const;
+
+ private:
+  RobotConfig config_;
+  ModelPtr model_;
+  control::RobotInfo info_;
+  int base_body_ = -1;
+  int key_ = -1;
+  std::vector<int> contact_sites_;
+  std::vector<int> foot_bodies_;
+  std::vector<int> actuator_ids_;
+  std::vector<int> foot_of_body_;  // (nbody) contact index whose foot subtree holds the body
+};
+
+}  // namespace poise::mujoco

@@ -1,0 +1,231 @@
+#include "poise/mujoco/robot_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+namespace poise::mujoco {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Error helper: "<file>: <key>: <what>".
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+    throw ConfigError(file_ + ": " + key + ": " + what);
+  }
+
+  void CheckKeys(const YAML::Node& node, const std::string& where,
+                 const std::set<std::string>& allowed) const {
+    if (!node.IsMap()) Fail(where, "expected a mapping");
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        std::ostringstream known;
+        for (const std::string& a : allowed) known << (known.tellp() > 0 ? ", " : "") << a;
+        Fail(where.empty() ? key : where + "." + key,
+             "unknown key (allowed: " + known.str() + ")");
+      }
+    }
+  }
+
+  std::string String(const YAML::Node& node, const std::string& key) const {
+    if (!node || !node.IsScalar()) Fail(key, "expected a string");
+    return node.as<std::string>();
+  }
+
+  double Number(const YAML::Node& node, const std::string& key) const {
+    if (!node || !node.IsScalar()) Fail(key, "expected a number");
+    double v = 0;
+    try {
+      v = node.as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(key, "expected a number, got '" + node.as<std::string>() + "'");
+    }
+    if (!std::isfinite(v)) Fail(key, "must be finite");
+    return v;
+  }
+
+  double NonNegative(const YAML::Node& node, const std::string& key) const {
+    const double v = Number(node, key);
+    if (v < 0) Fail(key, "must be >= 0, got " + std::to_string(v));
+    return v;
+  }
+
+  double Positive(const YAML::Node& node, const std::string& key) const {
+    const double v = Number(node, key);
+    if (v <= 0) Fail(key, "must be > 0, got " + std::to_string(v));
+    return v;
+  }
+
+  // A scalar (applied to every axis) or a list of exactly n numbers, all >= 0.
+  Eigen::VectorXd Gains(const YAML::Node& node, const std::string& key, int n) const {
+    Eigen::VectorXd v(n);
+    if (node.IsScalar()) {
+      v.setConstant(NonNegative(node, key));
+    } else if (node.IsSequence() && static_cast<int>(node.size()) == n) {
+      for (int i = 0; i < n; ++i) v(i) = NonNegative(node[i], key + "[" + std::to_string(i) + "]");
+    } else {
+      Fail(key, "expected a number or a list of " + std::to_string(n) + " numbers");
+    }
+    return v;
+  }
+
+ private:
+  std::string file_;
+};
+
+// Replaces ${VAR} by the environment variable VAR; an unset variable is an error.
+std::string ExpandEnv(const Reader& r, const std::string& key, const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '$' && i + 1 < s.size() && s[i + 1] == '{') {
+      const size_t end = s.find('}', i);
+      if (end == std::string::npos) r.Fail(key, "unterminated ${ in '" + s + "'");
+      const std::string var = s.substr(i + 2, end - i - 2);
+      const char* value = std::getenv(var.c_str());
+      if (!value) r.Fail(key, "environment variable " + var + " is not set");
+      out += value;
+      i = end;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::string& where,
+                          control::Preset* p) {
+  r.CheckKeys(node, where,
+              {"K_t", "D_t", "K_r", "D_r", "Q", "alpha", "mu", "friction_margin",
+               "joint_damping"});
+  if (node["K_t"]) p->K_t = r.Gains(node["K_t"], where + ".K_t", 3);
+  if (node["D_t"]) p->D_t = r.Gains(node["D_t"], where + ".D_t", 3);
+  if (node["K_r"]) p->K_r = r.Gains(node["K_r"], where + ".K_r", 3);
+  if (node["D_r"]) p->D_r = r.Gains(node["D_r"], where + ".D_r", 3);
+  if (node["Q"]) p->Q = r.Gains(node["Q"], where + ".Q", 6);
+  if (node["alpha"]) p->alpha = r.NonNegative(node["alpha"], where + ".alpha");
+  if (node["mu"]) p->mu = r.NonNegative(node["mu"], where + ".mu");
+  if (node["friction_margin"]) {
+    p->friction_margin = r.Positive(node["friction_margin"], where + ".friction_margin");
+  }
+  if (node["joint_damping"]) {
+    p->joint_damping = r.NonNegative(node["joint_damping"], where + ".joint_damping");
+  }
+  try {
+    control::ValidatePreset(*p);
+  } catch (const std::invalid_argument& e) {
+    r.Fail(where, e.what());
+  }
+}
+
+}  // namespace
+
+RobotConfig LoadRobotConfig(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    throw ConfigError("robot config '" + path + "' does not exist or is not a file");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ": malformed YAML: " + e.what());
+  }
+  const Reader r(path);
+  if (!root.IsMap()) r.Fail("(top level)", "expected a mapping of keys");
+  r.CheckKeys(root, "",
+              {"name", "model", "keyframe", "base", "actuators", "contacts", "settle",
+               "presets", "default_preset"});
+
+  RobotConfig c;
+  c.config_path = path;
+  c.name = root["name"] ? r.String(root["name"], "name") : fs::path(path).stem().string();
+  // the model path is relative to the config file unless absolute
+  const std::string model = ExpandEnv(r, "model", r.String(root["model"], "model"));
+  const fs::path model_path = fs::path(model).is_absolute()
+                                  ? fs::path(model)
+                                  : fs::path(path).parent_path() / model;
+  c.model_path = model_path.lexically_normal().string();
+  c.keyframe = r.String(root["keyframe"], "keyframe");
+  c.base_body = r.String(root["base"], "base");
+
+  if (const YAML::Node acts = root["actuators"]) {
+    if (!acts.IsSequence()) r.Fail("actuators", "expected a list of actuator names");
+    for (size_t i = 0; i < acts.size(); ++i) {
+      c.actuators.push_back(r.String(acts[i], "actuators[" + std::to_string(i) + "]"));
+    }
+  }
+
+  const YAML::Node contacts = root["contacts"];
+  if (!contacts || !contacts.IsSequence() || contacts.size() == 0) {
+    r.Fail("contacts", "expected a non-empty list of contacts");
+  }
+  for (size_t i = 0; i < contacts.size(); ++i) {
+    const std::string where = "contacts[" + std::to_string(i) + "]";
+    const YAML::Node n = contacts[i];
+    r.CheckKeys(n, where, {"name", "site", "sole"});
+    ContactConfig cc;
+    cc.name = r.String(n["name"], where + ".name");
+    cc.site = r.String(n["site"], where + ".site");
+    const YAML::Node sole = n["sole"];
+    if (!sole || !sole.IsSequence() || sole.size() != 2) {
+      r.Fail(where + ".sole", "expected [length, width] in metres");
+    }
+    cc.length = r.Positive(sole[0], where + ".sole[0] (length)");
+    cc.width = r.Positive(sole[1], where + ".sole[1] (width)");
+    for (const ContactConfig& other : c.contacts) {
+      if (other.name == cc.name) r.Fail(where + ".name", "duplicate contact '" + cc.name + "'");
+    }
+    c.contacts.push_back(cc);
+  }
+
+  if (const YAML::Node s = root["settle"]) {
+    r.CheckKeys(s, "settle", {"duration", "kp", "kd"});
+    if (s["duration"]) c.settle.duration = r.NonNegative(s["duration"], "settle.duration");
+    if (s["kp"]) c.settle.kp = r.NonNegative(s["kp"], "settle.kp");
+    if (s["kd"]) c.settle.kd = r.NonNegative(s["kd"], "settle.kd");
+  }
+
+  c.presets = control::BuiltinPresets();
+  if (const YAML::Node ps = root["presets"]) {
+    if (!ps.IsMap()) r.Fail("presets", "expected a mapping of preset name to overrides");
+    for (const auto& kv : ps) {
+      const std::string name = kv.first.as<std::string>();
+      control::Preset* target = nullptr;
+      for (control::Preset& p : c.presets) {
+        if (p.name == name) target = &p;
+      }
+      if (!target) r.Fail("presets." + name, "no built-in preset of that name");
+      ApplyPresetOverrides(r, kv.second, "presets." + name, target);
+    }
+  }
+  if (root["default_preset"]) {
+    c.default_preset = r.String(root["default_preset"], "default_preset");
+    try {
+      FindPreset(c, c.default_preset);
+    } catch (const ConfigError& e) {
+      r.Fail("default_preset", e.what());
+    }
+  }
+  return c;
+}
+
+control::Preset FindPreset(const RobotConfig& config, const std::string& name) {
+  std::ostringstream known;
+  for (const control::Preset& p : config.presets) {
+    if (p.name == name) return p;
+    known << (known.tellp() > 0 ? ", " : "") << p.name;
+  }
+  throw ConfigError("unknown preset '" + name + "' (known: " + known.str() + ")");
+}
+
+}  // namespace poise::mujoco

@@ -1,0 +1,49 @@
+#pragma once
+// The robot config: a small YAML file next to a model that tells poise which body is the
+// floating base, which sites are the foot contacts, the sole sizes, the actuators and the
+// gains. Nothing about a particular robot is compiled into poise.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "poise/control/balance_controller.h"
+#include "poise/control/preset.h"
+
+namespace poise::mujoco {
+
+// A bad robot config; the message names the file and the key.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ContactConfig {
+  std::string name;     // contact name, e.g. "left"
+  std::string site;     // MJCF site at the sole centre, z axis along the sole normal
+  double length = 0;    // sole size along the site's x axis, m
+  double width = 0;     // sole size along the site's y axis, m
+};
+
+struct RobotConfig {
+  std::string config_path;                 // the YAML file
+  std::string name;                        // robot name (default: the file's stem)
+  std::string model_path;                  // resolved model file
+  std::string keyframe;                    // standing keyframe name
+  std::string base_body;                   // floating base body (has the free joint)
+  std::vector<std::string> actuators;      // torque actuators to drive; empty = all
+  std::vector<ContactConfig> contacts;     // foot contacts
+  control::SettleConfig settle;
+  std::vector<control::Preset> presets;    // the built-in presets with this robot's overrides
+  std::string default_preset = control::kDefaultPreset;
+};
+
+// Reads and validates a robot config (keys, types, ranges; names are checked against the
+// model when a Robot is built). Throws ConfigError.
+RobotConfig LoadRobotConfig(const std::string& path);
+
+// The preset of that name with this robot's overrides; throws ConfigError listing the
+// known names.
+control::Preset FindPreset(const RobotConfig& config, const std::string& name);
+
+}  // namespace poise::mujoco

@@ -1,0 +1,64 @@
+#include "poise/sim/csv_log.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace poise::sim {
+
+namespace {
+
+const char* kAxes[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
+
+}  // namespace
+
+CsvLog::CsvLog(const std::string& path, const Runner& runner, int every_n)
+    : out_(path), path_(path), every_n_(every_n) {
+  if (!out_) throw std::runtime_error("cannot write log file '" + path + "'");
+  if (every_n_ < 1) throw std::invalid_argument("log decimation must be >= 1");
+  const control::RobotInfo& info = runner.robot().info();
+  std::string h = "t,phase,com_x,com_y,com_z,com_err_x,com_err_y,com_err_z";
+  for (const char* a : kAxes) h += fmt::format(",Fd_{}", a);
+  for (const control::ContactInfo& c : info.contacts) {
+    for (const char* a : kAxes) h += fmt::format(",plan_{}_{}", c.name, a);
+  }
+  for (const control::ContactInfo& c : info.contacts) {
+    for (const char* a : kAxes) h += fmt::format(",meas_{}_{}", c.name, a);
+  }
+  for (const std::string& a : info.actuator_names) h += fmt::format(",tau_{}", a);
+  h += ",saturated,status,qp_status,qp_iterations,force_residual,moment_residual,control_us";
+  h += ",push_fx,push_fy,push_fz,push_tx,push_ty,push_tz";
+  out_ << h << '\n';
+}
+
+void CsvLog::Write(const Runner& r) {
+  if (tick_++ % every_n_ != 0) return;
+  const control::RobotState& s = r.state();
+  const control::Command& c = r.command();
+  const control::RobotInfo& info = r.robot().info();
+  const Eigen::Vector3d err =
+      c.phase == control::Phase::kBalance ? Eigen::Vector3d(r.controller().targets().p_WCom - s.p_WCom)
+                                          : Eigen::Vector3d::Zero();
+  fmt::memory_buffer b;
+  auto out = std::back_inserter(b);
+  fmt::format_to(out, "{:.4f},{}", s.time, control::ToString(c.phase));
+  for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", s.p_WCom(k));
+  for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", err(k));
+  for (int k = 0; k < 6; ++k) fmt::format_to(out, ",{:.6g}", c.wrench_desired(k));
+  for (Eigen::Index k = 0; k < c.distribution.wrenches.size(); ++k) {
+    fmt::format_to(out, ",{:.6g}", c.distribution.wrenches(k));
+  }
+  for (Eigen::Index k = 0; k < r.measured_wrenches().size(); ++k) {
+    fmt::format_to(out, ",{:.6g}", r.measured_wrenches()(k));
+  }
+  for (int k = 0; k < info.nu; ++k) fmt::format_to(out, ",{:.6g}", c.ctrl(k) * info.gear(k));
+  fmt::format_to(out, ",{},{},{},{},{:.6g},{:.6g},{:.2f}", c.saturated, control::ToString(c.status),
+                 qp::ToString(c.distribution.qp_status), c.distribution.qp_iterations,
+                 c.distribution.force_residual, c.distribution.moment_residual, c.compute_us);
+  for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", r.push_force()(k));
+  for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", r.push_torque()(k));
+  b.push_back('\n');
+  out_.write(b.data(), static_cast<std::streamsize>(b.size()));
+}
+
+}  // namespace poise::sim

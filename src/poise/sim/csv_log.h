@@ -1,0 +1,27 @@
+#pragma once
+// A per-tick CSV log of a run: COM, its error, desired and planned wrenches, the contact
+// wrenches MuJoCo measured, joint torques, solver status and time.
+
+#include <fstream>
+#include <string>
+
+#include "poise/sim/runner.h"
+
+namespace poise::sim {
+
+class CsvLog {
+ public:
+  // Opens the file and writes the header for this runner's robot. every_n: log one tick
+  // in every_n (>= 1). Throws std::runtime_error naming the file if it cannot be written.
+  CsvLog(const std::string& path, const Runner& runner, int every_n = 1);
+  // Appends the runner's last tick (a no-op on ticks skipped by every_n).
+  void Write(const Runner& runner);
+
+ private:
+  std::ofstream out_;
+  std::string path_;
+  int every_n_;
+  long tick_ = 0;
+};
+
+}  // namespace poise::sim

@@ -1,0 +1,158 @@
+#include "poise/sim/metrics.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+namespace poise::sim {
+
+void MetricsTracker::Reset(const std::string& robot, const std::string& preset,
+                           const FallCriteria& fall, const RecoveryCriteria& recovery,
+                           const std::vector<Push>& pushes, double standing_base_height) {
+  summary_ = RunSummary{};
+  summary_.robot = robot;
+  summary_.preset = preset;
+  summary_.pushes = pushes;
+  summary_.fall_criteria = fall;
+  summary_.recovery_criteria = recovery;
+  standing_height_ = standing_base_height;
+  last_push_end_ = 0;
+  for (const Push& p : pushes) last_push_end_ = std::max(last_push_end_, p.end());
+  last_unrecovered_time_ = -1;
+  started_ = false;
+  contact_start_.clear();
+  compute_sum_ = 0;
+  balance_ticks_ = 0;
+}
+
+void MetricsTracker::Add(const Tick& t) {
+  RunSummary& s = summary_;
+  ++s.ticks;
+  s.sim_time = t.time;
+  // fall: base too low or tilted too far, at any time
+  if (!s.fell && (t.base_height < s.fall_criteria.height_ratio * standing_height_ ||
+                  t.tilt_from_vertical_deg > s.fall_criteria.max_tilt_deg)) {
+    s.fell = true;
+    s.fall_time = t.time;
+  }
+  s.invalid_states += t.invalid_state ? 1 : 0;
+  if (!t.balancing) return;
+
+  if (!started_) {
+    contact_start_ = *t.contact_positions;
+    started_ = true;
+  }
+  const double err = t.com_error.norm();
+  s.max_com_error = std::max(s.max_com_error, err);
+  s.final_com_error = err;
+  s.max_tilt_deg = std::max(s.max_tilt_deg, t.tilt_from_target_deg);
+  for (size_t i = 0; i < contact_start_.size(); ++i) {
+    const Eigen::Vector3d d = (*t.contact_positions)[i] - contact_start_[i];
+    s.max_foot_slip = std::max(s.max_foot_slip, d.head<2>().norm());
+    s.max_foot_lift = std::max(s.max_foot_lift, d.z());
+  }
+  s.solver_failures += t.solver_failed ? 1 : 0;
+  s.saturated_ticks += t.saturated > 0 ? 1 : 0;
+  s.max_force_residual = std::max(s.max_force_residual, t.force_residual);
+  compute_sum_ += t.compute_us;
+  ++balance_ticks_;
+  s.max_compute_us = std::max(s.max_compute_us, t.compute_us);
+  // recovery: every tick from some time after the last push must be within bounds
+  if (t.time >= last_push_end_) {
+    const bool ok = err <= s.recovery_criteria.com_error &&
+                    t.tilt_from_target_deg <= s.recovery_criteria.tilt_deg;
+    if (!ok) last_unrecovered_time_ = t.time;
+  } else {
+    last_unrecovered_time_ = t.time;
+  }
+}
+
+RunSummary MetricsTracker::Summary() const {
+  RunSummary s = summary_;
+  // mean over the ticks that computed a balance command
+  s.mean_compute_us = balance_ticks_ > 0 ? compute_sum_ / balance_ticks_ : 0;
+  const bool past_pushes = s.sim_time >= last_push_end_;
+  const bool ok_at_end = started_ && last_unrecovered_time_ < s.sim_time;
+  s.recovered = !s.fell && past_pushes && ok_at_end;
+  if (s.recovered) {
+    s.recovery_time = std::max(0.0, last_unrecovered_time_ - last_push_end_);
+  }
+  return s;
+}
+
+namespace {
+
+nlohmann::json PushJson(const Push& p) {
+  return {{"kind", ToString(p.kind)},
+          {"direction", {p.direction.x(), p.direction.y(), p.direction.z()}},
+          {"magnitude", p.magnitude},
+          {"start", p.start},
+          {"duration", p.duration},
+          {"body", p.body.empty() ? "(whole-body COM)" : p.body}};
+}
+
+}  // namespace
+
+std::string ToJson(const RunSummary& s) {
+  nlohmann::json j;
+  j["robot"] = s.robot;
+  j["preset"] = s.preset;
+  j["sim_time_s"] = s.sim_time;
+  j["ticks"] = s.ticks;
+  j["fell"] = s.fell;
+  j["fall_time_s"] = s.fell ? nlohmann::json(s.fall_time) : nlohmann::json(nullptr);
+  j["recovered"] = s.recovered;
+  j["recovery_time_s"] =
+      s.recovered ? nlohmann::json(s.recovery_time) : nlohmann::json(nullptr);
+  j["max_com_error_m"] = s.max_com_error;
+  j["final_com_error_m"] = s.final_com_error;
+  j["max_tilt_deg"] = s.max_tilt_deg;
+  j["max_foot_slip_m"] = s.max_foot_slip;
+  j["max_foot_lift_m"] = s.max_foot_lift;
+  j["solver_failures"] = s.solver_failures;
+  j["invalid_states"] = s.invalid_states;
+  j["saturated_ticks"] = s.saturated_ticks;
+  j["max_force_residual_N"] = s.max_force_residual;
+  j["mean_control_us"] = s.mean_compute_us;
+  j["max_control_us"] = s.max_compute_us;
+  j["mujoco_warnings"] = s.mujoco_warnings;
+  j["pushes"] = nlohmann::json::array();
+  for (const Push& p : s.pushes) j["pushes"].push_back(PushJson(p));
+  j["criteria"] = {
+      {"fall", {{"base_height_ratio", s.fall_criteria.height_ratio},
+                {"max_tilt_deg", s.fall_criteria.max_tilt_deg}}},
+      {"recovery", {{"com_error_m", s.recovery_criteria.com_error},
+                    {"tilt_deg", s.recovery_criteria.tilt_deg}}}};
+  return j.dump(2);
+}
+
+std::string ToText(const RunSummary& s) {
+  std::string out = fmt::format("robot {}  preset {}  simulated {:.3f} s ({} ticks)\n", s.robot,
+                                s.preset, s.sim_time, s.ticks);
+  for (const Push& p : s.pushes) {
+    out += fmt::format("push: {} {:.1f} {} along ({:.2f}, {:.2f}, {:.2f}) at {:.3f} s for {:.3f} s\n",
+                       ToString(p.kind), p.magnitude, p.kind == PushKind::kForce ? "N" : "N m",
+                       p.direction.x(), p.direction.y(), p.direction.z(), p.start, p.duration);
+  }
+  if (s.fell) {
+    out += fmt::format("result: FELL at {:.3f} s\n", s.fall_time);
+  } else if (s.recovered) {
+    out += fmt::format("result: stood; recovered {:.3f} s after the last push\n", s.recovery_time);
+  } else {
+    out += "result: stood, but not back within the recovery bounds by the end\n";
+  }
+  out += fmt::format(
+      "COM error: max {:.1f} mm, final {:.1f} mm; tilt max {:.2f} deg; foot slip max {:.1f} mm, "
+      "lift max {:.1f} mm\n",
+      1e3 * s.max_com_error, 1e3 * s.final_com_error, s.max_tilt_deg, 1e3 * s.max_foot_slip,
+      1e3 * s.max_foot_lift);
+  out += fmt::format(
+      "control: {:.1f} us mean, {:.1f} us max per tick; solver failures {}; saturated ticks {}; "
+      "MuJoCo warnings {}\n",
+      s.mean_compute_us, s.max_compute_us, s.solver_failures, s.saturated_ticks,
+      s.mujoco_warnings);
+  return out;
+}
+
+}  // namespace poise::sim

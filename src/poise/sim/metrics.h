@@ -1,0 +1,95 @@
+#pragma once
+// What a run is judged by: falls, COM error, recovery after pushes, feet that slip.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "poise/sim/push.h"
+
+namespace poise::sim {
+
+// A fall: the base below height_ratio of its standing height, or tilted past max_tilt.
+struct FallCriteria {
+  double height_ratio = 0.6;
+  double max_tilt_deg = 45.0;
+};
+
+// Recovered: the COM back within com_error of its target and the base within tilt_deg of
+// its target orientation, from some time after the last push's end to the end of the run.
+struct RecoveryCriteria {
+  double com_error = 0.02;   // m
+  double tilt_deg = 5.0;     // degrees
+};
+
+struct RunSummary {
+  std::string robot;
+  std::string preset;
+  double sim_time = 0;            // s simulated
+  int ticks = 0;
+  bool fell = false;
+  double fall_time = -1;          // s, or -1
+  double max_com_error = 0;       // m, while balancing
+  double final_com_error = 0;     // m, at the end
+  double max_tilt_deg = 0;        // base tilt from its target, while balancing
+  bool recovered = false;         // see RecoveryCriteria (true with no pushes if it stands)
+  double recovery_time = -1;      // s after the last push's end, or -1
+  double max_foot_slip = 0;       // m, horizontal displacement of a contact frame since balancing began
+  double max_foot_lift = 0;       // m, rise of a contact frame since balancing began
+  int solver_failures = 0;        // ticks whose distribution failed
+  int invalid_states = 0;         // ticks with a non-finite state
+  int saturated_ticks = 0;        // ticks with at least one actuator clamped
+  double max_force_residual = 0;  // N, |f_d - G F_c| while balancing
+  double mean_compute_us = 0;     // controller time per tick
+  double max_compute_us = 0;
+  int mujoco_warnings = 0;        // MuJoCo's own warning counters summed
+  std::vector<Push> pushes;
+  FallCriteria fall_criteria;
+  RecoveryCriteria recovery_criteria;
+};
+
+// Accumulates a RunSummary tick by tick.
+class MetricsTracker {
+ public:
+  void Reset(const std::string& robot, const std::string& preset, const FallCriteria& fall,
+             const RecoveryCriteria& recovery, const std::vector<Push>& pushes,
+             double standing_base_height);
+
+  struct Tick {
+    double time;
+    bool balancing;
+    Eigen::Vector3d com_error;             // target - current, m
+    double tilt_from_target_deg;           // base orientation error
+    double tilt_from_vertical_deg;         // for the fall test
+    double base_height;                    // m
+    const std::vector<Eigen::Vector3d>* contact_positions;  // (m) contact frame origins
+    bool solver_failed;
+    bool invalid_state;
+    int saturated;
+    double force_residual;
+    double compute_us;
+  };
+  void Add(const Tick& tick);
+  void SetMujocoWarnings(int n) { summary_.mujoco_warnings = n; }
+
+  bool fell() const { return summary_.fell; }
+  RunSummary Summary() const;
+
+ private:
+  RunSummary summary_;
+  double standing_height_ = 0;
+  double last_push_end_ = 0;
+  double last_unrecovered_time_ = -1;  // latest tick after the pushes that was not recovered
+  bool started_ = false;
+  std::vector<Eigen::Vector3d> contact_start_;
+  double compute_sum_ = 0;
+  int balance_ticks_ = 0;
+};
+
+// The summary as a JSON text (2-space indented) and as a few human-readable lines.
+std::string ToJson(const RunSummary& s);
+std::string ToText(const RunSummary& s);
+
+}  // namespace poise::sim

@@ -1,0 +1,131 @@
+#include "poise/sim/push.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace poise::sim {
+
+const char* ToString(PushKind k) { return k == PushKind::kForce ? "force" : "torque"; }
+
+namespace {
+
+double ParseNumber(const std::string& text, const std::string& what) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) {
+    throw std::invalid_argument(what + ": '" + text + "' is not a number");
+  }
+  return v;
+}
+
+std::vector<std::string> Split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(s);
+  while (std::getline(in, part, sep)) parts.push_back(part);
+  return parts;
+}
+
+}  // namespace
+
+Eigen::Vector3d ParseDirection(const std::string& text) {
+  const std::string what = "direction '" + text + "'";
+  if (text == "x" || text == "+x") return Eigen::Vector3d::UnitX();
+  if (text == "-x") return -Eigen::Vector3d::UnitX();
+  if (text == "y" || text == "+y") return Eigen::Vector3d::UnitY();
+  if (text == "-y") return -Eigen::Vector3d::UnitY();
+  if (text == "z" || text == "+z") return Eigen::Vector3d::UnitZ();
+  if (text == "-z") return -Eigen::Vector3d::UnitZ();
+  if (text.size() > 3 && text.substr(text.size() - 3) == "deg") {
+    // angle in the horizontal plane, from +x towards +y
+    const double a = ParseNumber(text.substr(0, text.size() - 3), what) * M_PI / 180.0;
+    if (!std::isfinite(a)) throw std::invalid_argument(what + ": angle must be finite");
+    return Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+  }
+  const std::vector<std::string> parts = Split(text, ':');
+  if (parts.size() == 3) {
+    Eigen::Vector3d v(ParseNumber(parts[0], what), ParseNumber(parts[1], what),
+                      ParseNumber(parts[2], what));
+    if (!v.allFinite() || v.norm() < 1e-12) {
+      throw std::invalid_argument(what + ": vector must be finite and non-zero");
+    }
+    return v.normalized();
+  }
+  throw std::invalid_argument(what + ": expected x, -x, y, -y, z, -z, <angle>deg or ax:ay:az");
+}
+
+void ValidatePush(const Push& p, const std::string& what) {
+  if (!p.direction.allFinite() || std::abs(p.direction.norm() - 1.0) > 1e-9) {
+    throw std::invalid_argument(what + ": direction must be a finite unit vector");
+  }
+  if (!std::isfinite(p.magnitude) || p.magnitude < 0) {
+    throw std::invalid_argument(what + ": magnitude must be finite and >= 0");
+  }
+  if (!std::isfinite(p.start) || p.start < 0) {
+    throw std::invalid_argument(what + ": start must be finite and >= 0");
+  }
+  if (!std::isfinite(p.duration) || p.duration <= 0) {
+    throw std::invalid_argument(what + ": duration must be finite and > 0");
+  }
+}
+
+Push ParsePush(const std::string& spec) {
+  const std::string what = "push '" + spec + "'";
+  const std::vector<std::string> fields = Split(spec, ',');
+  if (fields.empty()) throw std::invalid_argument(what + ": empty");
+  Push p;
+  if (fields[0] == "force") {
+    p.kind = PushKind::kForce;
+  } else if (fields[0] == "torque") {
+    p.kind = PushKind::kTorque;
+  } else {
+    throw std::invalid_argument(what + ": must start with 'force' or 'torque'");
+  }
+  bool has_mag = false, has_start = false, has_dur = false, has_dir = false;
+  for (size_t i = 1; i < fields.size(); ++i) {
+    const size_t eq = fields[i].find('=');
+    if (eq == std::string::npos) {
+      throw std::invalid_argument(what + ": field '" + fields[i] + "' is not key=value");
+    }
+    const std::string key = fields[i].substr(0, eq);
+    const std::string value = fields[i].substr(eq + 1);
+    const std::string field = what + ": " + key;
+    if (key == "dir") {
+      try {
+        p.direction = ParseDirection(value);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(what + ": " + e.what());
+      }
+      has_dir = true;
+    } else if (key == "mag") {
+      p.magnitude = ParseNumber(value, field);
+      has_mag = true;
+    } else if (key == "start") {
+      p.start = ParseNumber(value, field);
+      has_start = true;
+    } else if (key == "dur") {
+      p.duration = ParseNumber(value, field);
+      has_dur = true;
+    } else if (key == "body") {
+      if (value.empty()) throw std::invalid_argument(field + ": empty body name");
+      p.body = value;
+    } else {
+      throw std::invalid_argument(what + ": unknown field '" + key +
+                                  "' (known: dir, mag, start, dur, body)");
+    }
+  }
+  if (!has_dir || !has_mag || !has_start || !has_dur) {
+    throw std::invalid_argument(what + ": needs dir=, mag=, start= and dur=");
+  }
+  ValidatePush(p, what);
+  return p;
+}
+
+}  // namespace poise::sim

@@ -1,0 +1,38 @@
+#pragma once
+// External disturbances: force or torque pushes with a start time and a duration.
+
+#include <string>
+
+#include <Eigen/Core>
+
+namespace poise::sim {
+
+enum class PushKind { kForce, kTorque };
+const char* ToString(PushKind k);
+
+struct Push {
+  PushKind kind = PushKind::kForce;
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit vector in W
+  double magnitude = 0;   // N for a force, N m for a torque (>= 0)
+  double start = 0;       // s, simulation time
+  double duration = 0;    // s (> 0)
+  // Body the push acts on; empty = the whole-body COM for a force, the base for a torque.
+  std::string body;
+
+  Eigen::Vector3d vector() const { return magnitude * direction; }
+  double end() const { return start + duration; }
+  bool ActiveAt(double t) const { return t >= start && t < end(); }
+};
+
+// Parses "force,dir=x,mag=20,start=1,dur=0.1[,body=torso]" (kind first: force or torque;
+// dir: x, -x, y, -y, z, -z, an angle in the horizontal plane like 30deg, or ax:ay:az).
+// Throws std::invalid_argument naming the spec and the bad field.
+Push ParsePush(const std::string& spec);
+
+// Throws std::invalid_argument when a field is non-finite or out of range.
+void ValidatePush(const Push& push, const std::string& what);
+
+// "x", "y", "-x", ..., "30deg" or "ax:ay:az" -> unit vector; throws std::invalid_argument.
+Eigen::Vector3d ParseDirection(const std::string& text);
+
+}  // namespace poise::sim

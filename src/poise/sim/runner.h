@@ -1,0 +1,88 @@
+#pragma once
+// The simulation loop shared by the CLI, the tests, the experiments and the viewer:
+// extract state -> control -> apply -> push -> step physics -> measure.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "poise/control/balance_controller.h"
+#include "poise/mujoco/model.h"
+#include "poise/mujoco/robot.h"
+#include "poise/sim/metrics.h"
+#include "poise/sim/push.h"
+
+namespace poise::sim {
+
+struct RunOptions {
+  double duration = 5.0;          // s of simulated time
+  std::vector<Push> pushes;
+  FallCriteria fall;
+  RecoveryCriteria recovery;
+  bool stop_on_fall = true;       // end the run at the tick the fall is detected
+};
+
+class Runner {
+ public:
+  // Validates the options (pushes, bodies named by pushes, durations); throws
+  // std::invalid_argument naming the bad input. The robot must outlive the runner.
+  Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOptions options);
+
+  // Back to the keyframe at t = 0, controller in its settle phase.
+  void Reset();
+  // One control tick and one physics step.
+  void Step();
+  // Steps until the duration is reached (or a fall, if stop_on_fall), calling
+  // on_tick(*this) after every step when given. Returns the summary.
+  template <typename OnTick>
+  RunSummary Run(OnTick&& on_tick) {
+    while (!Finished()) {
+      Step();
+      on_tick(*this);
+    }
+    return Summary();
+  }
+  RunSummary Run() {
+    return Run([](const Runner&) {});
+  }
+
+  bool Finished() const;
+  RunSummary Summary() const;
+
+  const mujoco::Robot& robot() const { return robot_; }
+  const mjModel* model() const { return robot_.model(); }
+  const mjData* data() const { return data_.get(); }
+  mjData* mutable_data() { return data_.get(); }
+  control::BalanceController& controller() { return controller_; }
+  const control::BalanceController& controller() const { return controller_; }
+  const RunOptions& options() const { return options_; }
+  // Of the last step: the state the controller saw, its command, the contact wrenches
+  // MuJoCo produced (6m, W, about each contact frame origin), and the push applied (W).
+  const control::RobotState& state() const { return state_; }
+  const control::Command& command() const { return command_; }
+  const Eigen::VectorXd& measured_wrenches() const { return measured_; }
+  const Eigen::VectorXi& contact_points() const { return contact_points_; }
+  const Eigen::Vector3d& push_force() const { return push_force_; }
+  const Eigen::Vector3d& push_torque() const { return push_torque_; }
+  const MetricsTracker& metrics() const { return metrics_; }
+
+ private:
+  void ApplyPushes();
+
+  const mujoco::Robot& robot_;
+  RunOptions options_;
+  mujoco::DataPtr data_;
+  control::BalanceController controller_;
+  control::RobotState state_;
+  control::Command command_;
+  Eigen::VectorXd measured_;
+  Eigen::VectorXi contact_points_;
+  Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d push_torque_ = Eigen::Vector3d::Zero();
+  std::vector<int> push_bodies_;  // body id per push (-1 = whole-body COM)
+  std::vector<Eigen::Vector3d> contact_positions_;  // (m) for the metrics
+  MetricsTracker metrics_;
+};
+
+}  // namespace poise::sim

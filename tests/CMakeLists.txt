@@ -1,0 +1,25 @@
+include(GoogleTest)
+
+# poise_test(<name> SOURCES ... DEPS ... [LABELS ...])
+# Builds one GoogleTest executable and registers each of its tests with CTest.
+function(poise_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_compile_options(${name} PRIVATE ${POISE_WARNINGS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    POISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    POISE_SHARED_DIR="${POISE_SHARED_DIR}")
+  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main)
+  set(labels unit)
+  if(T_LABELS)
+    set(labels ${T_LABELS})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(layer math qp control mujoco sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
