@@ -17,6 +17,13 @@ int main(int argc, char** argv) {
   std::function<int()> action;
   poise::app::AddRunCommand(app, &action);
   poise::app::AddPresetsCommand(app, &action);
+  // name an unknown command instead of CLI11's generic "a subcommand is required"
+  bool known = argc < 2 || argv[1][0] == '-';
+  for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];
+  if (!known) {
+    std::fprintf(stderr, "poise: error: unknown command '%s' (see poise --help)\n", argv[1]);
+    return poise::app::kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

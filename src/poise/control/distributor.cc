@@ -74,20 +74,13 @@ class QpDistributor final : public WrenchDistributor {
     for (const ContactInfo& c : info.contacts) {
       math::SoleLimits sole = c.sole;
       sole.mu = preset.mu > 0 ? preset.mu : c.sole.mu * preset.friction_margin;
+      sole.half_length *= preset.sole_margin;
+      sole.half_width *= preset.sole_margin;
       soles_.push_back(sole);
     }
     // one workspace per number of active contacts, so nothing is allocated per tick
     for (int k = 1; k <= m_; ++k) {
-      Workspace w{qp::DenseQpSolver(6 * k, 0, rows_ * k)};
-      w.G.setZero(6, 6 * k);
-      w.H.setZero(6 * k, 6 * k);
-      w.g.setZero(6 * k);
-      w.A.setZero(0, 6 * k);
-      w.b.setZero(0);
-      w.C.setZero(rows_ * k, 6 * k);
-      w.d.setZero(rows_ * k);
-      w.x.setZero(6 * k);
-      work_.push_back(std::move(w));
+      work_.emplace_back(k, rows_);
     }
     previous_.setZero(6 * m_);
   }
@@ -146,7 +139,18 @@ class QpDistributor final : public WrenchDistributor {
   static constexpr int kReportRows = 6;
   static constexpr double kReportBound = 1e7;
 
+  // the QP of k active contacts, each with `rows` constraint rows
   struct Workspace {
+    Workspace(int k, int rows)
+        : solver(6 * k, 0, rows * k),
+          G(Matrix6Xd::Zero(6, 6 * k)),
+          H(Eigen::MatrixXd::Zero(6 * k, 6 * k)),
+          A(Eigen::MatrixXd::Zero(0, 6 * k)),
+          C(Eigen::MatrixXd::Zero(rows * k, 6 * k)),
+          g(Eigen::VectorXd::Zero(6 * k)),
+          b(Eigen::VectorXd::Zero(0)),
+          d(Eigen::VectorXd::Zero(rows * k)),
+          x(Eigen::VectorXd::Zero(6 * k)) {}
     qp::DenseQpSolver solver;
     Matrix6Xd G;
     Eigen::MatrixXd H, A, C;

@@ -120,6 +120,10 @@ void ValidatePreset(const Preset& p) {
                                 "': friction_margin must be in (0, 1], got " +
                                 std::to_string(p.friction_margin));
   }
+  if (!std::isfinite(p.sole_margin) || p.sole_margin <= 0 || p.sole_margin > 1) {
+    throw std::invalid_argument("preset '" + p.name + "': sole_margin must be in (0, 1], got " +
+                                std::to_string(p.sole_margin));
+  }
   if (p.distribution != Distribution::kPseudoInverse && p.alpha <= 0) {
     // the QP's Hessian G^T Q G + alpha I is singular (rank 6 < 6m) without alpha
     throw std::invalid_argument("preset '" + p.name +

@@ -34,6 +34,9 @@ struct Preset {
   // coefficient times friction_margin
   double mu = 0;
   double friction_margin = 0.8;
+  // share of each sole's half length and half width the centre of pressure may use
+  // (sole-qp only), so planned wrenches stay clear of the edge the foot would tip about
+  double sole_margin = 0.9;
   // joint velocity damping added to the step 3 torques, N m s/rad (0 = none, as the report)
   double joint_damping = 0;
 };

@@ -137,6 +137,8 @@ std::string ToText(const RunSummary& s) {
   }
   if (s.fell) {
     out += fmt::format("result: FELL at {:.3f} s\n", s.fall_time);
+  } else if (s.recovered && s.pushes.empty()) {
+    out += "result: stood\n";
   } else if (s.recovered) {
     out += fmt::format("result: stood; recovered {:.3f} s after the last push\n", s.recovery_time);
   } else {

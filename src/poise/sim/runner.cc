@@ -133,7 +133,9 @@ RunSummary Runner::Summary() const {
   int warnings = 0;
   for (int i = 0; i < mjNWARNING; ++i) warnings += data_->warning[i].number;
   copy.SetMujocoWarnings(warnings);
-  return copy.Summary();
+  RunSummary s = copy.Summary();
+  s.sim_time = data_->time;  // the tracker saw the start of the last tick
+  return s;
 }
 
 }  // namespace poise::sim

@@ -1,0 +1,1 @@
+poise_test(mujoco_test SOURCES jacobian_test.cc robot_config_test.cc DEPS poise::mujoco)

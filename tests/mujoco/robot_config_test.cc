@@ -1,0 +1,141 @@
+// Robot configs: Dodo's loads and resolves; every kind of bad input is refused with a
+// message that names the input.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "poise/mujoco/robot.h"
+#include "poise/mujoco/robot_config.h"
+#include "support/paths.h"
+
+namespace poise::mujoco {
+namespace {
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Dodo's config with one text replaced, written to a temp file with an absolute model path.
+std::string DodoVariant(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = ReadFile(testing::DodoConfig());
+  const std::string model_line = "model: dodo.xml";
+  text.replace(text.find(model_line), model_line.size(),
+               "model: " + testing::SourcePath("models/dodo/dodo.xml"));
+  if (!from.empty()) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not in dodo.yaml";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return testing::WriteTempFile(name + ".yaml", text);
+}
+
+// Expects building a Robot from the config to throw, with every needle in the message.
+void ExpectRefused(const std::string& path, const std::vector<std::string>& needles) {
+  try {
+    Robot robot(LoadRobotConfig(path));
+    ADD_FAILURE() << "config " << path << " was accepted";
+  } catch (const std::exception& e) {
+    const std::string msg = e.what();
+    for (const std::string& n : needles) {
+      EXPECT_NE(msg.find(n), std::string::npos) << "message '" << msg << "' lacks '" << n << "'";
+    }
+  }
+}
+
+TEST(RobotConfig, DodoLoadsAndResolves) {
+  const Robot robot(LoadRobotConfig(testing::DodoConfig()));
+  const control::RobotInfo& info = robot.info();
+  EXPECT_EQ(info.nu, 12);
+  EXPECT_EQ(info.nv, 18);
+  ASSERT_EQ(info.contacts.size(), 2u);
+  EXPECT_EQ(info.contacts[0].name, "left");
+  // the mass is the model's, not a number in the config
+  EXPECT_DOUBLE_EQ(info.mass, mj_getTotalmass(robot.model()));
+  // half sizes from the config's sole [0.150, 0.075]
+  EXPECT_DOUBLE_EQ(info.contacts[0].sole.half_length, 0.075);
+  EXPECT_DOUBLE_EQ(info.contacts[0].sole.half_width, 0.0375);
+  // friction from the sole geoms of the model
+  EXPECT_DOUBLE_EQ(info.contacts[0].sole.mu, 0.9);
+  // ankle limits are 9 N m, hip and knee 27 N m (models/dodo/README.md)
+  EXPECT_DOUBLE_EQ(info.ctrl_max(0), 27.0);
+  EXPECT_DOUBLE_EQ(info.ctrl_max(4), 9.0);
+}
+
+TEST(RobotConfig, MissingFiles) {
+  ExpectRefused("/nonexistent/robot.yaml", {"/nonexistent/robot.yaml", "does not exist"});
+  ExpectRefused(DodoVariant("missing_model", "models/dodo/dodo.xml", "models/dodo/nope.xml"),
+                {"nope.xml", "does not exist"});
+}
+
+TEST(RobotConfig, MalformedYamlAndModel) {
+  ExpectRefused(testing::WriteTempFile("malformed.yaml", "model: [unclosed\n"),
+                {"malformed.yaml", "malformed YAML"});
+  const std::string bad_xml = testing::WriteTempFile("bad.xml", "<mujoco><worldbody><body>");
+  ExpectRefused(DodoVariant("bad_model", testing::SourcePath("models/dodo/dodo.xml"), bad_xml),
+                {"bad.xml", "could not be loaded"});
+}
+
+TEST(RobotConfig, UnknownKeysAndNames) {
+  ExpectRefused(DodoVariant("unknown_key", "keyframe: stand", "keyframe: stand\nspeed: 3"),
+                {"speed", "unknown key"});
+  ExpectRefused(DodoVariant("unknown_site", "site: l_sole", "site: l_heel"),
+                {"contacts[0].site", "l_heel"});
+  ExpectRefused(DodoVariant("unknown_body", "base: torso", "base: pelvis"), {"base", "pelvis"});
+  ExpectRefused(DodoVariant("unknown_key_frame", "keyframe: stand", "keyframe: crouch"),
+                {"keyframe", "crouch"});
+  ExpectRefused(DodoVariant("unknown_actuator", "[l_hip_yaw,", "[l_hip_yawn,"),
+                {"actuators[0]", "l_hip_yawn"});
+  ExpectRefused(DodoVariant("unknown_preset", "  qp:\n", "  qp-fast:\n"),
+                {"presets.qp-fast", "no built-in preset"});
+  ExpectRefused(DodoVariant("not_free", "base: torso", "base: l_foot"), {"base", "free joint"});
+}
+
+TEST(RobotConfig, BadNumbers) {
+  ExpectRefused(DodoVariant("negative_gain", "K_t: [100, 100, 3000]", "K_t: [100, -100, 3000]"),
+                {"presets.qp.K_t[1]", ">= 0"});
+  ExpectRefused(DodoVariant("nan_gain", "K_r: 20", "K_r: .nan"), {"presets.qp.K_r", "finite"});
+  ExpectRefused(DodoVariant("inf_gain", "D_r: 2", "D_r: .inf"), {"presets.qp.D_r", "finite"});
+  ExpectRefused(DodoVariant("text_gain", "D_r: 2", "D_r: soft"), {"presets.qp.D_r", "number"});
+  ExpectRefused(DodoVariant("short_gain", "D_t: [20, 20, 100]", "D_t: [20, 20]"),
+                {"presets.qp.D_t", "3 numbers"});
+  ExpectRefused(DodoVariant("zero_sole", "sole: [0.150, 0.075]", "sole: [0.150, 0]"),
+                {"contacts[0].sole[1]", "> 0"});
+  ExpectRefused(DodoVariant("margin", "sole_margin: 0.9", "sole_margin: 1.5"),
+                {"presets.qp", "sole_margin"});
+  ExpectRefused(DodoVariant("settle", "kp: 50", "kp: -5"), {"settle.kp", ">= 0"});
+}
+
+TEST(RobotConfig, PositionServosAreRefused) {
+  const std::string xml = testing::WriteTempFile("servo.xml", R"(
+<mujoco>
+  <compiler autolimits="true"/>
+  <worldbody>
+    <geom name="floor" type="plane" size="1 1 0.1"/>
+    <body name="base" pos="0 0 0.5">
+      <freejoint/>
+      <geom type="box" size="0.1 0.1 0.1" mass="1"/>
+      <body name="foot" pos="0 0 -0.2">
+        <joint name="j" axis="0 1 0" range="-1 1"/>
+        <geom type="box" size="0.05 0.05 0.01" mass="0.1"/>
+        <site name="sole" pos="0 0 -0.01"/>
+      </body>
+    </body>
+  </worldbody>
+  <actuator><position name="servo" joint="j" kp="10"/></actuator>
+  <keyframe><key name="stand" qpos="0 0 0.5 1 0 0 0 0"/></keyframe>
+</mujoco>)");
+  const std::string yaml = testing::WriteTempFile(
+      "servo.yaml", "model: " + xml +
+                        "\nkeyframe: stand\nbase: base\ncontacts:\n"
+                        "  - {name: foot, site: sole, sole: [0.1, 0.1]}\n");
+  ExpectRefused(yaml, {"servo", "not a torque motor"});
+}
+
+}  // namespace
+}  // namespace poise::mujoco
