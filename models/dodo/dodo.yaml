@@ -11,10 +11,13 @@ contacts:                  # one site per foot, at the sole centre, z along the 
   - {name: right, site: r_sole, sole: [0.150, 0.075]}
 settle: {duration: 0.2, kp: 50, kd: 1}                 # joint PD before balancing (report Fig. 3)
 presets:
-  # the default preset's gains for Dodo's 4.0 kg and 0.38 m COM height
+  # the default preset's gains for Dodo's 4.0 kg and 0.38 m COM height, chosen by push
+  # tests (0.1 s pushes at the COM along x, -x, y and about x): softer horizontal gains
+  # keep the centre of pressure demanded after a push inside the soles for longer
   qp:
-    K_t: [300, 300, 3000]
-    D_t: [30, 30, 100]
-    K_r: 60
-    D_r: 3
+    K_t: [100, 100, 3000]
+    D_t: [20, 20, 100]
+    K_r: 20
+    D_r: 2
     joint_damping: 0.1
+    sole_margin: 0.9
