@@ -37,6 +37,25 @@ void ValidateInfo(const RobotInfo& info) {
   if (info.contacts.empty()) {
     throw std::invalid_argument("robot description: at least one contact is needed");
   }
+  for (int k = 0; k < info.nu; ++k) {
+    const std::string name = k < static_cast<int>(info.actuator_names.size())
+                                 ? info.actuator_names[k]
+                                 : "#" + std::to_string(k);
+    if (!std::isfinite(info.gear(k)) || info.gear(k) == 0) {
+      throw std::invalid_argument("actuator '" + name + "': gear must be finite and non-zero");
+    }
+    if (std::isnan(info.ctrl_min(k)) || std::isnan(info.ctrl_max(k)) ||
+        info.ctrl_min(k) > info.ctrl_max(k)) {
+      throw std::invalid_argument("actuator '" + name + "': control range is empty or NaN");
+    }
+    if (info.actuated_dof[k] < 6 || info.actuated_dof[k] >= info.nv) {
+      throw std::invalid_argument("actuator '" + name +
+                                  "': its joint must be a velocity index in [6, nv)");
+    }
+    if (!std::isfinite(info.q_home(k))) {
+      throw std::invalid_argument("actuator '" + name + "': home position is not finite");
+    }
+  }
   for (const ContactInfo& c : info.contacts) {
     if (!(c.sole.mu > 0) || !(c.sole.half_length > 0) || !(c.sole.half_width > 0)) {
       throw std::invalid_argument("contact '" + c.name +
@@ -102,8 +121,8 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
   cmd->distribution.qp_status = qp::Status::kSolved;
   cmd->distribution.qp_iterations = 0;
 
-  if (!state.AllFinite()) {
-    // refuse to act on a broken state: zero torques (finite by construction)
+  if (!state.IsValid()) {
+    // refuse to act on a broken state (non-finite, or no orientation): zero torques
     cmd->status = ControlStatus::kInvalidState;
     cmd->tau.setZero();
     cmd->ctrl.setZero();

@@ -106,9 +106,12 @@ class QpDistributor final : public WrenchDistributor {
       ++j;
     }
     // H = G^T Q G + alpha I,  g = -G^T Q F_d
-    w.H.noalias() = w.G.transpose() * preset_.Q.asDiagonal() * w.G;
+    // (products split so that Eigen needs no heap temporaries)
+    w.QG.noalias() = preset_.Q.asDiagonal() * w.G;
+    w.H.noalias() = w.G.transpose() * w.QG;
     w.H.diagonal().array() += preset_.alpha;
-    w.g.noalias() = -(w.G.transpose() * preset_.Q.cwiseProduct(F_d));
+    w.QF = -preset_.Q.cwiseProduct(F_d);
+    w.g.noalias() = w.G.transpose() * w.QF;
     const qp::Result r = w.solver.Solve(w.H, w.g, w.A, w.b, w.C, w.d, &w.x);
     out->qp_status = r.status;
     out->qp_iterations = r.iterations;
@@ -144,6 +147,7 @@ class QpDistributor final : public WrenchDistributor {
     Workspace(int k, int rows)
         : solver(6 * k, 0, rows * k),
           G(Matrix6Xd::Zero(6, 6 * k)),
+          QG(Matrix6Xd::Zero(6, 6 * k)),
           H(Eigen::MatrixXd::Zero(6 * k, 6 * k)),
           A(Eigen::MatrixXd::Zero(0, 6 * k)),
           C(Eigen::MatrixXd::Zero(rows * k, 6 * k)),
@@ -152,7 +156,8 @@ class QpDistributor final : public WrenchDistributor {
           d(Eigen::VectorXd::Zero(rows * k)),
           x(Eigen::VectorXd::Zero(6 * k)) {}
     qp::DenseQpSolver solver;
-    Matrix6Xd G;
+    Matrix6Xd G, QG;
+    Vector6d QF = Vector6d::Zero();
     Eigen::MatrixXd H, A, C;
     Eigen::VectorXd g, b, d, x;
   };

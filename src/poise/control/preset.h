@@ -30,7 +30,7 @@ struct Preset {
   // step 2 weights (report eq. 11): Q diagonal on the wrench error, alpha on |F_c|^2
   Vector6d Q = Vector6d::Ones();
   double alpha = 0;
-  // friction: a fixed coefficient (the report's mu = 0.1), or, when mu <= 0, the model's
+  // friction: a fixed coefficient (the report's mu = 0.1), or, when mu = 0, the model's
   // coefficient times friction_margin
   double mu = 0;
   double friction_margin = 0.8;

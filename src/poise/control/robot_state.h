@@ -57,8 +57,8 @@ struct RobotState {
   std::vector<ContactState> contacts;               // (m)
 
   void Resize(const RobotInfo& info);
-  // True when every number in the state is finite.
-  bool AllFinite() const;
+  // True when every number in the state is finite and q_WB is not (near) zero.
+  bool IsValid() const;
 };
 
 }  // namespace poise::control

@@ -1,0 +1,243 @@
+// BalanceController::Compute does not touch the heap once running (STYLE: the per-step path
+// does not allocate). This file replaces the global allocation functions with counting
+// versions, so it is an executable of its own.
+//
+// Eigen allocates its dynamic matrices with std::malloc, not operator new, so counting only
+// operator new would miss the likeliest source: malloc, calloc and realloc are interposed
+// too and forwarded to glibc's __libc_* entry points.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include "control/fictitious_biped.h"
+#include "poise/control/balance_controller.h"
+#include "poise/control/preset.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define POISE_COUNT_ALLOCATIONS 0  // the sanitizer owns malloc; counting is skipped
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define POISE_COUNT_ALLOCATIONS 0
+#else
+#define POISE_COUNT_ALLOCATIONS 1
+#endif
+#else
+#define POISE_COUNT_ALLOCATIONS 1
+#endif
+
+// To find a counted allocation: gdb -ex 'break PoiseCountedAllocation' -ex run <this test>,
+// then bt.
+extern "C" __attribute__((noinline)) void PoiseCountedAllocation() { asm volatile(""); }
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+void Count() {
+  if (g_counting.load(std::memory_order_relaxed)) {
+    g_allocations.fetch_add(1, std::memory_order_relaxed);
+    PoiseCountedAllocation();
+  }
+}
+}  // namespace
+
+#if POISE_COUNT_ALLOCATIONS
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t n, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void __libc_free(void* p);
+
+void* malloc(std::size_t size) noexcept {
+  Count();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) noexcept {
+  Count();
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) noexcept {
+  Count();
+  return __libc_realloc(p, size);
+}
+void free(void* p) noexcept { __libc_free(p); }
+}  // extern "C"
+
+namespace {
+void* CountedNew(std::size_t size) {
+  Count();
+  void* p = __libc_malloc(size == 0 ? 1 : size);
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+void* CountedAlignedNew(std::size_t size, std::align_val_t align) {
+  Count();
+  void* p = nullptr;
+  if (posix_memalign(&p, static_cast<std::size_t>(align), size == 0 ? 1 : size) != 0) {
+    throw std::bad_alloc();
+  }
+  return p;
+}
+}  // namespace
+
+void* operator new(std::size_t size) { return CountedNew(size); }
+void* operator new[](std::size_t size) { return CountedNew(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  Count();
+  return __libc_malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  Count();
+  return __libc_malloc(size == 0 ? 1 : size);
+}
+void* operator new(std::size_t size, std::align_val_t a) { return CountedAlignedNew(size, a); }
+void* operator new[](std::size_t size, std::align_val_t a) { return CountedAlignedNew(size, a); }
+void operator delete(void* p) noexcept { __libc_free(p); }
+void operator delete[](void* p) noexcept { __libc_free(p); }
+void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
+#endif  // POISE_COUNT_ALLOCATIONS
+
+namespace poise::control {
+namespace {
+
+// Counts heap allocations between construction and Stop().
+class AllocationCounter {
+ public:
+  AllocationCounter() {
+    g_allocations = 0;
+    g_counting = true;
+  }
+  ~AllocationCounter() { g_counting = false; }
+  long Stop() {
+    g_counting = false;
+    return g_allocations.load();
+  }
+};
+
+constexpr bool kCounting = POISE_COUNT_ALLOCATIONS != 0;
+constexpr const char* kNotCounted = "allocations are not counted under a sanitizer";
+
+// The counter sees both allocation paths, so the tests below can fail.
+TEST(AllocationCounterTest, SeesOperatorNewAndEigenMalloc) {
+  if (!kCounting) GTEST_SKIP() << kNotCounted;
+  volatile int n = 100;
+  {
+    AllocationCounter counter;
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(n);  // std::malloc inside Eigen
+    v(0) = 1.0;
+    const long count = counter.Stop();
+    EXPECT_EQ(count, 1);
+    EXPECT_EQ(v.sum(), 1.0);
+  }
+  {
+    AllocationCounter counter;
+    void* p = ::operator new(static_cast<std::size_t>(n));
+    const long count = counter.Stop();
+    ::operator delete(p);
+    EXPECT_EQ(count, 1);
+  }
+}
+
+RobotState Perturbed(const RobotState& base, std::mt19937& rng) {
+  RobotState s = base;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  s.time += 0.01;
+  s.p_WCom += Eigen::Vector3d(0.03 * u(rng), 0.03 * u(rng), 0.02 * u(rng));
+  s.v_WCom = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * u(rng), Eigen::Vector3d::UnitX()));
+  s.w_WB = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  for (int k = 0; k < s.v_joint.size(); ++k) s.v_joint(k) = u(rng);
+  return s;
+}
+
+class ComputeAllocationTest : public ::testing::TestWithParam<Preset> {
+ protected:
+  std::mt19937 rng_{91};
+  RobotInfo info_ = testing::MakeBipedInfo();
+  SettleConfig settle_ = SettleConfig{0.2, 50.0, 1.0};
+};
+
+// After the first balance tick, further ticks (new states, the same contacts) allocate
+// nothing.
+TEST_P(ComputeAllocationTest, SecondBalanceTickDoesNotAllocate) {
+  if (!kCounting) GTEST_SKIP() << kNotCounted;
+  BalanceController controller(info_, GetParam(), settle_);
+  Command cmd = controller.MakeCommand();
+  const RobotState first = testing::MakeBipedState(info_, rng_);
+  const RobotState second = Perturbed(first, rng_);
+  const RobotState third = Perturbed(first, rng_);
+  controller.Compute(first, &cmd);
+  ASSERT_EQ(cmd.phase, Phase::kBalance);
+  long count = 0;
+  {
+    AllocationCounter counter;
+    controller.Compute(second, &cmd);
+    controller.Compute(third, &cmd);
+    count = counter.Stop();
+  }
+  EXPECT_EQ(cmd.status, ControlStatus::kOk);
+  EXPECT_EQ(count, 0) << "heap allocations in two Compute() calls of preset " << GetParam().name;
+}
+
+// The settle phase allocates nothing either.
+TEST_P(ComputeAllocationTest, SettleTickDoesNotAllocate) {
+  if (!kCounting) GTEST_SKIP() << kNotCounted;
+  BalanceController controller(info_, GetParam(), settle_);
+  Command cmd = controller.MakeCommand();
+  RobotState s = testing::MakeBipedState(info_, rng_);
+  s.time = 0.0;
+  controller.Compute(s, &cmd);
+  s.time = 0.1;
+  s.q_joint.array() += 0.1;
+  long count = 0;
+  {
+    AllocationCounter counter;
+    controller.Compute(s, &cmd);
+    count = counter.Stop();
+  }
+  EXPECT_EQ(cmd.phase, Phase::kSettle);
+  EXPECT_EQ(count, 0);
+}
+
+// A foot lifting or landing changes the number of active contacts; the distributors keep a
+// workspace for each, sized at construction, so this must not allocate either.
+TEST_P(ComputeAllocationTest, ChangingActiveContactsDoesNotAllocate) {
+  if (!kCounting) GTEST_SKIP() << kNotCounted;
+  BalanceController controller(info_, GetParam(), settle_);
+  Command cmd = controller.MakeCommand();
+  const RobotState first = testing::MakeBipedState(info_, rng_);
+  controller.Compute(first, &cmd);
+  std::vector<RobotState> ticks;
+  for (int pattern : {1, 2, 0, 3, 1}) {  // bit i: contact i active
+    RobotState s = Perturbed(first, rng_);
+    s.contacts[0].active = (pattern & 1) != 0;
+    s.contacts[1].active = (pattern & 2) != 0;
+    ticks.push_back(s);
+  }
+  long count = 0;
+  {
+    AllocationCounter counter;
+    for (const RobotState& s : ticks) controller.Compute(s, &cmd);
+    count = counter.Stop();
+  }
+  EXPECT_EQ(count, 0) << "heap allocations over contact changes, preset " << GetParam().name;
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltinPresets, ComputeAllocationTest,
+                         ::testing::ValuesIn(BuiltinPresets()),
+                         [](const ::testing::TestParamInfo<Preset>& param) {
+                           return testing::TestName(param.param);
+                         });
+
+}  // namespace
+}  // namespace poise::control

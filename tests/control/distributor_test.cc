@@ -1,0 +1,295 @@
+// Step 2: the wrench distributors of every built-in preset on the hand-built biped.
+
+#include "poise/control/distributor.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "control/fictitious_biped.h"
+#include "poise/control/preset.h"
+#include "poise/math/wrench_cone.h"
+#include "poise/qp/dense_qp.h"
+
+namespace poise::control {
+namespace {
+
+using ConeRows = Eigen::Matrix<double, math::kSoleConeRows, 6>;
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+// pinv: G G^+ F = F through a 6 x 6 Cholesky solve of a well-conditioned G G^T (levers of
+// ~0.4 m): the brief's 1e-9 relative, far above the ~1e-14 rounding.
+constexpr double kPinvRelTol = 1e-9;
+// the QP's own acceptance of an inequality (absolute, on C x - d).
+const double kSolverFeasTol = qp::SolverOptions{}.feasibility_tol;
+// rows re-evaluated here differ from the solver's by the rounding of a 6-term dot product,
+// and active rows are met as equalities up to the rounding of the active-set solve (set by
+// the active normals' conditioning, not H's): a few thousand eps times |x| covers both.
+constexpr double kConeRoundingRel = 1e4 * kEps;
+// a closed-form solution compared with the solver's: cond(H) eps |x| up to a small factor
+// for the Cholesky factorization and the products around it.
+constexpr double kClosedFormSafety = 10.0;
+// "comfortably feasible": the closed-form optimum keeps every cone row at least this share
+// of its foot's normal force inside, so no inequality can be active at the optimum.
+constexpr double kComfortShare = 0.02;
+// a saturated contact has a row at zero up to the solver's tolerance and rounding.
+constexpr double kOnBoundaryRel = 1e-7;
+
+struct Trial {
+  RobotState state;
+  Vector6d F_d;
+};
+
+class DistributorTest : public ::testing::Test {
+ protected:
+  DistributorTest() : state_(testing::MakeBipedState(info_, rng_)) {}
+
+  DistributionResult MakeResult() const {
+    DistributionResult r;
+    r.wrenches = Eigen::VectorXd::Constant(6 * 2, 777.0);  // stale values must be overwritten
+    return r;
+  }
+  double Weight() const { return info_.mass * info_.gravity; }
+
+  // The sole-qp's cone of contact i: the model's mu times friction_margin, the sole shrunk
+  // by sole_margin, on world components for the frame R_WC.
+  ConeRows SoleQpCone(const Preset& p, int i, const Eigen::Matrix3d& R_WC) const {
+    math::SoleLimits sole = info_.contacts[i].sole;
+    sole.mu *= p.friction_margin;
+    sole.half_length *= p.sole_margin;
+    sole.half_width *= p.sole_margin;
+    return math::SoleConeRowsWorld(sole, R_WC);
+  }
+
+  // A random stance: feet shifted, tilted up to 0.2 rad, COM offset, and a random desired
+  // wrench; "wild" ones ask for large lateral forces, pulling and large moments.
+  Trial RandomTrial(bool wild) {
+    Trial t{state_, Vector6d::Zero()};
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (ContactState& c : t.state.contacts) {
+      c.p_WC += Eigen::Vector3d(0.05 * u(rng_), 0.03 * u(rng_), 0.02 * u(rng_));
+      const Eigen::Vector3d tilt(0.2 * u(rng_), 0.2 * u(rng_), 1.0 * u(rng_));
+      c.R_WC = Eigen::AngleAxisd(tilt.norm(), tilt.normalized()).toRotationMatrix();
+    }
+    t.state.p_WCom += Eigen::Vector3d(0.05 * u(rng_), 0.05 * u(rng_), 0.05 * u(rng_));
+    const double W = Weight();
+    if (wild) {
+      t.F_d << 3 * W * u(rng_), 3 * W * u(rng_), W * (0.5 + 1.5 * u(rng_)), 200 * u(rng_),
+          200 * u(rng_), 100 * u(rng_);
+    } else {
+      t.F_d << 0.05 * W * u(rng_), 0.05 * W * u(rng_), W * (1.0 + 0.2 * u(rng_)), 2.0 * u(rng_),
+          2.0 * u(rng_), 1.0 * u(rng_);
+    }
+    return t;
+  }
+
+  std::mt19937 rng_{61};
+  RobotInfo info_ = testing::MakeBipedInfo();
+  RobotState state_;
+};
+
+double Cond(const Eigen::MatrixXd& S) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S);
+  return eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff();
+}
+
+TEST_F(DistributorTest, PseudoInverseDeliversDesiredWrench) {
+  const Preset p = FindBuiltinPreset("report-pinv");
+  auto distributor = MakeDistributor(p, info_);
+  DistributionResult r = MakeResult();
+  for (int trial = 0; trial < 100; ++trial) {
+    const Trial t = RandomTrial(trial % 2 == 1);
+    const Matrix6Xd G = testing::ContactMapOf(t.state);
+    distributor->Distribute(t.F_d, G, t.state, &r);
+    ASSERT_EQ(r.status, DistributionStatus::kOk);
+    const Vector6d GF = G * r.wrenches;
+    EXPECT_LT((GF - t.F_d).norm(), kPinvRelTol * t.F_d.norm()) << "trial " << trial;
+    EXPECT_LT((r.achieved - GF).norm(), kPinvRelTol * t.F_d.norm());
+    EXPECT_LT(r.force_residual + r.moment_residual, kPinvRelTol * t.F_d.norm());
+    // the minimum-norm solution lies in the row space of G: F_c = G^T y
+    const Eigen::VectorXd y = (G * G.transpose()).llt().solve(G * r.wrenches);
+    EXPECT_LT((G.transpose() * y - r.wrenches).norm(), kPinvRelTol * r.wrenches.norm());
+  }
+}
+
+// Every planned wrench is inside its (shrunk) sole cone, feasible request or not.
+TEST_F(DistributorTest, SoleQpWrenchesStayInsideCones) {
+  const Preset p = FindBuiltinPreset("qp");
+  ASSERT_EQ(p.distribution, Distribution::kSoleQp);
+  auto distributor = MakeDistributor(p, info_);
+  DistributionResult r = MakeResult();
+  int saturated = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const bool wild = trial % 4 != 0;
+    const Trial t = RandomTrial(wild);
+    distributor->Distribute(t.F_d, testing::ContactMapOf(t.state), t.state, &r);
+    // x = 0 is always feasible, so the QP must solve
+    ASSERT_EQ(r.status, DistributionStatus::kOk) << "trial " << trial;
+    ASSERT_EQ(r.qp_status, qp::Status::kSolved);
+    const double tol = kSolverFeasTol + kConeRoundingRel * r.wrenches.norm();
+    double min_row = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Matrix<double, math::kSoleConeRows, 1> rows =
+          SoleQpCone(p, i, t.state.contacts[i].R_WC) * r.wrenches.segment<6>(6 * i);
+      EXPECT_GE(rows.minCoeff(), -tol)
+          << "trial " << trial << " contact " << i << ": " << rows.transpose();
+      min_row = std::min(min_row, rows.minCoeff());
+    }
+    if (wild && min_row < kOnBoundaryRel * r.wrenches.norm()) ++saturated;
+  }
+  // the wild requests must really have pushed solutions onto the cone boundary
+  EXPECT_GT(saturated, 100);
+}
+
+// When the regularized optimum is strictly inside every cone, no inequality is active and
+// the QP returns F = G^T (G G^T + (alpha/q) I)^-1 F_d (Q = q I), whose error
+//   F_d - G F = (alpha/q) (G G^T + (alpha/q) I)^-1 F_d
+// lies between (alpha/q) / (lambda_max + alpha/q) |F_d| and (alpha/q) / lambda_min |F_d|
+// (eigenvalues of G G^T): the regularizer's bias, no more and no less.
+TEST_F(DistributorTest, SoleQpDeliversComfortablyFeasibleWrench) {
+  const Preset p = FindBuiltinPreset("qp");
+  ASSERT_EQ(p.Q, Vector6d::Constant(p.Q(0)));
+  const double q = p.Q(0);
+  const double bias = p.alpha / q;
+  auto distributor = MakeDistributor(p, info_);
+  DistributionResult r = MakeResult();
+  int comfortable = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Trial t = RandomTrial(false);
+    const Matrix6Xd G = testing::ContactMapOf(t.state);
+    const Matrix6d GGt = G * G.transpose();
+    const Eigen::VectorXd F_star =
+        G.transpose() * (GGt + bias * Matrix6d::Identity()).llt().solve(t.F_d);
+    bool inside = true;
+    for (int i = 0; i < 2; ++i) {
+      const auto rows = SoleQpCone(p, i, t.state.contacts[i].R_WC) * F_star.segment<6>(6 * i);
+      inside = inside && rows.minCoeff() > kComfortShare * F_star(6 * i + 2);
+    }
+    if (!inside) continue;
+    ++comfortable;
+    distributor->Distribute(t.F_d, G, t.state, &r);
+    ASSERT_EQ(r.status, DistributionStatus::kOk);
+    const Eigen::MatrixXd H = q * G.transpose() * G + p.alpha * Eigen::MatrixXd::Identity(12, 12);
+    EXPECT_LT((r.wrenches - F_star).norm(), kClosedFormSafety * Cond(H) * kEps * F_star.norm())
+        << "trial " << trial;
+    const double lambda_min = Eigen::SelfAdjointEigenSolver<Matrix6d>(GGt).eigenvalues()(0);
+    const double lambda_max = Eigen::SelfAdjointEigenSolver<Matrix6d>(GGt).eigenvalues()(5);
+    const double error = (G * r.wrenches - t.F_d).norm();
+    EXPECT_LE(error, bias / lambda_min * t.F_d.norm()) << "trial " << trial;
+    // and the bias is there: at least (alpha/q) / (lambda_max + alpha/q) |F_d|
+    EXPECT_GE(error, bias / (lambda_max + bias) * t.F_d.norm()) << "trial " << trial;
+  }
+  EXPECT_GE(comfortable, 50);
+}
+
+// report-qp as printed: per foot f_z >= 0 and |f_x + f_y| <= mu f_z on world components.
+TEST_F(DistributorTest, ReportQpSatisfiesPrintedConstraints) {
+  const Preset p = FindBuiltinPreset("report-qp");
+  ASSERT_EQ(p.distribution, Distribution::kReportQp);
+  auto distributor = MakeDistributor(p, info_);
+  DistributionResult r = MakeResult();
+  int friction_bound = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Trial t = RandomTrial(trial % 2 == 1);
+    distributor->Distribute(t.F_d, testing::ContactMapOf(t.state), t.state, &r);
+    ASSERT_EQ(r.status, DistributionStatus::kOk) << "trial " << trial;
+    const double tol = kSolverFeasTol + kConeRoundingRel * r.wrenches.norm();
+    for (int i = 0; i < 2; ++i) {
+      const auto F = r.wrenches.segment<6>(6 * i);
+      EXPECT_GE(F(2), -tol) << "trial " << trial << " contact " << i;
+      EXPECT_LE(std::abs(F(0) + F(1)), p.mu * F(2) + tol) << "trial " << trial;
+      if (std::abs(F(0) + F(1)) > p.mu * F(2) - kOnBoundaryRel * F.norm()) ++friction_bound;
+    }
+  }
+  EXPECT_GT(friction_bound, 20);
+}
+
+// At rest the request is the weight W e_z. With equal feet symmetric about the COM,
+// (e_z; 0) is an eigenvector of G G^T with eigenvalue 2 (the levers sum to a vertical vector),
+// and with Q = q I the optimum F = q G^T (q G G^T + alpha I)^-1 F_d gives each foot
+//   f = q W / (2 q + alpha) e_z,  no moment,
+// which is strictly inside the printed constraints, so the QP returns it.
+TEST_F(DistributorTest, ReportQpShrinksVerticalForceByRegularizer) {
+  const Preset p = FindBuiltinPreset("report-qp");
+  const double q = p.Q(0);
+  ASSERT_EQ(p.Q, Vector6d::Constant(q));
+  auto distributor = MakeDistributor(p, info_);
+  DistributionResult r = MakeResult();
+  Vector6d F_d;
+  F_d << 0, 0, Weight(), 0, 0, 0;
+  const Matrix6Xd G = testing::ContactMapOf(state_);
+  distributor->Distribute(F_d, G, state_, &r);
+  ASSERT_EQ(r.status, DistributionStatus::kOk);
+  const double per_foot = q * Weight() / (2 * q + p.alpha);  // 38 W / 161
+  const Eigen::MatrixXd H = q * G.transpose() * G + p.alpha * Eigen::MatrixXd::Identity(12, 12);
+  const double tol = kClosedFormSafety * Cond(H) * kEps * Weight();
+  for (int i = 0; i < 2; ++i) {
+    Vector6d expected;
+    expected << 0, 0, per_foot, 0, 0, 0;
+    EXPECT_LT((r.wrenches.segment<6>(6 * i) - expected).norm(), tol) << "contact " << i;
+  }
+  EXPECT_NEAR(r.achieved(2) / Weight(), 2 * q / (2 * q + p.alpha), tol / Weight());
+  EXPECT_NEAR(r.force_residual, Weight() * p.alpha / (2 * q + p.alpha), tol);
+}
+
+TEST_F(DistributorTest, InactiveContactGetsZeroWrench) {
+  for (const Preset& p : BuiltinPresets()) {
+    for (int off = 0; off < 2; ++off) {
+      SCOPED_TRACE(p.name + ", contact " + std::to_string(off) + " inactive");
+      auto distributor = MakeDistributor(p, info_);
+      DistributionResult r = MakeResult();
+      const int on = 1 - off;
+      for (int trial = 0; trial < 20; ++trial) {
+        Trial t = RandomTrial(trial % 2 == 1);
+        t.state.contacts[off].active = false;
+        const Matrix6Xd G = testing::ContactMapOf(t.state);
+        distributor->Distribute(t.F_d, G, t.state, &r);
+        ASSERT_EQ(r.status, DistributionStatus::kOk);
+        EXPECT_EQ(r.wrenches.segment<6>(6 * off), Vector6d::Zero()) << "trial " << trial;
+        EXPECT_LT((r.achieved - G * r.wrenches).norm(), kPinvRelTol * t.F_d.norm());
+        const auto F_on = r.wrenches.segment<6>(6 * on);
+        if (p.distribution == Distribution::kPseudoInverse) {
+          // one contact's Ad^T is invertible: the remaining foot delivers F_d alone
+          EXPECT_LT((G * r.wrenches - t.F_d).norm(), kPinvRelTol * t.F_d.norm());
+        } else if (p.distribution == Distribution::kSoleQp) {
+          // the active foot is held to its own cone, not the other foot's
+          const double tol = kSolverFeasTol + kConeRoundingRel * F_on.norm();
+          const auto rows = SoleQpCone(p, on, t.state.contacts[on].R_WC) * F_on;
+          EXPECT_GE(rows.minCoeff(), -tol) << "trial " << trial << ": " << rows.transpose();
+        } else {
+          EXPECT_LE(std::abs(F_on(0) + F_on(1)),
+                    p.mu * F_on(2) + kSolverFeasTol + kConeRoundingRel * F_on.norm());
+        }
+      }
+    }
+  }
+}
+
+TEST_F(DistributorTest, NoActiveContactGivesNoContactAndZeroWrenches) {
+  for (const Preset& p : BuiltinPresets()) {
+    SCOPED_TRACE(p.name);
+    auto distributor = MakeDistributor(p, info_);
+    DistributionResult r = MakeResult();
+    // a solved tick first, so that nothing from it may leak into the no-contact tick
+    Trial t = RandomTrial(false);
+    distributor->Distribute(t.F_d, testing::ContactMapOf(t.state), t.state, &r);
+    ASSERT_EQ(r.status, DistributionStatus::kOk);
+    ASSERT_GT(r.wrenches.norm(), 0.0);
+    for (ContactState& c : t.state.contacts) c.active = false;
+    distributor->Distribute(t.F_d, testing::ContactMapOf(t.state), t.state, &r);
+    EXPECT_EQ(r.status, DistributionStatus::kNoContact);
+    EXPECT_EQ(r.wrenches, Eigen::VectorXd::Zero(12));
+    EXPECT_EQ(r.achieved, Vector6d::Zero());
+    EXPECT_EQ(r.force_residual, t.F_d.head<3>().norm());
+    EXPECT_EQ(r.moment_residual, t.F_d.tail<3>().norm());
+  }
+}
+
+}  // namespace
+}  // namespace poise::control

@@ -1,0 +1,175 @@
+// The sole's wrench cone rows: unilateral, friction pyramid, centre of pressure in the sole.
+
+#include "poise/math/wrench_cone.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace poise::math {
+namespace {
+
+using ConeRows = Eigen::Matrix<double, kSoleConeRows, 6>;
+using RowValues = Eigen::Matrix<double, kSoleConeRows, 1>;
+
+// C w for O(100) N wrenches: a few roundings each, far below the 1% margins used here.
+constexpr double kRowTol = 1e-12;
+// a wrench 1% outside a face of the cone violates that row by 1% of its scale.
+constexpr double kOutside = 1.01;
+constexpr double kInside = 0.99;
+// C_W w_W vs C_S (R^T w_W): two orders of the same products, rounding-level apart.
+constexpr double kRotatedRelTol = 1e-13;
+// a CoP from two divisions and products: rounding-level.
+constexpr double kCopTol = 1e-14;
+
+SoleLimits TestSole() {
+  SoleLimits sole;
+  sole.mu = 0.6;
+  sole.half_length = 0.11;
+  sole.half_width = 0.045;
+  return sole;
+}
+
+// The wrench in S of a force f = (fx, fy, fz) applied at the point (x, y, 0) of the sole,
+// plus a free moment about the normal.
+Vector6d PointForce(double x, double y, const Eigen::Vector3d& f, double m_z = 0.0) {
+  Vector6d w;
+  w.head<3>() = f;
+  w.tail<3>() = Eigen::Vector3d(x, y, 0.0).cross(f) + Eigen::Vector3d(0, 0, m_z);
+  return w;
+}
+
+std::vector<int> ViolatedRows(const RowValues& rows) {
+  std::vector<int> violated;
+  for (int i = 0; i < kSoleConeRows; ++i) {
+    if (rows(i) < 0) violated.push_back(i);
+  }
+  return violated;
+}
+
+TEST(WrenchConeTest, InteriorWrenchSatisfiesAllRows) {
+  const SoleLimits sole = TestSole();
+  const ConeRows C = SoleConeRows(sole);
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> unit(-kInside, kInside);
+  std::uniform_real_distribution<double> fz(1.0, 500.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double f_z = fz(rng);
+    const Eigen::Vector3d f(unit(rng) * sole.mu * f_z, unit(rng) * sole.mu * f_z, f_z);
+    const Vector6d w =
+        PointForce(unit(rng) * sole.half_length, unit(rng) * sole.half_width, f, 10.0 * unit(rng));
+    const RowValues rows = C * w;
+    EXPECT_GT(rows.minCoeff(), 0.0) << "trial " << trial << ": " << rows.transpose();
+  }
+}
+
+// Each face: 1% inside satisfies every row; 1% outside violates exactly one row, a
+// different one for each face.
+TEST(WrenchConeTest, EachRowIsViolatedJustOutsideItsFace) {
+  const SoleLimits sole = TestSole();
+  const ConeRows C = SoleConeRows(sole);
+  const double f_z = 300.0;
+  // a face by the direction the wrench leaves through: the CoP towards a sole edge, or the
+  // tangential force towards a side of the friction pyramid
+  struct Face {
+    std::string name;
+    Eigen::Vector2d cop_dir;       // (x, y) in units of (half_length, half_width)
+    Eigen::Vector2d friction_dir;  // (f_x, f_y) in units of mu f_z
+  };
+  const Eigen::Vector2d x = Eigen::Vector2d::UnitX(), y = Eigen::Vector2d::UnitY();
+  const Eigen::Vector2d none = Eigen::Vector2d::Zero();
+  const std::vector<Face> faces = {
+      {"cop +x", x, none},      {"cop -x", -x, none},      {"cop +y", y, none},
+      {"cop -y", -y, none},     {"friction +x", none, x},  {"friction -x", none, -x},
+      {"friction +y", none, y}, {"friction -y", none, -y},
+  };
+  // the wrench at scale s of a face (s = 1 on it)
+  const auto at = [&](const Face& face, double s) {
+    const Eigen::Vector2d t = s * sole.mu * f_z * face.friction_dir;
+    return PointForce(s * face.cop_dir.x() * sole.half_length,
+                      s * face.cop_dir.y() * sole.half_width, Eigen::Vector3d(t.x(), t.y(), f_z));
+  };
+  std::set<int> rows_hit;
+  for (const Face& face : faces) {
+    const RowValues inside = C * at(face, kInside);
+    EXPECT_GE(inside.minCoeff(), 0.0) << face.name << ": " << inside.transpose();
+    const RowValues on = C * at(face, 1.0);
+    EXPECT_NEAR(on.minCoeff(), 0.0, kRowTol * f_z) << face.name;
+    const RowValues outside = C * at(face, kOutside);
+    const std::vector<int> violated = ViolatedRows(outside);
+    ASSERT_EQ(violated.size(), 1u) << face.name << ": " << outside.transpose();
+    rows_hit.insert(violated[0]);
+  }
+  // the eight faces are eight different rows
+  EXPECT_EQ(rows_hit.size(), 8u);
+
+  // pulling on the ground: every row has f_z in it, so all are violated; the remaining row is
+  // the unilateral one, the only one that a pulling wrench with zero tangential load breaks
+  // while no face above does
+  const RowValues pulling = C * PointForce(0, 0, Eigen::Vector3d(0, 0, -1.0));
+  EXPECT_LT(pulling.maxCoeff(), 0.0) << pulling.transpose();
+  int unilateral = -1;
+  for (int i = 0; i < kSoleConeRows; ++i) {
+    if (!rows_hit.count(i)) unilateral = i;
+  }
+  ASSERT_GE(unilateral, 0);
+  Vector6d e_z = Vector6d::Zero();
+  e_z(2) = 1.0;
+  EXPECT_EQ(C.row(unilateral), e_z.transpose());
+  // no load at all lies on every face
+  EXPECT_EQ((C * Vector6d::Zero()).norm(), 0.0);
+}
+
+// C_W w_W = C_S w_S with w_S = (R^T f_W; R^T m_W).
+TEST(WrenchConeTest, WorldRowsEqualSoleRowsOfRotatedWrench) {
+  const SoleLimits sole = TestSole();
+  const ConeRows C_S = SoleConeRows(sole);
+  std::mt19937 rng(42);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Matrix3d R_WS =
+        Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+    Vector6d w_W;
+    for (int i = 0; i < 6; ++i) w_W(i) = 100.0 * n(rng);
+    Vector6d w_S;
+    w_S << R_WS.transpose() * w_W.head<3>(), R_WS.transpose() * w_W.tail<3>();
+    const RowValues world = SoleConeRowsWorld(sole, R_WS) * w_W;
+    const RowValues local = C_S * w_S;
+    EXPECT_LT((world - local).norm(), kRotatedRelTol * w_W.norm()) << "trial " << trial;
+  }
+  // a sole tilted 0.3 rad about x: a push along its own normal is inside the cone; a vertical
+  // world force has tangential / normal = tan(0.3) = 0.309 in S, inside for mu = 0.6 only
+  const Eigen::Matrix3d R_WS = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).matrix();
+  Vector6d normal_push;
+  normal_push << 200.0 * R_WS.col(2), Eigen::Vector3d::Zero();
+  EXPECT_GT((SoleConeRowsWorld(sole, R_WS) * normal_push).minCoeff(), 0.0);
+  SoleLimits slippery = sole;
+  slippery.mu = 0.2;  // < tan(0.3) = 0.309
+  Vector6d vertical;
+  vertical << 0, 0, 200.0, 0, 0, 0;
+  EXPECT_LT((SoleConeRowsWorld(slippery, R_WS) * vertical).minCoeff(), 0.0);
+  EXPECT_GT((SoleConeRowsWorld(sole, R_WS) * vertical).minCoeff(), 0.0);
+}
+
+TEST(WrenchConeTest, CenterOfPressureOfPointForce) {
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> pos(-0.2, 0.2);
+  std::uniform_real_distribution<double> tangential(-50.0, 50.0);
+  std::uniform_real_distribution<double> normal(10.0, 400.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const double x = pos(rng);
+    const double y = pos(rng);
+    const Vector6d w = PointForce(
+        x, y, Eigen::Vector3d(tangential(rng), tangential(rng), normal(rng)), tangential(rng));
+    const Eigen::Vector2d cop = CenterOfPressure(w);
+    EXPECT_NEAR(cop.x(), x, kCopTol) << "trial " << trial;
+    EXPECT_NEAR(cop.y(), y, kCopTol) << "trial " << trial;
+  }
+}
+
+}  // namespace
+}  // namespace poise::math
