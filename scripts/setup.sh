@@ -18,7 +18,7 @@ packages=(
   nlohmann-json3-dev              # JSON summaries
   libgtest-dev libgmock-dev       # tests
   libbenchmark-dev                # benchmarks
-  coinor-libclp-dev               # reference QP solver, tests only
+  coinor-libipopt-dev             # reference QP solver (Ipopt), tests only
 )
 
 missing=()

@@ -1,1 +1,2 @@
-poise_test(mujoco_test SOURCES jacobian_test.cc robot_config_test.cc DEPS poise::mujoco)
+poise_test(mujoco_test
+  SOURCES jacobian_test.cc robot_config_test.cc error_handler_test.cc DEPS poise::mujoco)

@@ -97,7 +97,8 @@ TEST(Stance, QpStandsTenSeconds) { ExpectStands("qp"); }
 TEST(Stance, ReportPinvStandsTenSeconds) { ExpectStands("report-pinv"); }
 
 // Pushes at the COM lasting 0.1 s, about half of Dodo's ankle-strategy bound for that
-// duration (~20 N along x, ~24 N along y; docs/ has the derivation), and a torque about x.
+// duration, F(T) = m w^2 d / (1 - exp(-w T)) with w = sqrt(g / z): ~20 N along x (d = 0.075
+// m) and ~24 N along y (d = 0.0925 m) for m = 4.02 kg, z = 0.378 m; and a torque about x.
 constexpr double kPushX = 10.0;       // N
 constexpr double kPushY = 10.0;       // N
 constexpr double kTorqueX = 3.0;      // N m

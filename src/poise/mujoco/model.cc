@@ -1,6 +1,5 @@
 #include "poise/mujoco/model.h"
 
-#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -23,8 +22,10 @@ ModelPtr LoadModel(const std::string& path) {
                              (error[0] ? std::string(error) : std::string("unknown error")));
   }
   if (error[0]) {
-    // mj_loadXML reports compiler warnings in the same buffer while still succeeding
-    std::fprintf(stderr, "poise: MuJoCo warning while loading '%s': %s\n", path.c_str(), error);
+    // mj_loadXML reports compiler warnings in the same buffer while still succeeding;
+    // route them through the warning handler so they are printed and counted
+    const std::string warning = "while loading '" + path + "': " + error;
+    mju_warning(warning.c_str());
   }
   return ModelPtr(m);
 }
