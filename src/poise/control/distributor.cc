@@ -142,10 +142,17 @@ class QpDistributor final : public WrenchDistributor {
   static constexpr int kReportRows = 6;
   static constexpr double kReportBound = 1e7;
 
+  // successive ticks solve nearly the same QP: start from the last active set
+  static qp::SolverOptions WarmStart() {
+    qp::SolverOptions o;
+    o.warm_start = true;
+    return o;
+  }
+
   // the QP of k active contacts, each with `rows` constraint rows
   struct Workspace {
     Workspace(int k, int rows)
-        : solver(6 * k, 0, rows * k),
+        : solver(6 * k, 0, rows * k, WarmStart()),
           G(Matrix6Xd::Zero(6, 6 * k)),
           QG(Matrix6Xd::Zero(6, 6 * k)),
           H(Eigen::MatrixXd::Zero(6 * k, 6 * k)),
