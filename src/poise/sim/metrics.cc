@@ -83,7 +83,7 @@ RunSummary MetricsTracker::Summary() const {
 
 namespace {
 
-nlohmann::json PushJson(const Push& p) {
+nlohmann::ordered_json PushJson(const Push& p) {
   return {{"kind", ToString(p.kind)},
           {"direction", {p.direction.x(), p.direction.y(), p.direction.z()}},
           {"magnitude", p.magnitude},
@@ -95,7 +95,7 @@ nlohmann::json PushJson(const Push& p) {
 }  // namespace
 
 std::string ToJson(const RunSummary& s) {
-  nlohmann::json j;
+  nlohmann::ordered_json j;
   j["robot"] = s.robot;
   j["preset"] = s.preset;
   j["sim_time_s"] = s.sim_time;
@@ -117,7 +117,7 @@ std::string ToJson(const RunSummary& s) {
   j["mean_control_us"] = s.mean_compute_us;
   j["max_control_us"] = s.max_compute_us;
   j["mujoco_warnings"] = s.mujoco_warnings;
-  j["pushes"] = nlohmann::json::array();
+  j["pushes"] = nlohmann::ordered_json::array();
   for (const Push& p : s.pushes) j["pushes"].push_back(PushJson(p));
   j["criteria"] = {
       {"fall", {{"base_height_ratio", s.fall_criteria.height_ratio},
