@@ -19,6 +19,7 @@ packages=(
   libgtest-dev libgmock-dev       # tests
   libbenchmark-dev                # benchmarks
   coinor-libipopt-dev             # reference QP solver (Ipopt), tests only
+  gnuplot-nox                     # plots (PNG) drawn by poise push-sweep and poise plot
 )
 
 missing=()

@@ -6,6 +6,9 @@
 #include <functional>
 #include <string>
 
+#include "poise/sim/push.h"
+#include "poise/sim/push_limit.h"
+
 namespace poise::app {
 
 // Exit codes: 0 done, 1 the run itself reports a failure, 2 bad input.
@@ -18,5 +21,19 @@ std::string DefaultRobotConfig();
 // Registers `run` and `presets` on the app; *action is set to the chosen command's body.
 void AddRunCommand(CLI::App& app, std::function<int()>* action);
 void AddPresetsCommand(CLI::App& app, std::function<int()>* action);
+void AddPushLimitCommand(CLI::App& app, std::function<int()>* action);
+void AddPushSweepCommand(CLI::App& app, std::function<int()>* action);
+
+// Shared by push-limit and push-sweep.
+struct LimitArgs {
+  std::string robot;
+  sim::PushLimitOptions options;
+};
+void AddLimitOptions(CLI::App* cmd, LimitArgs* args);
+void ValidateLimitOptions(const sim::PushLimitOptions& options);
+// "0.1" -> 0.1 s, "sustained" -> infinity; throws std::invalid_argument.
+double ParseDuration(const std::string& text);
+sim::PushKind ParseKind(const std::string& text);
+extern const char* kRecoveryHelp;
 
 }  // namespace poise::app

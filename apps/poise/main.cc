@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   std::function<int()> action;
   poise::app::AddRunCommand(app, &action);
   poise::app::AddPresetsCommand(app, &action);
+  poise::app::AddPushLimitCommand(app, &action);
+  poise::app::AddPushSweepCommand(app, &action);
   // name an unknown command instead of CLI11's generic "a subcommand is required"
   bool known = argc < 2 || argv[1][0] == '-';
   for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];

@@ -1,1 +1,3 @@
-poise_layer(math SOURCES rotation.cc contact_map.cc wrench_cone.cc DEPS Eigen3::Eigen)
+poise_layer(math
+  SOURCES rotation.cc contact_map.cc wrench_cone.cc support_polygon.cc push_bounds.cc
+  DEPS Eigen3::Eigen)

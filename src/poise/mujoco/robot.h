@@ -29,6 +29,8 @@ class Robot {
   const std::vector<int>& contact_sites() const { return contact_sites_; }
   // Body ids of each contact's foot (the site's body).
   const std::vector<int>& foot_bodies() const { return foot_bodies_; }
+  // Index of the contact whose foot (the site's body and its subtree) holds the body, or -1.
+  int FootOfBody(int body) const { return foot_of_body_[body]; }
   // Actuator id (in the model) of each controlled actuator, (nu).
   const std::vector<int>& actuator_ids() const { return actuator_ids_; }
 

@@ -1,0 +1,292 @@
+// `poise push-sweep` and `poise report-table`: push capacities over directions, durations
+// and presets, in parallel, as CSV/JSON, polar plots and the report's table.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "gnuplot.h"
+#include "poise/mujoco/robot.h"
+#include "poise/sim/push_sweep.h"
+
+namespace poise::app {
+
+namespace {
+
+void WriteText(const std::string& path, const std::string& text) {
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << text;
+}
+
+std::string DurationLabel(double T) {
+  return std::isinf(T) ? std::string("sustained") : fmt::format("{:g}", T);
+}
+
+// A progress bar on stderr: jobs done, simulations per second.
+void PrintProgress(int done, int total) {
+  const int width = 30;
+  const int filled = total > 0 ? width * done / total : width;
+  std::fprintf(stderr, "\r  [%s%s] %d/%d", std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), done, total);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+std::vector<control::Preset> ResolvePresets(const mujoco::RobotConfig& config,
+                                            const std::vector<std::string>& names) {
+  std::vector<control::Preset> presets;
+  for (const std::string& n : names) presets.push_back(mujoco::FindPreset(config, n));
+  if (presets.empty()) throw std::invalid_argument("--presets: at least one preset is needed");
+  return presets;
+}
+
+// One polar plot per duration: capacity of each preset and the bound, per direction.
+void DrawPolar(const std::vector<sim::PushLimitResult>& results,
+               const std::vector<control::Preset>& presets, double T, const std::string& png) {
+  const std::string data = png + ".dat";
+  std::string table;
+  double r_max = 0;
+  for (const sim::PushLimitResult& r : results) r_max = std::max({r_max, r.capacity, r.bound});
+  r_max *= 1.1;
+  // one block per preset (closed loop: first direction repeated), then the bound
+  for (size_t p = 0; p <= presets.size(); ++p) {
+    const std::string name = p < presets.size() ? presets[p].name : "bound";
+    table += "# " + name + "\n";
+    std::vector<const sim::PushLimitResult*> rows;
+    for (const sim::PushLimitResult& r : results) {
+      if (r.trial.duration != T && !(std::isinf(r.trial.duration) && std::isinf(T))) continue;
+      if (r.preset != presets[p < presets.size() ? p : 0].name) continue;
+      rows.push_back(&r);
+    }
+    if (rows.empty()) continue;
+    rows.push_back(rows.front());
+    for (const sim::PushLimitResult* r : rows) {
+      const double angle = std::atan2(r->trial.direction.y(), r->trial.direction.x()) * 180 / M_PI;
+      table += fmt::format("{:.3f} {:.6g}\n", angle, p < presets.size() ? r->capacity : r->bound);
+    }
+    table += "\n\n";
+  }
+  WriteText(data, table);
+  std::string plots;
+  for (size_t p = 0; p <= presets.size(); ++p) {
+    const bool bound = p == presets.size();
+    plots += fmt::format("{}{} index {} using 1:2 with {} title {}", p ? ", " : "",
+                         GnuplotQuote(data), p, bound ? "lines dt 2 lw 2 lc rgb 'black'"
+                                                      : "linespoints lw 2 pt 7 ps 0.8",
+                         GnuplotQuote(bound ? "ankle-strategy bound" : presets[p].name));
+  }
+  const std::string title = fmt::format(
+      "{}: force push capacity at the COM, duration {} (N; x forward, y left)",
+      results.front().robot, std::isinf(T) ? std::string("sustained") : fmt::format("{:g} s", T));
+  const std::string script = fmt::format(
+      "set terminal pngcairo size 900,860 font 'DejaVu Sans,11'\n"
+      "set output {}\n"
+      "set title {}\n"
+      "set polar\nset angles degrees\nset size square\n"
+      "unset border\nunset xtics\nunset ytics\nset border polar\n"
+      "set rrange [0:{:.4g}]\nset xrange [-{:.4g}:{:.4g}]\nset yrange [-{:.4g}:{:.4g}]\n"
+      "set grid polar 30 lt 1 lc rgb '#cccccc'\nset rtics format '%g N' scale 0.5\n"
+      "set ttics 0,30 format '%g°' font ',10'\n"
+      "set key outside bottom center horizontal\n"
+      "plot {}\n",
+      GnuplotQuote(png), GnuplotQuote(title), r_max, r_max, r_max, r_max, r_max, plots);
+  RunGnuplot(script, png);
+  std::filesystem::remove(data);
+}
+
+struct SweepArgs {
+  LimitArgs limit;
+  std::vector<std::string> presets = {"qp", "report-qp", "report-pinv"};
+  std::vector<std::string> durations = {"0.1", "1", "sustained"};
+  int directions = 16;
+  int jobs = 0;
+  std::string out = "out/sweep";
+  bool no_plot = false;
+};
+
+int RunPushSweep(const SweepArgs& a) {
+  ValidateLimitOptions(a.limit.options);
+  if (a.directions < 1) throw std::invalid_argument("--directions must be >= 1");
+  const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.limit.robot);
+  const mujoco::Robot robot(config);
+  const std::vector<control::Preset> presets = ResolvePresets(config, a.presets);
+  std::vector<double> durations;
+  for (const std::string& d : a.durations) durations.push_back(ParseDuration(d));
+
+  std::vector<sim::SweepJob> jobs;
+  for (size_t p = 0; p < presets.size(); ++p) {
+    for (double T : durations) {
+      for (int k = 0; k < a.directions; ++k) {
+        const double angle = 2 * M_PI * k / a.directions;
+        sim::SweepJob job;
+        job.preset = static_cast<int>(p);
+        job.trial.direction = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
+        job.trial.duration = T;
+        jobs.push_back(job);
+      }
+    }
+  }
+  std::fprintf(stderr, "push-sweep: %zu searches (%zu presets x %zu durations x %d directions)\n",
+               jobs.size(), presets.size(), durations.size(), a.directions);
+  sim::SweepStats stats;
+  const std::vector<sim::PushLimitResult> results =
+      sim::RunSweep(robot, presets, jobs, a.limit.options, a.jobs, PrintProgress, &stats);
+  WriteText(a.out + ".csv", sim::SweepCsv(results));
+  WriteText(a.out + ".json", sim::SweepJson(results, stats) + "\n");
+  std::printf("%d simulations in %.1f s on %d workers: %.1f simulations/s\n", stats.simulations,
+              stats.wall_s, stats.workers, stats.simulations_per_s);
+  // per preset and duration: the smallest and mean share of the bound
+  for (const control::Preset& p : presets) {
+    for (double T : durations) {
+      double worst = 1e9, sum = 0;
+      int n = 0;
+      for (const sim::PushLimitResult& r : results) {
+        if (r.preset != p.name || DurationLabel(r.trial.duration) != DurationLabel(T)) continue;
+        worst = std::min(worst, r.share);
+        sum += r.share;
+        ++n;
+      }
+      std::printf("  %-12s %-10s capacity/bound: min %3.0f%%, mean %3.0f%%\n", p.name.c_str(),
+                  DurationLabel(T).c_str(), 100 * worst, 100 * sum / n);
+    }
+  }
+  std::printf("wrote %s.csv, %s.json\n", a.out.c_str(), a.out.c_str());
+  if (!a.no_plot && a.directions >= 3) {
+    for (double T : durations) {
+      const std::string png = a.out + "_" + DurationLabel(T) + ".png";
+      DrawPolar(results, presets, T, png);
+      std::printf("wrote %s\n", png.c_str());
+    }
+  }
+  return kExitOk;
+}
+
+struct TableArgs {
+  LimitArgs limit;
+  std::vector<std::string> presets = {"report-pinv", "report-qp", "qp"};
+  std::vector<std::string> durations = {"0.1", "1", "sustained"};
+  int jobs = 0;
+  std::string out;
+};
+
+int RunReportTable(const TableArgs& a) {
+  ValidateLimitOptions(a.limit.options);
+  const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.limit.robot);
+  const mujoco::Robot robot(config);
+  const std::vector<control::Preset> presets = ResolvePresets(config, a.presets);
+  std::vector<double> durations;
+  for (const std::string& d : a.durations) durations.push_back(ParseDuration(d));
+  // the report's rows: force along x, force along y, torque about x
+  struct Row {
+    const char* label;
+    sim::PushKind kind;
+    Eigen::Vector3d dir;
+  };
+  const std::vector<Row> rows = {{"force along x", sim::PushKind::kForce, Eigen::Vector3d::UnitX()},
+                                 {"force along y", sim::PushKind::kForce, Eigen::Vector3d::UnitY()},
+                                 {"torque about x", sim::PushKind::kTorque, Eigen::Vector3d::UnitX()}};
+  std::vector<sim::SweepJob> jobs;
+  for (const Row& row : rows) {
+    for (double T : durations) {
+      for (size_t p = 0; p < presets.size(); ++p) {
+        sim::SweepJob job;
+        job.preset = static_cast<int>(p);
+        job.trial.kind = row.kind;
+        job.trial.direction = row.dir;
+        job.trial.duration = T;
+        jobs.push_back(job);
+      }
+    }
+  }
+  std::fprintf(stderr, "report-table: %zu searches\n", jobs.size());
+  sim::SweepStats stats;
+  const std::vector<sim::PushLimitResult> results =
+      sim::RunSweep(robot, presets, jobs, a.limit.options, a.jobs, PrintProgress, &stats);
+  std::string md = "| push | duration | bound |";
+  for (const control::Preset& p : presets) md += " `" + p.name + "` |";
+  md += "\n|---|---|---|";
+  for (size_t p = 0; p < presets.size(); ++p) md += "---|";
+  md += "\n";
+  size_t i = 0;
+  for (const Row& row : rows) {
+    for (double T : durations) {
+      const bool force = row.kind == sim::PushKind::kForce;
+      const std::string unit = force ? "N" : "N m";
+      md += fmt::format("| {} | {} | {:.1f} {} |", row.label,
+                        std::isinf(T) ? std::string("sustained") : fmt::format("{:g} s", T),
+                        results[i].bound, unit);
+      for (size_t p = 0; p < presets.size(); ++p, ++i) {
+        md += fmt::format(" {:.1f} {} ({:.0f}%) |", results[i].capacity, unit,
+                          100 * results[i].share);
+      }
+      md += "\n";
+    }
+  }
+  md += fmt::format(
+      "\nCapacity of {} (share of the physical bound): the largest push at the whole-body COM "
+      "(force) or on the base (torque) it recovers from. {} simulations, {:.0f} s on {} "
+      "workers.\n",
+      config.name, stats.simulations, stats.wall_s, stats.workers);
+  std::fputs(md.c_str(), stdout);
+  if (!a.out.empty()) {
+    WriteText(a.out, md);
+    WriteText(a.out + ".json", sim::SweepJson(results, stats) + "\n");
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddPushSweepCommand(CLI::App& app, std::function<int()>* action) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "push-sweep",
+      std::string("Force push capacity over horizontal directions, durations and presets, in "
+                  "parallel on all cores, next to the ankle-strategy bound; writes "
+                  "<out>.csv, <out>.json and a polar plot <out>_<duration>.png per duration. "
+                  "Each capacity is a push-limit search (see poise push-limit --help). ") +
+          kRecoveryHelp);
+  AddLimitOptions(cmd, &a->limit);
+  cmd->add_option("--presets", a->presets, "presets to compare")->delimiter(',');
+  cmd->add_option("--durations", a->durations, "push durations in s, or 'sustained'")
+      ->delimiter(',');
+  cmd->add_option("--directions", a->directions, "number of directions around the circle")
+      ->default_val(16);
+  cmd->add_option("--jobs,-j", a->jobs, "worker threads (0 = all cores)")->default_val(0);
+  cmd->add_option("--out,-o", a->out, "output path prefix")->default_val("out/sweep");
+  cmd->add_flag("--no-plot", a->no_plot, "skip the PNG plots");
+  cmd->callback([a, action]() {
+    if (a->limit.robot.empty()) a->limit.robot = DefaultRobotConfig();
+    *action = [a]() { return RunPushSweep(*a); };
+  });
+
+  auto t = std::make_shared<TableArgs>();
+  CLI::App* table = app.add_subcommand(
+      "report-table",
+      "The report's disturbance table, reproduced: largest force along x and y and torque "
+      "about x that the robot recovers from, per preset and push duration, each with its "
+      "share of the physical bound, as a Markdown table (and JSON with --out).");
+  AddLimitOptions(table, &t->limit);
+  table->add_option("--presets", t->presets, "columns")->delimiter(',');
+  table->add_option("--durations", t->durations, "push durations in s, or 'sustained'")
+      ->delimiter(',');
+  table->add_option("--jobs,-j", t->jobs, "worker threads (0 = all cores)")->default_val(0);
+  table->add_option("--out,-o", t->out, "also write the table to this file (and <file>.json)");
+  table->callback([t, action]() {
+    if (t->limit.robot.empty()) t->limit.robot = DefaultRobotConfig();
+    *action = [t]() { return RunReportTable(*t); };
+  });
+}
+
+}  // namespace poise::app

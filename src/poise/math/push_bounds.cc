@@ -1,0 +1,24 @@
+#include "poise/math/push_bounds.h"
+
+#include <cmath>
+
+namespace poise::math {
+
+double PendulumFrequency(const StanceGeometry& s) { return std::sqrt(s.gravity / s.com_height); }
+
+double AnkleStrategyForceBound(const StanceGeometry& s, double d, double T) {
+  const double w = PendulumFrequency(s);
+  // F_max(T) = m w^2 d / (1 - e^(-w T)); e^(-inf) = 0 gives the sustained limit m g d / z
+  const double decay = std::isinf(T) ? 0.0 : std::exp(-w * T);
+  return s.mass * w * w * d / (1.0 - decay);
+}
+
+double AnkleStrategyImpulseBound(const StanceGeometry& s, double d) {
+  return s.mass * PendulumFrequency(s) * d;
+}
+
+double FrictionForceBound(const StanceGeometry& s, double mu) { return mu * s.mass * s.gravity; }
+
+double StaticTorqueBound(const StanceGeometry& s, double d) { return s.mass * s.gravity * d; }
+
+}  // namespace poise::math

@@ -1,0 +1,42 @@
+#pragma once
+// Physical limits of push recovery without stepping (docs/push_bounds.md derives them).
+
+#include <limits>
+
+namespace poise::math {
+
+// The robot at its settled stance, reduced to what the bounds need.
+struct StanceGeometry {
+  double mass = 0;        // kg
+  double gravity = 9.81;  // m/s^2
+  double com_height = 0;  // z of the COM above the support polygon, m
+};
+
+inline constexpr double kSustained = std::numeric_limits<double>::infinity();
+
+// Natural frequency of the linear inverted pendulum, w = sqrt(g / z), 1/s.
+double PendulumFrequency(const StanceGeometry& s);
+
+// Ankle-strategy bound on a horizontal force push of duration T (s; kSustained for a
+// push that never ends) at the COM, with the COM at rest a distance d (m) from the
+// polygon's edge in the push direction, no stepping and no angular momentum:
+//     F_max(T) = m w^2 d / (1 - exp(-w T))
+// tending to the impulse m w d / T for short pushes and to m g d / z when sustained.
+double AnkleStrategyForceBound(const StanceGeometry& s, double d, double T);
+
+// Its short-push limit: the largest impulse F T, m w d (N s).
+double AnkleStrategyImpulseBound(const StanceGeometry& s, double d);
+
+// Friction caps the ground's horizontal reaction at mu m g (N). In the pendulum model that
+// reaction is m g (x - p) / z, so friction limits the COM-to-CoP lever to mu z; a sustained
+// push is then bounded by min(m g d / z, mu m g).
+double FrictionForceBound(const StanceGeometry& s, double mu);
+
+// Static bound on a torque push about a horizontal axis: the ground can counter at most
+// m g d, with d the distance from the COM's projection to the polygon's edge along
+// (axis x e_z) -- where the centre of pressure must move. Assumes the push is slow enough
+// that the robot stays in static equilibrium (no angular momentum is built up), which
+// makes it conservative for short pushes.
+double StaticTorqueBound(const StanceGeometry& s, double d);
+
+}  // namespace poise::math

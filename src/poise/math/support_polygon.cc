@@ -1,0 +1,56 @@
+#include "poise/math/support_polygon.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace poise::math {
+
+namespace {
+
+double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> p) {
+  // Andrew's monotone chain
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return p;
+  std::vector<Eigen::Vector2d> hull(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {  // lower chain
+    while (k >= 2 && Cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, lower = k + 1; i > 0; --i) {  // upper chain
+    while (k >= lower && Cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0) --k;
+    hull[k++] = p[i - 1];
+  }
+  hull.resize(k - 1);  // the last point repeats the first
+  return hull;
+}
+
+double DistanceToEdge(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& from,
+                      const Eigen::Vector2d& dir) {
+  if (polygon.size() < 3) return 0;
+  // for each edge (a -> b) with inward normal n: the ray leaves the half-plane
+  // n.(x - a) >= 0 at t = n.(from - a) / -(n.dir) when n.dir < 0
+  double t_exit = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
+    const Eigen::Vector2d n(-(b.y() - a.y()), b.x() - a.x());  // left of a->b = inside (CCW)
+    const double inside = n.dot(from - a);
+    if (inside < 0) return 0;
+    const double rate = n.dot(dir);
+    if (rate < 0) t_exit = std::min(t_exit, inside / -rate);
+  }
+  return std::isfinite(t_exit) ? t_exit : 0;
+}
+
+}  // namespace poise::math

@@ -1,0 +1,19 @@
+#pragma once
+// Support polygons in the horizontal plane: convex hull and distances to the edge.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace poise::math {
+
+// Convex hull of points in the plane, counter-clockwise, without collinear points. Fewer
+// than three distinct points give the points themselves (a segment or a point).
+std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points);
+
+// Distance from `from` (inside the polygon) along the unit direction `dir` to the boundary
+// of a convex counter-clockwise polygon; 0 if `from` is outside or the polygon has no area.
+double DistanceToEdge(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& from,
+                      const Eigen::Vector2d& dir);
+
+}  // namespace poise::math

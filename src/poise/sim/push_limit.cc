@@ -1,0 +1,226 @@
+#include "poise/sim/push_limit.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "poise/sim/runner.h"
+
+namespace poise::sim {
+
+CapacitySearchResult FindCapacity(const std::function<bool(double)>& recovers,
+                                  const CapacitySearchOptions& o) {
+  if (!(o.step > 0) || !(o.resolution > 0) || o.resolution > o.step || !(o.max_magnitude > 0) ||
+      !std::isfinite(o.step + o.resolution + o.max_magnitude)) {
+    throw std::invalid_argument("capacity search: need 0 < resolution <= step and max > 0");
+  }
+  CapacitySearchResult r;
+  auto test = [&](double magnitude) {
+    const bool ok = recovers(magnitude);
+    r.tested.emplace_back(magnitude, ok);
+    return ok;
+  };
+  // scan upward in steps until the first failure
+  double lo = 0, hi = -1;
+  const int steps = static_cast<int>(std::floor(o.max_magnitude / o.step + 1e-9));
+  for (int k = 1; k <= steps; ++k) {
+    const double magnitude = k * o.step;
+    if (test(magnitude)) {
+      lo = magnitude;
+    } else {
+      hi = magnitude;
+      break;
+    }
+  }
+  if (hi < 0) {
+    r.capacity = lo;
+    r.bracketed = false;
+    return r;
+  }
+  // bisect inside the failing step: lo recovered, hi failed
+  while (hi - lo > o.resolution) {
+    const double mid = 0.5 * (lo + hi);
+    if (test(mid)) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  r.capacity = lo;
+  r.first_failure = hi;
+  r.bracketed = true;
+  return r;
+}
+
+namespace {
+
+void ValidateTrial(const mujoco::Robot& robot, const PushTrial& t) {
+  if (!t.direction.allFinite() || std::abs(t.direction.norm() - 1.0) > 1e-9) {
+    throw std::invalid_argument("push direction must be a unit vector, got norm " +
+                                std::to_string(t.direction.norm()));
+  }
+  if (!(t.duration > 0)) {
+    throw std::invalid_argument("push duration must be > 0 s (or sustained), got " +
+                                std::to_string(t.duration));
+  }
+  if (!t.body.empty() && mj_name2id(robot.model(), mjOBJ_BODY, t.body.c_str()) <= 0) {
+    throw std::invalid_argument("no body named '" + t.body + "' to push");
+  }
+}
+
+}  // namespace
+
+TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& preset,
+                          const PushTrial& trial, double magnitude, const TrialCriteria& c) {
+  ValidateTrial(robot, trial);
+  const bool sustained = std::isinf(trial.duration);
+  Push push;
+  push.kind = trial.kind;
+  push.direction = trial.direction;
+  push.magnitude = magnitude;
+  push.start = robot.config().settle.duration + c.quiet;
+  push.duration = sustained ? c.sustained_hold : trial.duration;
+  push.body = trial.body;
+
+  RunOptions options;
+  options.pushes = {push};
+  options.duration = push.end() + (sustained ? 0.0 : c.window);
+  options.recovery.com_error = c.com_error;
+  options.recovery.tilt_deg = c.tilt_deg;
+  Runner runner(robot, preset, options);
+  const RunSummary s = runner.Run();
+
+  TrialOutcome out;
+  out.fell = s.fell;
+  out.max_slip = s.max_foot_slip;
+  out.max_lift = s.max_foot_lift;
+  out.peak_tilt_deg = s.max_tilt_deg;
+  if (s.fell) {
+    out.failure = fmt::format("fell at {:.3f} s", s.fall_time);
+  } else if (s.max_foot_slip > c.max_slip) {
+    out.failure = fmt::format("a foot slid {:.1f} mm", 1e3 * s.max_foot_slip);
+  } else if (s.max_foot_lift > c.max_lift) {
+    out.failure = fmt::format("a foot lifted {:.1f} mm", 1e3 * s.max_foot_lift);
+  } else if (sustained && s.max_tilt_deg > c.tilt_deg) {
+    out.failure = fmt::format("the base turned {:.1f} deg", s.max_tilt_deg);
+  } else if (!sustained && !s.recovered) {
+    out.failure = fmt::format("not back within {:.0f} mm and {:.0f} deg {:.1f} s after the push",
+                              1e3 * c.com_error, c.tilt_deg, c.window);
+  }
+  out.recovered = out.failure.empty();
+  return out;
+}
+
+PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Preset& preset,
+                                 const PushTrial& trial, const PushLimitOptions& options) {
+  ValidateTrial(robot, trial);
+  return MeasurePushLimit(robot, preset, trial, options, MeasureSettledStance(robot, preset));
+}
+
+PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Preset& preset,
+                                 const PushTrial& trial, const PushLimitOptions& options,
+                                 const SettledStance& stance) {
+  ValidateTrial(robot, trial);
+  PushLimitResult r;
+  r.robot = robot.config().name;
+  r.preset = preset.name;
+  r.trial = trial;
+  r.options = options;
+  r.stance = stance;
+  r.bound = trial.kind == PushKind::kForce ? stance.ForceBound(trial.direction, trial.duration)
+                                           : stance.TorqueBound(trial.direction);
+  if (!(r.bound > 0)) {
+    throw std::invalid_argument(
+        trial.kind == PushKind::kForce
+            ? "no bound for this force direction (it must have a horizontal part)"
+            : "no bound for a torque about this axis (it must have a horizontal part)");
+  }
+  CapacitySearchOptions search;
+  search.step = options.step_fraction * r.bound;
+  search.resolution = options.resolution_fraction * r.bound;
+  search.max_magnitude = options.max_factor * r.bound;
+  std::map<double, double> peak_tilt;
+  const CapacitySearchResult found = FindCapacity(
+      [&](double magnitude) {
+        const TrialOutcome o = RunPushTrial(robot, preset, trial, magnitude, options.criteria);
+        peak_tilt[magnitude] = o.peak_tilt_deg;
+        return o.recovered;
+      },
+      search);
+  r.capacity = found.capacity;
+  r.bracketed = found.bracketed;
+  r.simulations = static_cast<int>(found.tested.size());
+  r.share = r.capacity / r.bound;
+  r.above_bound = r.capacity > r.bound;
+  r.impulse = (trial.kind == PushKind::kForce && std::isfinite(trial.duration))
+                  ? r.capacity * trial.duration
+                  : 0.0;
+  if (peak_tilt.count(r.capacity)) r.peak_tilt_deg = peak_tilt[r.capacity];
+  return r;
+}
+
+std::string ToJson(const PushLimitResult& r) {
+  nlohmann::ordered_json j;
+  const bool force = r.trial.kind == PushKind::kForce;
+  j["robot"] = r.robot;
+  j["preset"] = r.preset;
+  j["kind"] = ToString(r.trial.kind);
+  j["direction"] = {r.trial.direction.x(), r.trial.direction.y(), r.trial.direction.z()};
+  j["duration_s"] = std::isinf(r.trial.duration) ? nlohmann::ordered_json("sustained")
+                                                 : nlohmann::ordered_json(r.trial.duration);
+  j["applied_at"] = r.trial.body.empty() ? (force ? "whole-body COM" : "base") : r.trial.body;
+  j["capacity"] = r.capacity;
+  j["unit"] = force ? "N" : "N m";
+  j["impulse_Ns"] = r.impulse;
+  j["bound"] = r.bound;
+  j["bound_kind"] = force ? "ankle strategy (LIP, CoP at the polygon edge), friction-capped"
+                          : "static (CoP at the polygon edge)";
+  j["capacity_over_bound"] = r.share;
+  j["above_bound"] = r.above_bound;
+  j["peak_base_rotation_deg"] = r.peak_tilt_deg;
+  j["bracketed"] = r.bracketed;
+  j["simulations"] = r.simulations;
+  j["stance"] = {{"mass_kg", r.stance.geometry.mass},
+                 {"com_height_m", r.stance.geometry.com_height},
+                 {"edge_distance_m", force ? r.stance.EdgeDistance(r.trial.direction.head<2>())
+                                           : r.stance.EdgeDistance(r.trial.direction.cross(
+                                                 Eigen::Vector3d::UnitZ()).head<2>())},
+                 {"mu", r.stance.mu},
+                 {"contact_points", r.stance.contact_points}};
+  const TrialCriteria& c = r.options.criteria;
+  j["criteria"] = {{"fall", "base below 60% of standing height or tilted past 45 deg"},
+                   {"max_foot_slip_m", c.max_slip},
+                   {"max_foot_lift_m", c.max_lift},
+                   {"recovery_window_s", c.window},
+                   {"com_error_m", c.com_error},
+                   {"base_tilt_deg", c.tilt_deg},
+                   {"quiet_before_push_s", c.quiet},
+                   {"sustained_hold_s", c.sustained_hold},
+                   {"scan_step_of_bound", r.options.step_fraction},
+                   {"resolution_of_bound", r.options.resolution_fraction}};
+  return j.dump(2);
+}
+
+std::string ToText(const PushLimitResult& r) {
+  const bool force = r.trial.kind == PushKind::kForce;
+  const std::string unit = force ? "N" : "N m";
+  const std::string duration =
+      std::isinf(r.trial.duration) ? "sustained" : fmt::format("{:g} s", r.trial.duration);
+  std::string out = fmt::format(
+      "{} {}: {} along ({:.2f}, {:.2f}, {:.2f}), {}: capacity {:.2f} {} = {:.0f}% of the "
+      "{} bound {:.2f} {} ({} simulations)",
+      r.robot, r.preset, ToString(r.trial.kind), r.trial.direction.x(), r.trial.direction.y(),
+      r.trial.direction.z(), duration, r.capacity, unit, 100 * r.share,
+      force ? "ankle-strategy" : "static", r.bound, unit, r.simulations);
+  if (r.impulse > 0) out += fmt::format(", impulse {:.3f} N s", r.impulse);
+  if (!r.bracketed) out += "; every tested magnitude recovered (not bracketed)";
+  if (r.above_bound) {
+    out += fmt::format("; ABOVE the bound, peak base rotation {:.1f} deg", r.peak_tilt_deg);
+  }
+  return out + "\n";
+}
+
+}  // namespace poise::sim

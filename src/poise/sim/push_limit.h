@@ -1,0 +1,111 @@
+#pragma once
+// Push capacity: the largest push a robot recovers from, found by simulation, next to the
+// physical bound it could at best reach.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "poise/control/preset.h"
+#include "poise/mujoco/robot.h"
+#include "poise/sim/push.h"
+#include "poise/sim/stance_geometry.h"
+
+namespace poise::sim {
+
+// --- the search, independent of any simulation --------------------------------------
+
+struct CapacitySearchOptions {
+  double step = 1.0;        // scan step (> 0), e.g. 5% of the bound
+  double resolution = 0.2;  // final bracket width (> 0, <= step), e.g. 1% of the bound
+  double max_magnitude = 100.0;  // scan no further than this
+};
+
+struct CapacitySearchResult {
+  double capacity = 0;      // largest magnitude below which every tested magnitude recovered
+  double first_failure = -1;  // smallest magnitude tested that failed, or -1
+  bool bracketed = false;   // false if every magnitude up to max_magnitude recovered
+  std::vector<std::pair<double, bool>> tested;  // (magnitude, recovered) in test order
+};
+
+// Recovery is not monotone in the magnitude (a controller can survive 30 N and fail at
+// 20 N), so plain bisection can overstate the capacity. This scans upward in steps, then
+// bisects inside the first failing step: every magnitude tested below the reported
+// capacity recovered. Throws std::invalid_argument for bad options.
+CapacitySearchResult FindCapacity(const std::function<bool(double)>& recovers,
+                                  const CapacitySearchOptions& options);
+
+// --- one push trial in MuJoCo --------------------------------------------------------
+
+// What counts as recovering from a push (stated in --help and in every JSON output).
+struct TrialCriteria {
+  double quiet = 0.5;           // s of quiet balancing between settling and the push
+  double window = 3.0;          // s after the push's end to be back within bounds
+  double com_error = 0.02;      // m from the COM target
+  double tilt_deg = 5.0;        // degrees of base rotation from its target (upright)
+  double max_slip = 0.01;       // m a foot may slide
+  double max_lift = 0.01;       // m a foot may rise
+  double sustained_hold = 4.0;  // s a sustained push is held (the run then ends)
+};
+
+struct PushTrial {
+  PushKind kind = PushKind::kForce;
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit, in W
+  double duration = 0.1;   // s, or math::kSustained
+  std::string body;        // empty: whole-body COM (force) / base (torque)
+};
+
+struct TrialOutcome {
+  bool recovered = false;
+  bool fell = false;
+  double max_slip = 0, max_lift = 0;  // m
+  double peak_tilt_deg = 0;           // base rotation from its target, whole run
+  std::string failure;                // why it did not recover ("" if it did)
+};
+
+// Simulates settle, quiet stance, the push at `magnitude`, and the recovery window.
+// A sustained push is held until the run ends; it is recovered if the robot stands with
+// feet in place and the base within tilt_deg (the COM may lean into the push).
+TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& preset,
+                          const PushTrial& trial, double magnitude, const TrialCriteria& criteria);
+
+// --- the whole measurement ------------------------------------------------------------
+
+struct PushLimitOptions {
+  double step_fraction = 0.05;        // scan step as a share of the bound
+  double resolution_fraction = 0.01;  // resolution as a share of the bound
+  double max_factor = 3.0;            // scan up to this multiple of the bound
+  TrialCriteria criteria;
+};
+
+struct PushLimitResult {
+  std::string robot, preset;
+  PushTrial trial;
+  double capacity = 0;        // N or N m
+  double impulse = 0;         // capacity x duration, N s (0 for sustained or torques)
+  double bound = 0;           // the physical bound for this push
+  double share = 0;           // capacity / bound
+  bool bracketed = true;
+  bool above_bound = false;   // capacity > bound: needs angular momentum, or a bug
+  double peak_tilt_deg = 0;   // base rotation during the largest recovered push
+  int simulations = 0;
+  SettledStance stance;
+  PushLimitOptions options;
+};
+
+// Measures the capacity of one push kind, direction and duration. Throws
+// std::invalid_argument for a bad trial (zero duration, non-unit direction, a vertical
+// torque axis, an unknown body) or options.
+PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Preset& preset,
+                                 const PushTrial& trial, const PushLimitOptions& options);
+// The same, with the stance already measured (for sweeps).
+PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Preset& preset,
+                                 const PushTrial& trial, const PushLimitOptions& options,
+                                 const SettledStance& stance);
+
+std::string ToJson(const PushLimitResult& r);
+std::string ToText(const PushLimitResult& r);
+
+}  // namespace poise::sim

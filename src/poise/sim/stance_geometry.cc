@@ -1,0 +1,83 @@
+#include "poise/sim/stance_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "poise/math/support_polygon.h"
+#include "poise/sim/runner.h"
+
+namespace poise::sim {
+
+double SettledStance::EdgeDistance(const Eigen::Vector2d& dir) const {
+  return math::DistanceToEdge(polygon, com_xy, dir.normalized());
+}
+
+double SettledStance::ForceBound(const Eigen::Vector3d& direction, double duration) const {
+  const Eigen::Vector2d h = direction.head<2>();
+  if (h.norm() < 1e-9) return 0;
+  // friction caps the ground's horizontal reaction m g (x - p) / z at mu m g, so the lever
+  // between the COM and the centre of pressure is at most mu z
+  const double lever = std::min(EdgeDistance(h), mu * geometry.com_height);
+  // the push's horizontal part is what the feet must resist
+  return math::AnkleStrategyForceBound(geometry, lever, duration) / h.norm();
+}
+
+double SettledStance::TorqueBound(const Eigen::Vector3d& axis) const {
+  const Eigen::Vector3d a = axis.normalized();
+  if (std::abs(a.z()) > 1.0 - 1e-9) {
+    // about the vertical: friction torsion mu m g r, with the weight shared equally by the
+    // polygon's corners at mean distance r from the COM projection
+    double r = 0;
+    for (const Eigen::Vector2d& p : polygon) r += (p - com_xy).norm();
+    return polygon.empty() ? 0 : mu * geometry.mass * geometry.gravity * r / polygon.size();
+  }
+  // about a horizontal axis: the centre of pressure moves along axis x e_z
+  const Eigen::Vector3d shift = a.cross(Eigen::Vector3d::UnitZ());
+  if (std::abs(a.z()) > 1e-9) return 0;  // tilted axes: no bound is computed
+  return math::StaticTorqueBound(geometry, EdgeDistance(shift.head<2>())) /
+         shift.head<2>().norm();
+}
+
+SettledStance MeasureSettledStance(const mujoco::Robot& robot, const control::Preset& preset,
+                                   double quiet) {
+  RunOptions options;
+  options.duration = robot.config().settle.duration + quiet;
+  Runner runner(robot, preset, options);
+  const RunSummary summary = runner.Run();
+  if (summary.fell) {
+    throw std::runtime_error("robot '" + robot.config().name + "' does not stand with preset '" +
+                             preset.name + "'");
+  }
+  const mjModel* m = robot.model();
+  const mjData* d = runner.data();
+  // contact points between the feet and anything else
+  std::vector<Eigen::Vector2d> points;
+  double ground_z = 0;
+  for (int j = 0; j < d->ncon; ++j) {
+    const mjContact& c = d->contact[j];
+    const bool foot1 = robot.FootOfBody(m->geom_bodyid[c.geom1]) >= 0;
+    const bool foot2 = robot.FootOfBody(m->geom_bodyid[c.geom2]) >= 0;
+    if (foot1 == foot2) continue;  // not a foot, or foot on foot
+    points.emplace_back(c.pos[0], c.pos[1]);
+    ground_z += c.pos[2];
+  }
+  if (points.size() < 3) {
+    throw std::runtime_error("robot '" + robot.config().name +
+                             "' has fewer than 3 foot contact points at its settled stance");
+  }
+  SettledStance s;
+  s.contact_points = static_cast<int>(points.size());
+  ground_z /= static_cast<double>(points.size());
+  s.polygon = math::ConvexHull(points);
+  const Eigen::Vector3d com(d->subtree_com + 3 * robot.base_body());
+  s.com_xy = com.head<2>();
+  s.geometry.mass = robot.info().mass;
+  s.geometry.gravity = robot.info().gravity;
+  s.geometry.com_height = com.z() - ground_z;
+  s.mu = robot.info().contacts.front().sole.mu;
+  for (const control::ContactInfo& c : robot.info().contacts) s.mu = std::min(s.mu, c.sole.mu);
+  return s;
+}
+
+}  // namespace poise::sim
