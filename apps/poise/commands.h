@@ -23,6 +23,7 @@ void AddRunCommand(CLI::App& app, std::function<int()>* action);
 void AddPresetsCommand(CLI::App& app, std::function<int()>* action);
 void AddPushLimitCommand(CLI::App& app, std::function<int()>* action);
 void AddPushSweepCommand(CLI::App& app, std::function<int()>* action);
+void AddPlotCommand(CLI::App& app, std::function<int()>* action);
 
 // Shared by push-limit and push-sweep.
 struct LimitArgs {
