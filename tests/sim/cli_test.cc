@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "support/paths.h"
@@ -62,6 +64,48 @@ TEST(Cli, RefusesBadInput) {
                  "no body named 'wing'");
   ExpectBadInput("run" + robot + " --log /no/such/dir/log.csv -t 1", "/no/such/dir/log.csv");
   ExpectBadInput("fly", "fly");
+}
+
+}  // namespace
+
+namespace {
+
+// A PNG file of real content: the signature, and more bytes than an empty canvas of that
+// size compresses to (gnuplot's blank 1000x500 frame is ~5 kB).
+bool IsPlotPng(const std::string& path, size_t min_bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return bytes.size() > min_bytes && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+}
+
+TEST(Cli, PlotDrawsTheReportFigures) {
+  const std::string log = poise::testing::WriteTempFile("plot_run.csv", "");
+  const std::string prefix = log.substr(0, log.size() - 4);
+  for (const char* suffix : {"_com_error.png", "_com_wrench.png", "_contact_forces.png"}) {
+    std::remove((prefix + suffix).c_str());
+  }
+  const std::string robot = poise::testing::DodoConfig();
+  ASSERT_EQ(RunPoise("run -q -r " + robot + " -t 1 --push force,dir=y,mag=5,start=0.5,dur=0.1 "
+                     "--log " + log).code, 0);
+  const Outcome o = RunPoise("plot " + log);
+  ASSERT_EQ(o.code, 0) << o.output;
+  constexpr size_t kMinPlotBytes = 15000;
+  for (const char* suffix : {"_com_error.png", "_com_wrench.png", "_contact_forces.png"}) {
+    EXPECT_TRUE(IsPlotPng(prefix + suffix, kMinPlotBytes)) << prefix + suffix;
+  }
+  ExpectBadInput("plot /no/such/log.csv", "/no/such/log.csv");
+}
+
+TEST(Cli, PushLimitRefusesBadInput) {
+  const std::string robot = " -r " + poise::testing::DodoConfig();
+  ExpectBadInput("push-limit" + robot + " -T 0", "duration '0'");
+  ExpectBadInput("push-limit" + robot + " -T -1", "duration '-1'");
+  ExpectBadInput("push-limit" + robot + " -d 0:0:0", "non-zero");
+  ExpectBadInput("push-limit" + robot + " -d sideways", "direction 'sideways'");
+  ExpectBadInput("push-limit" + robot + " -p wobble", "unknown preset 'wobble'");
+  ExpectBadInput("push-limit" + robot + " -k shove", "push kind 'shove'");
+  ExpectBadInput("push-limit" + robot + " --step 0", "--step");
+  ExpectBadInput("push-sweep" + robot + " --directions 0", "--directions");
 }
 
 }  // namespace
