@@ -16,14 +16,9 @@ namespace poise::app {
 
 double ParseDuration(const std::string& text) {
   if (text == "sustained" || text == "inf") return math::kSustained;
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || used == 0 || !std::isfinite(v) || v <= 0) {
+  const std::string what = "duration '" + text + "'";
+  const double v = sim::ParseNumber(text, what);
+  if (!std::isfinite(v) || v <= 0) {
     throw std::invalid_argument("duration '" + text + "': expected seconds > 0 or 'sustained'");
   }
   return v;

@@ -9,8 +9,6 @@ namespace poise::sim {
 
 const char* ToString(PushKind k) { return k == PushKind::kForce ? "force" : "torque"; }
 
-namespace {
-
 double ParseNumber(const std::string& text, const std::string& what) {
   size_t used = 0;
   double v = 0;
@@ -24,6 +22,8 @@ double ParseNumber(const std::string& text, const std::string& what) {
   }
   return v;
 }
+
+namespace {
 
 std::vector<std::string> Split(const std::string& s, char sep) {
   std::vector<std::string> parts;

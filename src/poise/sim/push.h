@@ -32,6 +32,10 @@ Push ParsePush(const std::string& spec);
 // Throws std::invalid_argument when a field is non-finite or out of range.
 void ValidatePush(const Push& push, const std::string& what);
 
+// The whole text as a number ("inf" and "nan" included); throws std::invalid_argument
+// "<what>: '<text>' is not a number".
+double ParseNumber(const std::string& text, const std::string& what);
+
 // "x", "y", "-x", ..., "30deg" or "ax:ay:az" -> unit vector; throws std::invalid_argument.
 Eigen::Vector3d ParseDirection(const std::string& text);
 
