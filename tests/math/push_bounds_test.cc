@@ -139,9 +139,7 @@ struct PendulumState {
 
 // x'' = w^2 (x - p) + F / m with p = 0 (the CoP at the edge), one RK4 step of h.
 PendulumState Rk4Step(const PendulumState& s, double w, double accel_push, double h) {
-  auto f = [&](const PendulumState& y) {
-    return PendulumState{y.v, w * w * y.x + accel_push};
-  };
+  auto f = [&](const PendulumState& y) { return PendulumState{y.v, w * w * y.x + accel_push}; };
   auto add = [](const PendulumState& a, const PendulumState& k, double c) {
     return PendulumState{a.x + c * k.x, a.v + c * k.v};
   };
@@ -153,8 +151,7 @@ PendulumState Rk4Step(const PendulumState& s, double w, double accel_push, doubl
                        s.v + h / 6 * (k1.v + 2 * k2.v + 2 * k3.v + k4.v)};
 }
 
-PendulumState Integrate(PendulumState s, double w, double accel_push, double duration,
-                        double h) {
+PendulumState Integrate(PendulumState s, double w, double accel_push, double duration, double h) {
   const int n = static_cast<int>(std::lround(duration / h));
   for (int i = 0; i < n; ++i) s = Rk4Step(s, w, accel_push, duration / n);
   return s;
@@ -234,14 +231,13 @@ bool Contains(const Points& set, const Eigen::Vector2d& p) {
 }
 
 TEST(ConvexHull, SquareWithInteriorAndCollinearPointsKeepsOnlyTheCorners) {
-  Points points = {{0.5, 0.5}, {1, 0.25}, {0, 0},   {0.5, 0},  {1, 1},  {0.2, 0.7},
-                   {0, 1},     {0.5, 1},  {1, 0},   {0, 0.5},  {1, 1},  {0.25, 0},
+  Points points = {{0.5, 0.5}, {1, 0.25}, {0, 0},   {0.5, 0},  {1, 1}, {0.2, 0.7},
+                   {0, 1},     {0.5, 1},  {1, 0},   {0, 0.5},  {1, 1}, {0.25, 0},
                    {0.9, 0.1}, {1, 0.75}, {0, 0.3}, {0.75, 1}, {0, 0}};
   const Points hull = ConvexHull(points);
   ASSERT_EQ(hull.size(), 4u);
-  for (const Eigen::Vector2d& corner :
-       {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1),
-        Eigen::Vector2d(0, 1)}) {
+  for (const Eigen::Vector2d& corner : {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0),
+                                        Eigen::Vector2d(1, 1), Eigen::Vector2d(0, 1)}) {
     EXPECT_TRUE(Contains(hull, corner)) << corner.transpose();
   }
   ExpectStrictlyConvexCcw(hull);
@@ -330,8 +326,7 @@ TEST(DistanceToEdge, FromTheCentreOfARectangle) {
   EXPECT_NEAR(DistanceToEdge(rect, centre, Dir(45)), 0.1 * std::sqrt(2.0), kDistanceTol);
   EXPECT_NEAR(DistanceToEdge(rect, centre, Dir(-135)), 0.1 * std::sqrt(2.0), kDistanceTol);
   // a shallow direction hits the right edge: 0.2 / cos 20 (its rise 0.073 < 0.1)
-  EXPECT_NEAR(DistanceToEdge(rect, centre, Dir(20)), 0.2 / std::cos(20 * kPi / 180),
-              kDistanceTol);
+  EXPECT_NEAR(DistanceToEdge(rect, centre, Dir(20)), 0.2 / std::cos(20 * kPi / 180), kDistanceTol);
 }
 
 TEST(DistanceToEdge, FromAnOffCentrePointTellsTheDirectionsApart) {

@@ -9,8 +9,9 @@ double PendulumFrequency(const StanceGeometry& s) { return std::sqrt(s.gravity /
 double AnkleStrategyForceBound(const StanceGeometry& s, double d, double T) {
   const double w = PendulumFrequency(s);
   // F_max(T) = m w^2 d / (1 - e^(-w T)); e^(-inf) = 0 gives the sustained limit m g d / z
-  const double decay = std::isinf(T) ? 0.0 : std::exp(-w * T);
-  return s.mass * w * w * d / (1.0 - decay);
+  // (expm1 keeps the digits of 1 - e^(-w T) for short pushes)
+  const double growth = std::isinf(T) ? 1.0 : -std::expm1(-w * T);
+  return s.mass * w * w * d / growth;
 }
 
 double AnkleStrategyImpulseBound(const StanceGeometry& s, double d) {

@@ -66,8 +66,10 @@ void ValidateTrial(const mujoco::Robot& robot, const PushTrial& t) {
     throw std::invalid_argument("push duration must be > 0 s (or sustained), got " +
                                 std::to_string(t.duration));
   }
-  if (!t.body.empty() && mj_name2id(robot.model(), mjOBJ_BODY, t.body.c_str()) <= 0) {
-    throw std::invalid_argument("no body named '" + t.body + "' to push");
+  if (!t.body.empty()) {
+    const int body = mj_name2id(robot.model(), mjOBJ_BODY, t.body.c_str());
+    if (body < 0) throw std::invalid_argument("no body named '" + t.body + "' to push");
+    if (body == 0) throw std::invalid_argument("cannot push the world body");
   }
 }
 
@@ -136,7 +138,7 @@ PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Pres
     throw std::invalid_argument(
         trial.kind == PushKind::kForce
             ? "no bound for this force direction (it must have a horizontal part)"
-            : "no bound for a torque about this axis (it must have a horizontal part)");
+            : "no bound for a torque about this axis (it must be horizontal or vertical)");
   }
   CapacitySearchOptions search;
   search.step = options.step_fraction * r.bound;

@@ -96,8 +96,8 @@ struct PushLimitResult {
 };
 
 // Measures the capacity of one push kind, direction and duration. Throws
-// std::invalid_argument for a bad trial (zero duration, non-unit direction, a vertical
-// torque axis, an unknown body) or options.
+// std::invalid_argument for a bad trial (zero duration, non-unit direction, a torque axis
+// neither horizontal nor vertical, an unknown body) or options.
 PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Preset& preset,
                                  const PushTrial& trial, const PushLimitOptions& options);
 // The same, with the stance already measured (for sweeps).
