@@ -235,8 +235,9 @@ int RunReportTable(const TableArgs& a) {
   }
   md += fmt::format(
       "\nCapacity of {} (share of the physical bound): the largest push at the whole-body COM "
-      "(force) or on the base (torque) it recovers from. {} simulations, {:.0f} s on {} "
-      "workers.\n",
+      "(force) or on the base (torque) it recovers from. Each share is against the bound of "
+      "that preset's own settled stance (the column shows the first preset's). {} "
+      "simulations, {:.0f} s on {} workers.\n",
       config.name, stats.simulations, stats.wall_s, stats.workers);
   std::fputs(md.c_str(), stdout);
   if (!a.out.empty()) {
