@@ -121,10 +121,17 @@ void AddPresetsCommand(CLI::App& app, std::function<int()>* action) {
                    p.D_t.y(), p.D_t.z(), p.K_r.x(), p.K_r.y(), p.K_r.z(), p.D_r.x(), p.D_r.y(),
                    p.D_r.z());
         if (p.distribution != control::Distribution::kPseudoInverse) {
-          fmt::print("  Q {}  alpha {}  mu {}  joint damping {}\n", p.Q(0), p.alpha,
+          const bool uniform = (p.Q.array() == p.Q(0)).all();
+          const std::string Q = uniform ? fmt::format("{}", p.Q(0))
+                                        : fmt::format("[{} {} {} {} {} {}]", p.Q(0), p.Q(1), p.Q(2),
+                                                      p.Q(3), p.Q(4), p.Q(5));
+          const std::string sole = p.distribution == control::Distribution::kSoleQp
+                                       ? fmt::format("  sole margin {}", p.sole_margin)
+                                       : "";
+          fmt::print("  Q {}  alpha {}  mu {}{}  joint damping {}\n", Q, p.alpha,
                      p.mu > 0 ? fmt::format("{} (fixed)", p.mu)
                               : fmt::format("model x {}", p.friction_margin),
-                     p.joint_damping);
+                     sole, p.joint_damping);
         }
       }
       return kExitOk;

@@ -56,7 +56,7 @@ std::vector<Preset> BuiltinPresets() {
   qp.name = "qp";
   qp.description =
       "sole-constrained QP: per-foot friction pyramid (model mu x margin), CoP inside each "
-      "sole, tracking weights Q = 1000 I, alpha = 0.01";
+      "sole (x sole margin), tracking weights (large Q, small alpha)";
   qp.distribution = Distribution::kSoleQp;
   qp.K_t = Eigen::Vector3d(300.0, 300.0, 3000.0);
   qp.D_t = Eigen::Vector3d(30.0, 30.0, 100.0);
