@@ -4,7 +4,7 @@
 # the JSON summary land in out/.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$here/scripts/setup.sh"
+"$here/scripts/setup.sh" poise
 build_dir="${POISE_BUILD_DIR:-$here/build}"
 mkdir -p "$here/out"
 cd "$here"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages poise needs (only those missing), then configures and
-# builds poise into build/. Safe to run again: apt-get runs only when a package is
-# missing, and CMake rebuilds only what changed.
+# builds poise into build/ (everything, or only the CMake targets given as arguments).
+# Safe to run again: apt-get runs only when a package is missing, and CMake rebuilds only
+# what changed.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -39,4 +40,6 @@ fi
 
 jobs="$(nproc 2>/dev/null || echo 2)"
 cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" ${POISE_CMAKE_ARGS:-} >/dev/null
-cmake --build "$build_dir" -j "$jobs"
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
