@@ -11,9 +11,10 @@ contacts:                  # one site per foot, at the sole centre, z along the 
   - {name: right, site: r_sole, sole: [0.150, 0.075]}
 settle: {duration: 0.2, kp: 50, kd: 1}                 # joint PD before balancing (report Fig. 3)
 presets:
-  # the default preset's gains for Dodo's 4.0 kg and 0.38 m COM height, chosen by push
-  # tests (0.1 s pushes at the COM along x, -x, y and about x): softer horizontal gains
-  # keep the centre of pressure demanded after a push inside the soles for longer
+  # the default preset's gains for Dodo's 4.0 kg and 0.38 m COM height, chosen with
+  # poise push-limit / push-sweep. Along x and y the capture-point law (dcm_gain, 1/s)
+  # replaces K_t and D_t: it drives the centre of pressure to the sole edge after a push,
+  # and K_t, D_t act along z only.
   qp:
     K_t: [100, 100, 3000]
     D_t: [20, 20, 100]
@@ -21,3 +22,4 @@ presets:
     D_r: 2
     joint_damping: 0.1
     sole_margin: 0.9
+    dcm_gain: 20

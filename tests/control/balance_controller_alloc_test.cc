@@ -233,8 +233,18 @@ TEST_P(ComputeAllocationTest, ChangingActiveContactsDoesNotAllocate) {
   EXPECT_EQ(count, 0) << "heap allocations over contact changes, preset " << GetParam().name;
 }
 
+// the built-in presets, and qp with the capture-point law switched on
+std::vector<Preset> PresetsUnderTest() {
+  std::vector<Preset> presets = BuiltinPresets();
+  Preset dcm = FindBuiltinPreset("qp");
+  dcm.name = "qp-capture-point";
+  dcm.dcm_gain = 20.0;
+  presets.push_back(dcm);
+  return presets;
+}
+
 INSTANTIATE_TEST_SUITE_P(BuiltinPresets, ComputeAllocationTest,
-                         ::testing::ValuesIn(BuiltinPresets()),
+                         ::testing::ValuesIn(PresetsUnderTest()),
                          [](const ::testing::TestParamInfo<Preset>& param) {
                            return testing::TestName(param.param);
                          });

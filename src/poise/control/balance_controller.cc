@@ -76,7 +76,10 @@ void ValidateSettle(const SettleConfig& s) {
 }  // namespace
 
 BalanceController::BalanceController(RobotInfo info, Preset preset, SettleConfig settle)
-    : info_(std::move(info)), preset_(std::move(preset)), settle_(settle) {
+    : info_(std::move(info)),
+      preset_(std::move(preset)),
+      settle_(settle),
+      capture_point_(info_) {
   ValidateInfo(info_);
   ValidatePreset(preset_);
   ValidateSettle(settle_);
@@ -144,6 +147,11 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
     cmd->phase = Phase::kBalance;
     // step 1: desired COM wrench
     cmd->wrench_desired = DesiredComWrench(info_, preset_, targets_, state);
+    if (preset_.dcm_gain > 0) {
+      // horizontal force from capture-point feedback, CoP kept in the polygon
+      cmd->wrench_desired.head<2>() =
+          capture_point_.HorizontalForce(info_, preset_, targets_, state, &cmd->cop_command);
+    }
     // step 2: contact map (eq. 9) from the COM-to-contact lever arms, then distribution
     for (size_t i = 0; i < state.contacts.size(); ++i) {
       levers_.col(static_cast<Eigen::Index>(i)) = state.contacts[i].p_WC - state.p_WCom;

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "poise/control/capture_point.h"
 #include "poise/control/distributor.h"
 #include "poise/control/preset.h"
 #include "poise/control/robot_state.h"
@@ -44,6 +45,7 @@ struct Command {
   int saturated = 0;                // actuators clamped this tick
   Eigen::VectorXd tau;              // (nv) generalized forces of step 3 (base rows unused)
   Vector6d wrench_desired = Vector6d::Zero();  // F_d of step 1, about the COM, in W
+  Eigen::Vector2d cop_command = Eigen::Vector2d::Zero();  // capture-point law's CoP, W (x, y)
   DistributionResult distribution;  // step 2 result
   double compute_us = 0;            // wall time of Compute(), microseconds
 };
@@ -76,6 +78,7 @@ class BalanceController {
   Preset preset_;
   SettleConfig settle_;
   std::unique_ptr<WrenchDistributor> distributor_;
+  CapturePointLaw capture_point_;
   BalanceTargets targets_;
   bool balancing_ = false;
   // workspace

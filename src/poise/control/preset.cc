@@ -115,6 +115,7 @@ void ValidatePreset(const Preset& p) {
   CheckNonNegative(p.name, "alpha", p.alpha);
   CheckNonNegative(p.name, "mu", p.mu);
   CheckNonNegative(p.name, "joint_damping", p.joint_damping);
+  CheckNonNegative(p.name, "dcm_gain", p.dcm_gain);
   if (!std::isfinite(p.friction_margin) || p.friction_margin <= 0 || p.friction_margin > 1) {
     throw std::invalid_argument("preset '" + p.name +
                                 "': friction_margin must be in (0, 1], got " +

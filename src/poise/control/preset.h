@@ -37,6 +37,9 @@ struct Preset {
   // share of each sole's half length and half width the centre of pressure may use
   // (sole-qp only), so planned wrenches stay clear of the edge the foot would tip about
   double sole_margin = 0.9;
+  // capture-point feedback gain k, 1/s (0 = the report's PD of eq. 3 for the horizontal
+  // force; > 0 = CapturePointLaw, which then replaces K_t and D_t along x and y)
+  double dcm_gain = 0;
   // joint velocity damping added to the step 3 torques, N m s/rad (0 = none, as the report)
   double joint_damping = 0;
 };

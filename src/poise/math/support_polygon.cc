@@ -15,13 +15,24 @@ double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
 }  // namespace
 
 std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> p) {
+  std::vector<Eigen::Vector2d> hull;
+  ConvexHullInto(&p, &hull);
+  return hull;
+}
+
+void ConvexHullInto(std::vector<Eigen::Vector2d>* points, std::vector<Eigen::Vector2d>* out) {
   // Andrew's monotone chain
+  std::vector<Eigen::Vector2d>& p = *points;
+  std::vector<Eigen::Vector2d>& hull = *out;
   std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
   p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return p;
-  std::vector<Eigen::Vector2d> hull(2 * p.size());
+  if (p.size() < 3) {
+    hull.assign(p.begin(), p.end());
+    return;
+  }
+  hull.resize(2 * p.size());
   size_t k = 0;
   for (size_t i = 0; i < p.size(); ++i) {  // lower chain
     while (k >= 2 && Cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
@@ -32,7 +43,6 @@ std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> p) {
     hull[k++] = p[i - 1];
   }
   hull.resize(k - 1);  // the last point repeats the first
-  return hull;
 }
 
 double DistanceToEdge(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& from,

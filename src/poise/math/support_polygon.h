@@ -10,6 +10,9 @@ namespace poise::math {
 // Convex hull of points in the plane, counter-clockwise, without collinear points. Fewer
 // than three distinct points give the points themselves (a segment or a point).
 std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points);
+// The same into *hull, reordering *points; allocates nothing when hull's capacity is at
+// least 2 points->size().
+void ConvexHullInto(std::vector<Eigen::Vector2d>* points, std::vector<Eigen::Vector2d>* hull);
 
 // Distance from `from` (inside the polygon) along the unit direction `dir` to the boundary
 // of a convex counter-clockwise polygon; 0 if `from` is outside or the polygon has no area.

@@ -106,7 +106,7 @@ void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::st
                           control::Preset* p) {
   r.CheckKeys(node, where,
               {"K_t", "D_t", "K_r", "D_r", "Q", "alpha", "mu", "friction_margin",
-               "sole_margin", "joint_damping"});
+               "sole_margin", "dcm_gain", "joint_damping"});
   if (node["K_t"]) p->K_t = r.Gains(node["K_t"], where + ".K_t", 3);
   if (node["D_t"]) p->D_t = r.Gains(node["D_t"], where + ".D_t", 3);
   if (node["K_r"]) p->K_r = r.Gains(node["K_r"], where + ".K_r", 3);
@@ -120,6 +120,7 @@ void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::st
   if (node["sole_margin"]) {
     p->sole_margin = r.Positive(node["sole_margin"], where + ".sole_margin");
   }
+  if (node["dcm_gain"]) p->dcm_gain = r.NonNegative(node["dcm_gain"], where + ".dcm_gain");
   if (node["joint_damping"]) {
     p->joint_damping = r.NonNegative(node["joint_damping"], where + ".joint_damping");
   }

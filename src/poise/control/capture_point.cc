@@ -1,0 +1,67 @@
+#include "poise/control/capture_point.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "poise/math/support_polygon.h"
+
+namespace poise::control {
+
+CapturePointLaw::CapturePointLaw(const RobotInfo& info) {
+  corners_.reserve(4 * info.contacts.size());
+  hull_.reserve(8 * info.contacts.size());
+}
+
+Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Preset& preset,
+                                                 const BalanceTargets& targets,
+                                                 const RobotState& state, Eigen::Vector2d* cop) {
+  // support polygon: corners of the active soles (shrunk by the sole margin) in W
+  corners_.clear();
+  double ground_z = 0;
+  int active = 0;
+  for (size_t i = 0; i < state.contacts.size(); ++i) {
+    const ContactState& c = state.contacts[i];
+    if (!c.active) continue;
+    const double a = preset.sole_margin * info.contacts[i].sole.half_length;
+    const double b = preset.sole_margin * info.contacts[i].sole.half_width;
+    for (const auto& [sx, sy] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
+      const Eigen::Vector3d p = c.p_WC + c.R_WC * Eigen::Vector3d(sx * a, sy * b, 0.0);
+      corners_.emplace_back(p.x(), p.y());
+    }
+    ground_z += c.p_WC.z();
+    ++active;
+  }
+  const Eigen::Vector2d x = state.p_WCom.head<2>();
+  if (active == 0) {
+    *cop = x;
+    return Eigen::Vector2d::Zero();
+  }
+  ground_z /= active;
+  const double z = std::max(state.p_WCom.z() - ground_z, kMinComHeight);
+  const double w = std::sqrt(info.gravity / z);
+
+  // p_cmd = xi_d + (1 + k / w) (xi - xi_d),  xi = x + v / w
+  const Eigen::Vector2d xi = x + state.v_WCom.head<2>() / w;
+  const Eigen::Vector2d xi_d = targets.p_WCom.head<2>();
+  const Eigen::Vector2d p_cmd = xi_d + (1.0 + preset.dcm_gain / w) * (xi - xi_d);
+
+  // clamp into the polygon along the ray from its vertex centroid (inside a convex polygon)
+  math::ConvexHullInto(&corners_, &hull_);
+  Eigen::Vector2d p = p_cmd;
+  if (hull_.size() >= 3) {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& v : hull_) centre += v;
+    centre /= static_cast<double>(hull_.size());
+    const Eigen::Vector2d ray = p_cmd - centre;
+    const double length = ray.norm();
+    if (length > 1e-12) {
+      const double reach = math::DistanceToEdge(hull_, centre, ray / length);
+      p = centre + std::min(length, reach) * ray / length;
+    }
+  }
+  *cop = p;
+  // f_xy = m w^2 (x - p)
+  return info.mass * w * w * (x - p);
+}
+
+}  // namespace poise::control

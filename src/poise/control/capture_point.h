@@ -1,0 +1,41 @@
+#pragma once
+// Capture-point (DCM) feedback for the horizontal COM force, with the centre of pressure it
+// implies kept inside the support polygon. Not in the report: an option of the qp preset.
+//
+// With the linear inverted pendulum x'' = w^2 (x - p), w = sqrt(g / z), the capture point
+// xi = x + x'/w diverges from the centre of pressure p as xi' = w (xi - p). Commanding
+//     p_cmd = xi_d + (1 + k / w) (xi - xi_d),     xi_d = the COM target (at rest)
+// makes xi converge to xi_d at rate k; p_cmd is clamped into the support polygon (the
+// active soles' corners, shrunk by the preset's sole margin), which is the best the feet can
+// do when it lies outside -- the ankle strategy of docs/push_bounds.md. The horizontal
+// ground force is then f_xy = m w^2 (x - p).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "poise/control/preset.h"
+#include "poise/control/robot_state.h"
+#include "poise/control/wrench_law.h"
+
+namespace poise::control {
+
+class CapturePointLaw {
+ public:
+  // Sizes the polygon buffers for the robot's contacts.
+  explicit CapturePointLaw(const RobotInfo& info);
+
+  // The horizontal ground force (x, y) on the robot, N; *cop receives the clamped centre
+  // of pressure. With no active contact, returns zero. Allocates nothing.
+  Eigen::Vector2d HorizontalForce(const RobotInfo& info, const Preset& preset,
+                                  const BalanceTargets& targets, const RobotState& state,
+                                  Eigen::Vector2d* cop);
+
+ private:
+  // below this COM height (m) the pendulum model is meaningless; it bounds w
+  static constexpr double kMinComHeight = 0.05;
+  std::vector<Eigen::Vector2d> corners_;
+  std::vector<Eigen::Vector2d> hull_;
+};
+
+}  // namespace poise::control

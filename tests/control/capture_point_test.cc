@@ -1,0 +1,112 @@
+// The capture-point law for the horizontal COM force: an exact PD inside the polygon, the
+// centre of pressure clamped to the polygon outside it.
+
+#include "poise/control/capture_point.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "control/fictitious_biped.h"
+#include "poise/math/support_polygon.h"
+
+namespace poise::control {
+namespace {
+
+// forces of O(10 N) from a few products and a square root: rounding only
+constexpr double kForceTol = 1e-9;
+// a point on the polygon's boundary, from the ray clamp: rounding of O(0.1 m) lengths
+constexpr double kBoundaryTol = 1e-12;
+
+class CapturePointTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    state_ = testing::MakeBipedState(info_, rng_);
+    targets_.p_WCom = state_.p_WCom;
+    preset_.dcm_gain = 10.0;
+    preset_.sole_margin = 0.9;
+  }
+  double Omega() const {
+    const double ground = 0.5 * (state_.contacts[0].p_WC.z() + state_.contacts[1].p_WC.z());
+    return std::sqrt(info_.gravity / (state_.p_WCom.z() - ground));
+  }
+  // The shrunk soles' hull, computed here from the corners.
+  std::vector<Eigen::Vector2d> Polygon() const {
+    std::vector<Eigen::Vector2d> corners;
+    for (size_t i = 0; i < state_.contacts.size(); ++i) {
+      const double a = preset_.sole_margin * info_.contacts[i].sole.half_length;
+      const double b = preset_.sole_margin * info_.contacts[i].sole.half_width;
+      for (double sx : {-1.0, 1.0}) {
+        for (double sy : {-1.0, 1.0}) {
+          const Eigen::Vector3d p =
+              state_.contacts[i].p_WC + state_.contacts[i].R_WC * Eigen::Vector3d(sx * a, sy * b, 0);
+          corners.emplace_back(p.x(), p.y());
+        }
+      }
+    }
+    return math::ConvexHull(corners);
+  }
+
+  std::mt19937 rng_{77};
+  RobotInfo info_ = testing::MakeBipedInfo();
+  RobotState state_;
+  BalanceTargets targets_;
+  Preset preset_ = FindBuiltinPreset("qp");
+  CapturePointLaw law_{info_};
+};
+
+TEST_F(CapturePointTest, AtTargetAtRestIsZero) {
+  state_.v_WCom.setZero();
+  Eigen::Vector2d cop;
+  const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, &cop);
+  EXPECT_LT(f.norm(), kForceTol);
+  EXPECT_LT((cop - state_.p_WCom.head<2>()).norm(), kBoundaryTol);
+}
+
+TEST_F(CapturePointTest, InsideThePolygonItIsAPd) {
+  // p_cmd inside the polygon: f = -m w k (x - x_d) - m (w + k) v  (from p_cmd's formula)
+  const double m = info_.mass, w = Omega(), k = preset_.dcm_gain;
+  targets_.p_WCom.head<2>() += Eigen::Vector2d(0.004, -0.003);
+  state_.v_WCom = Eigen::Vector3d(0.01, 0.02, 0.0);
+  Eigen::Vector2d cop;
+  const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, &cop);
+  const Eigen::Vector2d e = state_.p_WCom.head<2>() - targets_.p_WCom.head<2>();
+  const Eigen::Vector2d expected = -m * w * k * e - m * (w + k) * state_.v_WCom.head<2>();
+  EXPECT_LT((f - expected).norm(), kForceTol) << f.transpose() << " vs " << expected.transpose();
+  EXPECT_GT(math::DistanceToEdge(Polygon(), cop, Eigen::Vector2d::UnitX()), 0.0);
+}
+
+TEST_F(CapturePointTest, OutsideThePolygonTheCopIsClamped) {
+  // a fast sideways COM: the commanded CoP lies far outside, so it is clamped onto the
+  // boundary and the force is what that CoP gives, m w^2 (x - p)
+  std::uniform_real_distribution<double> angle(0, 2 * M_PI);
+  const std::vector<Eigen::Vector2d> polygon = Polygon();
+  for (int trial = 0; trial < 20; ++trial) {
+    const double a = angle(rng_);
+    state_.v_WCom = Eigen::Vector3d(2.0 * std::cos(a), 2.0 * std::sin(a), 0.0);
+    Eigen::Vector2d cop;
+    const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, &cop);
+    // on the boundary: inside, with no room left along the direction of the clamp
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& v : polygon) centre += v;
+    centre /= static_cast<double>(polygon.size());
+    const Eigen::Vector2d out = (cop - centre).normalized();
+    EXPECT_LT(math::DistanceToEdge(polygon, centre, out) - (cop - centre).norm(), kBoundaryTol);
+    const double w = Omega();
+    const Eigen::Vector2d expected = info_.mass * w * w * (state_.p_WCom.head<2>() - cop);
+    EXPECT_LT((f - expected).norm(), kForceTol);
+    // the force opposes the velocity
+    EXPECT_LT(f.dot(state_.v_WCom.head<2>()), 0.0);
+  }
+}
+
+TEST_F(CapturePointTest, NoActiveContactGivesNoForce) {
+  for (ContactState& c : state_.contacts) c.active = false;
+  state_.v_WCom = Eigen::Vector3d(1, 0, 0);
+  Eigen::Vector2d cop;
+  EXPECT_EQ(law_.HorizontalForce(info_, preset_, targets_, state_, &cop), Eigen::Vector2d::Zero());
+}
+
+}  // namespace
+}  // namespace poise::control
