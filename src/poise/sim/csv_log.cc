@@ -19,6 +19,7 @@ CsvLog::CsvLog(const std::string& path, const Runner& runner, int every_n)
   const control::RobotInfo& info = runner.robot().info();
   std::string h = "t,phase,com_x,com_y,com_z,com_err_x,com_err_y,com_err_z";
   for (const char* a : kAxes) h += fmt::format(",Fd_{}", a);
+  h += ",cop_cmd_x,cop_cmd_y";
   for (const control::ContactInfo& c : info.contacts) {
     for (const char* a : kAxes) h += fmt::format(",plan_{}_{}", c.name, a);
   }
@@ -45,6 +46,12 @@ void CsvLog::Write(const Runner& r) {
   for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", s.p_WCom(k));
   for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", err(k));
   for (int k = 0; k < 6; ++k) fmt::format_to(out, ",{:.6g}", c.wrench_desired(k));
+  // the capture-point law's centre of pressure; empty without it
+  if (c.phase == control::Phase::kBalance && r.controller().preset().dcm_gain > 0) {
+    fmt::format_to(out, ",{:.6g},{:.6g}", c.cop_command.x(), c.cop_command.y());
+  } else {
+    fmt::format_to(out, ",,");
+  }
   for (Eigen::Index k = 0; k < c.distribution.wrenches.size(); ++k) {
     fmt::format_to(out, ",{:.6g}", c.distribution.wrenches(k));
   }

@@ -1,6 +1,7 @@
 #pragma once
-// A per-tick CSV log of a run: COM, its error, desired and planned wrenches, the contact
-// wrenches MuJoCo measured, joint torques, solver status and time.
+// A per-tick CSV log of a run: COM, its error, desired wrench, the capture-point law's
+// centre of pressure, planned wrenches, the contact wrenches MuJoCo measured, joint torques,
+// solver status and time.
 
 #include <fstream>
 #include <string>
