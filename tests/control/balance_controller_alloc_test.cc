@@ -19,113 +19,14 @@
 #include "poise/control/balance_controller.h"
 #include "poise/control/preset.h"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define POISE_COUNT_ALLOCATIONS 0  // the sanitizer owns malloc; counting is skipped
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define POISE_COUNT_ALLOCATIONS 0
-#else
-#define POISE_COUNT_ALLOCATIONS 1
-#endif
-#else
-#define POISE_COUNT_ALLOCATIONS 1
-#endif
-
-// To find a counted allocation: gdb -ex 'break PoiseCountedAllocation' -ex run <this test>,
-// then bt.
-extern "C" __attribute__((noinline)) void PoiseCountedAllocation() { asm volatile(""); }
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void Count() {
-  if (g_counting.load(std::memory_order_relaxed)) {
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-    PoiseCountedAllocation();
-  }
-}
-}  // namespace
-
-#if POISE_COUNT_ALLOCATIONS
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void __libc_free(void* p);
-
-void* malloc(std::size_t size) noexcept {
-  Count();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) noexcept {
-  Count();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) noexcept {
-  Count();
-  return __libc_realloc(p, size);
-}
-void free(void* p) noexcept { __libc_free(p); }
-}  // extern "C"
-
-namespace {
-void* CountedNew(std::size_t size) {
-  Count();
-  void* p = __libc_malloc(size == 0 ? 1 : size);
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-void* CountedAlignedNew(std::size_t size, std::align_val_t align) {
-  Count();
-  void* p = nullptr;
-  if (posix_memalign(&p, static_cast<std::size_t>(align), size == 0 ? 1 : size) != 0) {
-    throw std::bad_alloc();
-  }
-  return p;
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return CountedNew(size); }
-void* operator new[](std::size_t size) { return CountedNew(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  Count();
-  return __libc_malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  Count();
-  return __libc_malloc(size == 0 ? 1 : size);
-}
-void* operator new(std::size_t size, std::align_val_t a) { return CountedAlignedNew(size, a); }
-void* operator new[](std::size_t size, std::align_val_t a) { return CountedAlignedNew(size, a); }
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
-#endif  // POISE_COUNT_ALLOCATIONS
+#include "support/allocation_counter.h"
 
 namespace poise::control {
 namespace {
 
-// Counts heap allocations between construction and Stop().
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~AllocationCounter() { g_counting = false; }
-  long Stop() {
-    g_counting = false;
-    return g_allocations.load();
-  }
-};
-
-constexpr bool kCounting = POISE_COUNT_ALLOCATIONS != 0;
-constexpr const char* kNotCounted = "allocations are not counted under a sanitizer";
+using testing::AllocationCounter;
+constexpr bool kCounting = testing::kCountingAllocations;
+using testing::kNotCounted;
 
 // The counter sees both allocation paths, so the tests below can fail.
 TEST(AllocationCounterTest, SeesOperatorNewAndEigenMalloc) {

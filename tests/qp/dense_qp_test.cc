@@ -18,59 +18,10 @@
 #include "poise/qp/kkt.h"
 #include "qp/qp_test_problems.h"
 
-namespace {
+// counts every heap allocation made while g_counting is set (malloc and operator new)
+#include "support/allocation_counter.h"
 
-// counts heap allocations made while g_counting is set.
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-
-void CountAllocation() {
-  if (g_counting.load(std::memory_order_relaxed)) {
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-  }
-}
-
-}  // namespace
-
-// every malloc of the process (Eigen allocates with std::malloc, not operator new) is counted
-// by interposing glibc's allocator entry points; AddressSanitizer owns them, so under it only
-// operator new and Eigen's own check remain.
-#if !defined(__SANITIZE_ADDRESS__) && defined(__GLIBC__)
-constexpr bool kCountsMalloc = true;
-extern "C" {
-void* __libc_malloc(std::size_t size) noexcept;
-void* __libc_calloc(std::size_t count, std::size_t size) noexcept;
-void* __libc_realloc(void* ptr, std::size_t size) noexcept;
-
-void* malloc(std::size_t size) noexcept {
-  CountAllocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  CountAllocation();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* ptr, std::size_t size) noexcept {
-  CountAllocation();
-  return __libc_realloc(ptr, size);
-}
-}
-#else
-constexpr bool kCountsMalloc = false;
-#endif
-
-// operator new is counted on its own as well, which also covers AddressSanitizer builds.
-// noinline keeps GCC from pairing an inlined malloc with free at call sites of delete.
-__attribute__((noinline)) void* operator new(std::size_t size) {
-  CountAllocation();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-__attribute__((noinline)) void* operator new[](std::size_t size) { return operator new(size); }
-__attribute__((noinline)) void operator delete(void* p) noexcept { std::free(p); }
-__attribute__((noinline)) void operator delete[](void* p) noexcept { std::free(p); }
-__attribute__((noinline)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-__attribute__((noinline)) void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+constexpr bool kCountsMalloc = poise::testing::kCountingAllocations;
 
 namespace poise::qp {
 namespace {
@@ -772,6 +723,7 @@ long AllocationsInSolve(DenseQpSolver& solver, const Qp& p, Eigen::VectorXd* x, 
 }
 
 TEST(DenseQpTest, SolveDoesNotAllocate) {
+  if (!kCountsMalloc) GTEST_SKIP() << poise::testing::kNotCounted;
   // the counter works: a std::vector (operator new) and, when malloc is interposed, an Eigen
   // vector (std::malloc) allocated inside the window are seen.
   g_allocations = 0;
@@ -782,7 +734,7 @@ TEST(DenseQpTest, SolveDoesNotAllocate) {
     ASSERT_EQ(probe.size(), static_cast<size_t>(eigen_probe.size()));
   }
   g_counting = false;
-  ASSERT_GE(g_allocations, kCountsMalloc ? 2 : 1);
+  ASSERT_GE(g_allocations, 2);
 
   std::mt19937 rng(22);
   struct Size {
