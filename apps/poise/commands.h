@@ -34,7 +34,8 @@ void AddLimitOptions(CLI::App* cmd, LimitArgs* args);
 void ValidateLimitOptions(const sim::PushLimitOptions& options);
 // "0.1" -> 0.1 s, "sustained" -> infinity; throws std::invalid_argument.
 double ParseDuration(const std::string& text);
-sim::PushKind ParseKind(const std::string& text);
+// Writes text to the file; throws std::runtime_error naming it if it cannot be written.
+void WriteTextFile(const std::string& path, const std::string& text);
 extern const char* kRecoveryHelp;
 
 }  // namespace poise::app

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -22,12 +21,6 @@ double ParseDuration(const std::string& text) {
     throw std::invalid_argument("duration '" + text + "': expected seconds > 0 or 'sustained'");
   }
   return v;
-}
-
-sim::PushKind ParseKind(const std::string& text) {
-  if (text == "force") return sim::PushKind::kForce;
-  if (text == "torque") return sim::PushKind::kTorque;
-  throw std::invalid_argument("push kind '" + text + "': expected force or torque");
 }
 
 void AddLimitOptions(CLI::App* cmd, LimitArgs* a) {
@@ -71,7 +64,7 @@ int RunPushLimit(const PushLimitArgs& a) {
   const control::Preset preset =
       mujoco::FindPreset(config, a.preset.empty() ? config.default_preset : a.preset);
   sim::PushTrial trial;
-  trial.kind = ParseKind(a.kind);
+  trial.kind = sim::ParsePushKind(a.kind);
   trial.direction = sim::ParseDirection(a.direction);
   trial.duration = ParseDuration(a.duration);
   trial.body = a.body;
@@ -82,9 +75,7 @@ int RunPushLimit(const PushLimitArgs& a) {
     if (a.json == "-") {
       std::fputs(text.c_str(), stdout);
     } else {
-      std::ofstream out(a.json);
-      if (!out) throw std::runtime_error("cannot write '" + a.json + "'");
-      out << text;
+      WriteTextFile(a.json, text);
     }
   }
   return kExitOk;

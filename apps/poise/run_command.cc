@@ -24,6 +24,12 @@ std::string DefaultRobotConfig() {
   return std::string(POISE_SOURCE_DIR) + "/" + local;
 }
 
+void WriteTextFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << text;
+}
+
 namespace {
 
 struct RunArgs {
@@ -36,12 +42,6 @@ struct RunArgs {
   std::string summary;
   bool quiet = false;
 };
-
-void WriteFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  out << text << '\n';
-}
 
 int Run(const RunArgs& a) {
   const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.robot);
@@ -59,7 +59,7 @@ int Run(const RunArgs& a) {
     if (log) log->Write(r);
   });
   const std::string json = sim::ToJson(summary);
-  if (!a.summary.empty()) WriteFile(a.summary, json);
+  if (!a.summary.empty()) WriteTextFile(a.summary, json + "\n");
   if (!a.quiet) {
     std::fputs(sim::ToText(summary).c_str(), stdout);
     if (!a.log.empty()) std::printf("log: %s\n", a.log.c_str());

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -21,12 +20,11 @@ namespace poise::app {
 
 namespace {
 
+// Writes the file, creating its folder first (outputs default to out/).
 void WriteText(const std::string& path, const std::string& text) {
   const std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  out << text;
+  WriteTextFile(path, text);
 }
 
 std::string DurationLabel(double T) {

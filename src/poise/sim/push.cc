@@ -9,6 +9,12 @@ namespace poise::sim {
 
 const char* ToString(PushKind k) { return k == PushKind::kForce ? "force" : "torque"; }
 
+PushKind ParsePushKind(const std::string& text) {
+  if (text == ToString(PushKind::kForce)) return PushKind::kForce;
+  if (text == ToString(PushKind::kTorque)) return PushKind::kTorque;
+  throw std::invalid_argument("push kind '" + text + "': expected force or torque");
+}
+
 double ParseNumber(const std::string& text, const std::string& what) {
   size_t used = 0;
   double v = 0;
@@ -81,11 +87,9 @@ Push ParsePush(const std::string& spec) {
   const std::vector<std::string> fields = Split(spec, ',');
   if (fields.empty()) throw std::invalid_argument(what + ": empty");
   Push p;
-  if (fields[0] == "force") {
-    p.kind = PushKind::kForce;
-  } else if (fields[0] == "torque") {
-    p.kind = PushKind::kTorque;
-  } else {
+  try {
+    p.kind = ParsePushKind(fields[0]);
+  } catch (const std::invalid_argument&) {
     throw std::invalid_argument(what + ": must start with 'force' or 'torque'");
   }
   bool has_mag = false, has_start = false, has_dur = false, has_dir = false;

@@ -32,6 +32,9 @@ Push ParsePush(const std::string& spec);
 // Throws std::invalid_argument when a field is non-finite or out of range.
 void ValidatePush(const Push& push, const std::string& what);
 
+// "force" or "torque"; throws std::invalid_argument "push kind '<text>': ...".
+PushKind ParsePushKind(const std::string& text);
+
 // The whole text as a number ("inf" and "nan" included); throws std::invalid_argument
 // "<what>: '<text>' is not a number".
 double ParseNumber(const std::string& text, const std::string& what);
