@@ -46,8 +46,12 @@
       <joint armature="0.005"/>
     </default>
     <!-- Colliding geoms: contype 1 / conaffinity 0, so they only touch the floor (conaffinity 1). -->
+    <!-- solimp 0.99-0.999 (MuJoCo's default 0.9-0.95): a harder contact impedance, so that a
+         held tangential load does not make the soles creep (soft friction slips at a speed
+         proportional to the load otherwise: 4 mm/s at 2.5 N on a lightly loaded sole). -->
     <default class="collider">
-      <geom contype="1" conaffinity="0" condim="3" friction="0.9 0.005 0.0001"/>
+      <geom contype="1" conaffinity="0" condim="3" friction="0.9 0.005 0.0001"
+            solimp="0.99 0.999 0.001"/>
     </default>
   </default>
 
@@ -57,7 +61,8 @@
     <light name="fill" pos="-1.5 1.5 2.5" dir="0.5 -0.5 -1" directional="true" castshadow="false"
            diffuse="0.25 0.25 0.25" specular="0 0 0"/>
     <geom name="floor" type="plane" size="0 0 0.05" pos="0 0 0" material="grid"
-          contype="1" conaffinity="1" condim="3" friction="0.9 0.005 0.0001"/>
+          contype="1" conaffinity="1" condim="3" friction="0.9 0.005 0.0001"
+          solimp="0.99 0.999 0.001"/>
 
     <body name="torso" pos="0 0 0.54">
       <freejoint name="root"/>

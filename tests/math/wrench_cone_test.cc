@@ -1,10 +1,13 @@
-// The sole's wrench cone rows: unilateral, friction pyramid, centre of pressure in the sole.
+// The sole's contact wrench cone rows: friction pyramid, centre of pressure in the sole, yaw
+// torsion; checked against the cone spanned by the corner forces' friction pyramids.
 
 #include "poise/math/wrench_cone.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <array>
 #include <random>
 #include <set>
 #include <string>
@@ -52,6 +55,9 @@ std::vector<int> ViolatedRows(const RowValues& rows) {
 }
 
 TEST(WrenchConeTest, InteriorWrenchSatisfiesAllRows) {
+  // a force at a point strictly inside the sole, strictly inside its friction pyramid, is
+  // the same force split over the four corners by bilinear weights, each share strictly
+  // inside its corner's pyramid: strictly inside the cone
   const SoleLimits sole = TestSole();
   const ConeRows C = SoleConeRows(sole);
   std::mt19937 rng(41);
@@ -60,8 +66,7 @@ TEST(WrenchConeTest, InteriorWrenchSatisfiesAllRows) {
   for (int trial = 0; trial < 200; ++trial) {
     const double f_z = fz(rng);
     const Eigen::Vector3d f(unit(rng) * sole.mu * f_z, unit(rng) * sole.mu * f_z, f_z);
-    const Vector6d w =
-        PointForce(unit(rng) * sole.half_length, unit(rng) * sole.half_width, f, 10.0 * unit(rng));
+    const Vector6d w = PointForce(unit(rng) * sole.half_length, unit(rng) * sole.half_width, f);
     const RowValues rows = C * w;
     EXPECT_GT(rows.minCoeff(), 0.0) << "trial " << trial << ": " << rows.transpose();
   }
@@ -107,21 +112,113 @@ TEST(WrenchConeTest, EachRowIsViolatedJustOutsideItsFace) {
   // the eight faces are eight different rows
   EXPECT_EQ(rows_hit.size(), 8u);
 
-  // pulling on the ground: every row has f_z in it, so all are violated; the remaining row is
-  // the unilateral one, the only one that a pulling wrench with zero tangential load breaks
-  // while no face above does
+  // pulling on the ground breaks every friction row
   const RowValues pulling = C * PointForce(0, 0, Eigen::Vector3d(0, 0, -1.0));
-  EXPECT_LT(pulling.maxCoeff(), 0.0) << pulling.transpose();
-  int unilateral = -1;
-  for (int i = 0; i < kSoleConeRows; ++i) {
-    if (!rows_hit.count(i)) unilateral = i;
-  }
-  ASSERT_GE(unilateral, 0);
-  Vector6d e_z = Vector6d::Zero();
-  e_z(2) = 1.0;
-  EXPECT_EQ(C.row(unilateral), e_z.transpose());
+  for (int i = 0; i < 4; ++i) EXPECT_LT(pulling(i), 0.0) << "row " << i;
   // no load at all lies on every face
   EXPECT_EQ((C * Vector6d::Zero()).norm(), 0.0);
+}
+
+// The cone's extreme rays: at each of the four corners, the four edges (+-mu, +-mu, 1) of
+// its friction pyramid, as wrenches about the sole centre.
+std::vector<Vector6d> CornerGenerators(const SoleLimits& sole) {
+  std::vector<Vector6d> g;
+  for (const double cx : {1.0, -1.0}) {
+    for (const double cy : {1.0, -1.0}) {
+      for (const double ex : {1.0, -1.0}) {
+        for (const double ey : {1.0, -1.0}) {
+          g.push_back(PointForce(cx * sole.half_length, cy * sole.half_width,
+                                 Eigen::Vector3d(ex * sole.mu, ey * sole.mu, 1.0)));
+        }
+      }
+    }
+  }
+  return g;
+}
+
+// Any four corner forces inside their pyramids give a wrench on or inside every row.
+TEST(WrenchConeTest, CornerForcesSatisfyEveryRow) {
+  const SoleLimits sole = TestSole();
+  const ConeRows C = SoleConeRows(sole);
+  std::mt19937 rng(44);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> load(0.0, 200.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    Vector6d w = Vector6d::Zero();
+    for (const double cx : {1.0, -1.0}) {
+      for (const double cy : {1.0, -1.0}) {
+        const double f_z = trial % 5 == 0 && cx > 0 ? 0.0 : load(rng);  // some corners unloaded
+        // every fifth trial puts the tangential force on the pyramid's edge
+        const double s = trial % 5 == 1 ? 1.0 : unit(rng);
+        const Eigen::Vector3d f(s * sole.mu * f_z, (trial % 5 == 1 ? -1.0 : unit(rng)) * sole.mu * f_z, f_z);
+        w += PointForce(cx * sole.half_length, cy * sole.half_width, f);
+      }
+    }
+    const RowValues rows = C * w;
+    // the rows scale with 200 N x O(1): rounding-level slack
+    EXPECT_GE(rows.minCoeff(), -1e-12 * 800.0) << "trial " << trial << ": " << rows.transpose();
+  }
+}
+
+// The rows are exactly the facets of the cone spanned by the 16 corner generators: every
+// hyperplane through 5 independent generators with all 16 on one side is a row, and every
+// row is such a hyperplane. So the rows are neither looser (a wrench MuJoCo's corners could
+// not produce) nor tighter (a producible one refused) than the corners allow.
+TEST(WrenchConeTest, RowsAreTheFacetsOfTheCornerForceCone) {
+  const SoleLimits sole = TestSole();
+  const ConeRows C = SoleConeRows(sole);
+  const std::vector<Vector6d> g = CornerGenerators(sole);
+  const int n = static_cast<int>(g.size());
+  // generator entries are O(1); a normal of unit length has c.g = 0 to rounding
+  constexpr double kOnFace = 1e-10;
+  std::vector<Vector6d> facets;
+  std::array<int, 5> pick{};
+  for (pick[0] = 0; pick[0] < n; ++pick[0])
+    for (pick[1] = pick[0] + 1; pick[1] < n; ++pick[1])
+      for (pick[2] = pick[1] + 1; pick[2] < n; ++pick[2])
+        for (pick[3] = pick[2] + 1; pick[3] < n; ++pick[3])
+          for (pick[4] = pick[3] + 1; pick[4] < n; ++pick[4]) {
+            Eigen::Matrix<double, 5, 6> M;
+            for (int r = 0; r < 5; ++r) M.row(r) = g[pick[r]].transpose();
+            Eigen::FullPivLU<Eigen::Matrix<double, 5, 6>> lu(M);
+            if (lu.rank() != 5) continue;
+            Vector6d c = lu.kernel().col(0).normalized();
+            double lo = 0, hi = 0;
+            for (const Vector6d& gi : g) {
+              lo = std::min(lo, c.dot(gi));
+              hi = std::max(hi, c.dot(gi));
+            }
+            if (lo < -kOnFace && hi > kOnFace) continue;  // generators on both sides
+            if (lo < -kOnFace) c = -c;
+            bool known = false;
+            for (const Vector6d& f : facets) known = known || (f - c).norm() < 1e-9;
+            if (!known) facets.push_back(c);
+          }
+  EXPECT_EQ(facets.size(), static_cast<size_t>(kSoleConeRows));
+  for (int i = 0; i < kSoleConeRows; ++i) {
+    const Vector6d row = C.row(i).transpose().normalized();
+    bool found = false;
+    for (const Vector6d& f : facets) found = found || (f - row).norm() < 1e-9;
+    EXPECT_TRUE(found) << "row " << i << " is not a facet: " << C.row(i);
+  }
+}
+
+// Torsion: a pure yaw moment needs friction; at the sole centre with no tangential load the
+// largest is mu (X + Y) f_z, and a tangential force uses up part of it.
+TEST(WrenchConeTest, TorsionLimit) {
+  const SoleLimits sole = TestSole();
+  const ConeRows C = SoleConeRows(sole);
+  const double f_z = 100.0;
+  const double m_max = sole.mu * (sole.half_length + sole.half_width) * f_z;
+  for (const double sign : {1.0, -1.0}) {
+    EXPECT_GE((C * PointForce(0, 0, {0, 0, f_z}, sign * kInside * m_max)).minCoeff(), 0.0);
+    EXPECT_LT((C * PointForce(0, 0, {0, 0, f_z}, sign * kOutside * m_max)).minCoeff(), 0.0);
+    // half the friction used along x leaves mu (X + Y / 2) f_z of torsion
+    const double m_left = sole.mu * (sole.half_length + 0.5 * sole.half_width) * f_z;
+    const Eigen::Vector3d f(0.5 * sole.mu * f_z, 0, f_z);
+    EXPECT_GE((C * PointForce(0, 0, f, sign * kInside * m_left)).minCoeff(), 0.0);
+    EXPECT_LT((C * PointForce(0, 0, f, sign * kOutside * m_left)).minCoeff(), 0.0);
+  }
 }
 
 // C_W w_W = C_S w_S with w_S = (R^T f_W; R^T m_W).

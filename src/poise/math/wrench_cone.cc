@@ -4,19 +4,28 @@ namespace poise::math {
 
 Eigen::Matrix<double, kSoleConeRows, 6> SoleConeRows(const SoleLimits& sole) {
   const double mu = sole.mu;
-  const double a = sole.half_length;
-  const double b = sole.half_width;
+  const double X = sole.half_length;
+  const double Y = sole.half_width;
   Eigen::Matrix<double, kSoleConeRows, 6> C;
   // columns: f_x f_y f_z m_x m_y m_z
-  C << 0, 0, 1, 0, 0, 0,      // f_z >= 0
-      -1, 0, mu, 0, 0, 0,     // mu f_z - f_x >= 0
-      1, 0, mu, 0, 0, 0,      // mu f_z + f_x >= 0
-      0, -1, mu, 0, 0, 0,     // mu f_z - f_y >= 0
-      0, 1, mu, 0, 0, 0,      // mu f_z + f_y >= 0
-      0, 0, b, -1, 0, 0,      // b f_z - m_x >= 0   (cop_y = m_x / f_z <= b)
-      0, 0, b, 1, 0, 0,       // b f_z + m_x >= 0
-      0, 0, a, 0, -1, 0,      // a f_z - m_y >= 0   (cop_x = -m_y / f_z >= -a)
-      0, 0, a, 0, 1, 0;       // a f_z + m_y >= 0
+  C.row(0) << -1, 0, mu, 0, 0, 0;   // mu f_z - f_x >= 0
+  C.row(1) << 1, 0, mu, 0, 0, 0;    // mu f_z + f_x >= 0
+  C.row(2) << 0, -1, mu, 0, 0, 0;   // mu f_z - f_y >= 0
+  C.row(3) << 0, 1, mu, 0, 0, 0;    // mu f_z + f_y >= 0
+  C.row(4) << 0, 0, Y, -1, 0, 0;    // Y f_z - m_x >= 0   (cop_y = m_x / f_z <= Y)
+  C.row(5) << 0, 0, Y, 1, 0, 0;     // Y f_z + m_x >= 0
+  C.row(6) << 0, 0, X, 0, -1, 0;    // X f_z - m_y >= 0   (cop_x = -m_y / f_z >= -X)
+  C.row(7) << 0, 0, X, 0, 1, 0;     // X f_z + m_y >= 0
+  // torsion: for each sign pair (s, t)
+  //   m_z + mu (X + Y) f_z - s (Y f_x - mu m_x) - t (X f_y - mu m_y) >= 0
+  //  -m_z + mu (X + Y) f_z - s (Y f_x + mu m_x) - t (X f_y + mu m_y) >= 0
+  int r = 8;
+  for (const double s : {1.0, -1.0}) {
+    for (const double t : {1.0, -1.0}) {
+      C.row(r++) << -s * Y, -t * X, mu * (X + Y), s * mu, t * mu, 1;
+      C.row(r++) << -s * Y, -t * X, mu * (X + Y), -s * mu, -t * mu, -1;
+    }
+  }
   return C;
 }
 

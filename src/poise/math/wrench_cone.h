@@ -1,6 +1,7 @@
 #pragma once
 // Linear inequalities C w >= 0 that keep a contact wrench w = (f; m) transmittable by a
-// flat rectangular sole: unilateral, friction pyramid, centre of pressure inside the sole.
+// flat rectangular sole: unilateral, friction pyramid, centre of pressure inside the sole,
+// and the yaw torsion the sole's friction can resist.
 
 #include <Eigen/Core>
 
@@ -16,11 +17,20 @@ struct SoleLimits {
   double half_width = 0;    // half the sole width along y, m
 };
 
-// Rows of the sole's wrench cone acting on the wrench expressed in S:
-//     f_z >= 0,  |f_x| <= mu f_z,  |f_y| <= mu f_z,
-//     |m_x| <= half_width f_z,  |m_y| <= half_length f_z    (centre of pressure in the sole)
-// as kSoleConeRows rows of C with C (f_S; m_S) >= 0.
-inline constexpr int kSoleConeRows = 9;
+// Rows of the sole's contact wrench cone acting on the wrench (f; m) expressed in S, about
+// the sole centre: the wrenches that four point forces at the sole's corners, each inside its
+// own friction pyramid (|f_x|, |f_y| <= mu f_z), can sum to. With X, Y the half length and
+// half width:
+//     |f_x| <= mu f_z,  |f_y| <= mu f_z,                 (friction; implies f_z >= 0)
+//     |m_x| <= Y f_z,   |m_y| <= X f_z,                  (centre of pressure in the sole)
+//     m_z >= -mu (X + Y) f_z + |Y f_x - mu m_x| + |X f_y - mu m_y|,   (yaw torsion)
+//     m_z <=  mu (X + Y) f_z - |Y f_x + mu m_x| - |X f_y + mu m_y|,
+// the absolute values expanded into four rows each: kSoleConeRows rows of C with
+// C (f_S; m_S) >= 0. This is the closed form of Caron, Pham and Nakamura, "Stability of
+// surface contacts for humanoid robots" (ICRA 2015); tests/math/wrench_cone_test.cc checks
+// it against the facets of the cone spanned by the corner pyramids' edges. It matches how
+// MuJoCo touches a box sole on a plane (corner points, pyramidal friction).
+inline constexpr int kSoleConeRows = 16;
 Eigen::Matrix<double, kSoleConeRows, 6> SoleConeRows(const SoleLimits& sole);
 
 // The same rows acting on the wrench expressed in world W, for a contact frame with
