@@ -2,6 +2,7 @@
 // invalid states, configuration errors and actuator limits.
 
 #include "poise/control/balance_controller.h"
+#include "poise/control/inverse_dynamics.h"
 
 #include <gtest/gtest.h>
 
@@ -60,7 +61,9 @@ class BalanceControllerTest : public ::testing::Test {
     for (int k = 0; k < info_.nu; ++k) {
       s.q_joint(k) += scale * 0.5 * u(rng_);
       s.v_joint(k) = scale * 3.0 * u(rng_);
+      s.v(6 + k) = s.v_joint(k);
     }
+    for (int i = 0; i < 6; ++i) s.v(i) = scale * u(rng_);
     s.J_WCom = testing::RandomMatrix(rng_, 3, info_.nv, scale);
     for (ContactState& c : s.contacts) {
       c.J_WC = testing::RandomMatrix(rng_, 6, info_.nv, scale);
@@ -174,7 +177,15 @@ TEST_F(BalanceControllerTest, BalanceTickChainsTheThreeSteps) {
     distributor->Distribute(F_d, testing::ContactMapOf(s), s, &r);
     EXPECT_LT((cmd.distribution.wrenches - r.wrenches).norm(), kChainRelTol * r.wrenches.norm());
     Eigen::VectorXd tau(info_.nv);
-    ContactWrenchesToTorques(s, r.wrenches, &tau);
+    if (preset.torque_mapping == TorqueMapping::kInverseDynamics) {
+      // the same history as the controller's: captured and computed once at state_
+      InverseDynamics id(info_);
+      id.Capture(state_);
+      id.Compute(preset, state_, r.wrenches, &tau);
+      id.Compute(preset, s, r.wrenches, &tau);
+    } else {
+      ContactWrenchesToTorques(s, r.wrenches, &tau);
+    }
     for (int k = 0; k < info_.nu; ++k) tau(6 + k) -= preset.joint_damping * s.v_joint(k);
     EXPECT_LT((cmd.tau - tau).norm(), kChainRelTol * tau.norm());
   }
@@ -192,6 +203,9 @@ TEST_F(BalanceControllerTest, NonFiniteStateGivesInvalidStateAndZeroCtrl) {
       {"w_WB", [](RobotState* s, double x) { s->w_WB.x() = x; }},
       {"q_joint", [](RobotState* s, double x) { s->q_joint(7) = x; }},
       {"v_joint", [](RobotState* s, double x) { s->v_joint(3) = x; }},
+      {"v", [](RobotState* s, double x) { s->v(4) = x; }},
+      {"M", [](RobotState* s, double x) { s->M(9, 2) = x; }},
+      {"h", [](RobotState* s, double x) { s->h(13) = x; }},
       {"left p_WC", [](RobotState* s, double x) { s->contacts[0].p_WC.x() = x; }},
       {"right R_WC", [](RobotState* s, double x) { s->contacts[1].R_WC(1, 2) = x; }},
       {"right J_WC", [](RobotState* s, double x) { s->contacts[1].J_WC(5, 17) = x; }},

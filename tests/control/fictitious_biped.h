@@ -1,7 +1,7 @@
 #pragma once
 // A hand-built, MuJoCo-free biped for the control tests: nv = 18 (free base + 12 joints),
 // nu = 12 with actuator k driving velocity 6 + k, two feet at +-0.1 m in y under a COM
-// 0.4 m up, Jacobians drawn from a seeded generator.
+// 0.4 m up, Jacobians, inertia and bias forces drawn from a seeded generator.
 //
 // The two feet deliberately differ (friction, sole size), so that a contact mixed up with
 // the other one shows in the tests.
@@ -93,6 +93,11 @@ inline control::RobotState MakeBipedState(const control::RobotInfo& info, std::m
   for (control::ContactState& c : state.contacts) {
     c.J_WC = RandomMatrix(rng, 6, info.nv, 0.5);
   }
+  // a symmetric positive definite inertia, bias forces of gravity's order
+  const Eigen::MatrixXd B = RandomMatrix(rng, info.nv, info.nv, 0.3);
+  state.M = B * B.transpose() + 0.5 * Eigen::MatrixXd::Identity(info.nv, info.nv);
+  state.h = RandomMatrix(rng, info.nv, 1, 50.0);
+  state.h(2) = kBipedMass * info.gravity;  // the base's vertical row carries the weight
   return state;
 }
 

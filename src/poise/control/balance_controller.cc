@@ -79,7 +79,8 @@ BalanceController::BalanceController(RobotInfo info, Preset preset, SettleConfig
     : info_(std::move(info)),
       preset_(std::move(preset)),
       settle_(settle),
-      capture_point_(info_) {
+      capture_point_(info_),
+      inverse_dynamics_(info_) {
   ValidateInfo(info_);
   ValidatePreset(preset_);
   ValidateSettle(settle_);
@@ -142,6 +143,7 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
       targets_.p_WCom = state.p_WCom;
       targets_.q_WB = state.q_WB.normalized();
       targets_.w_WB.setZero();
+      inverse_dynamics_.Capture(state);
       balancing_ = true;
     }
     cmd->phase = Phase::kBalance;
@@ -164,7 +166,11 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
       cmd->status = ControlStatus::kNoContact;
     }
     // step 3: torques, plus optional joint damping
-    ContactWrenchesToTorques(state, cmd->distribution.wrenches, &cmd->tau);
+    if (preset_.torque_mapping == TorqueMapping::kInverseDynamics) {
+      inverse_dynamics_.Compute(preset_, state, cmd->distribution.wrenches, &cmd->tau);
+    } else {
+      ContactWrenchesToTorques(state, cmd->distribution.wrenches, &cmd->tau);
+    }
     for (int k = 0; k < info_.nu; ++k) {
       cmd->tau(info_.actuated_dof[k]) -= preset_.joint_damping * state.v_joint(k);
     }

@@ -4,7 +4,8 @@
 //   settle   joint PD to the standing keyframe (report Fig. 3), then capture the targets
 //   step 1   desired COM wrench F_d (eq. 3-5)
 //   step 2   contact wrenches F_c with G F_c ~ F_d (eq. 9-13)
-//   step 3   joint torques tau = -sum J_i^T F_i (eq. 14), clamped to the actuator limits
+//   step 3   joint torques tau = -sum J_i^T F_i (eq. 14), or by whole-body inverse
+//            dynamics with the feet held; clamped to the actuator limits
 
 #include <memory>
 
@@ -12,6 +13,7 @@
 
 #include "poise/control/capture_point.h"
 #include "poise/control/distributor.h"
+#include "poise/control/inverse_dynamics.h"
 #include "poise/control/preset.h"
 #include "poise/control/robot_state.h"
 #include "poise/control/wrench_law.h"
@@ -79,6 +81,7 @@ class BalanceController {
   SettleConfig settle_;
   std::unique_ptr<WrenchDistributor> distributor_;
   CapturePointLaw capture_point_;
+  InverseDynamics inverse_dynamics_;
   BalanceTargets targets_;
   bool balancing_ = false;
   // workspace

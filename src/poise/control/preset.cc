@@ -15,6 +15,14 @@ const char* ToString(Distribution d) {
   return "?";
 }
 
+const char* ToString(TorqueMapping t) {
+  switch (t) {
+    case TorqueMapping::kJacobianTranspose: return "jacobian-transpose";
+    case TorqueMapping::kInverseDynamics: return "inverse-dynamics";
+  }
+  return "?";
+}
+
 namespace {
 
 // The report's step 1 gains as printed in its Fig. 5.
@@ -67,6 +75,11 @@ std::vector<Preset> BuiltinPresets() {
   qp.mu = 0;
   qp.friction_margin = 0.8;
   qp.joint_damping = 0.1;
+  qp.torque_mapping = TorqueMapping::kInverseDynamics;
+  qp.foot_hold_kp = 400.0;
+  qp.foot_hold_kd = 40.0;
+  qp.posture_kp = 100.0;
+  qp.posture_kd = 20.0;
   presets.push_back(qp);
 
   return presets;
@@ -116,6 +129,10 @@ void ValidatePreset(const Preset& p) {
   CheckNonNegative(p.name, "mu", p.mu);
   CheckNonNegative(p.name, "joint_damping", p.joint_damping);
   CheckNonNegative(p.name, "dcm_gain", p.dcm_gain);
+  CheckNonNegative(p.name, "foot_hold_kp", p.foot_hold_kp);
+  CheckNonNegative(p.name, "foot_hold_kd", p.foot_hold_kd);
+  CheckNonNegative(p.name, "posture_kp", p.posture_kp);
+  CheckNonNegative(p.name, "posture_kd", p.posture_kd);
   if (!std::isfinite(p.friction_margin) || p.friction_margin <= 0 || p.friction_margin > 1) {
     throw std::invalid_argument("preset '" + p.name +
                                 "': friction_margin must be in (0, 1], got " +

@@ -18,6 +18,13 @@ enum class Distribution {
 };
 const char* ToString(Distribution d);
 
+// How step 3 turns the planned contact wrenches into joint torques.
+enum class TorqueMapping {
+  kJacobianTranspose,  // tau = -sum_i J_i^T F_i with COM-relative Jacobians (report eq. 14)
+  kInverseDynamics,    // whole-body inverse dynamics with held feet (inverse_dynamics.h)
+};
+const char* ToString(TorqueMapping t);
+
 struct Preset {
   std::string name;
   std::string description;
@@ -42,6 +49,14 @@ struct Preset {
   double dcm_gain = 0;
   // joint velocity damping added to the step 3 torques, N m s/rad (0 = none, as the report)
   double joint_damping = 0;
+  // step 3
+  TorqueMapping torque_mapping = TorqueMapping::kJacobianTranspose;
+  // inverse dynamics only: the hold on each active foot's pose, as acceleration gains
+  // (1/s^2, 1/s), and the joint posture reference in the null space of the contacts
+  double foot_hold_kp = 0;
+  double foot_hold_kd = 0;
+  double posture_kp = 0;
+  double posture_kd = 0;
 };
 
 // The presets poise ships: report-pinv, report-qp (both the report's values as printed),

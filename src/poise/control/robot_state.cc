@@ -12,6 +12,9 @@ void RobotState::Resize(const RobotInfo& info) {
   J_WCom.setZero(3, info.nv);
   q_joint.setZero(info.nu);
   v_joint.setZero(info.nu);
+  v.setZero(info.nv);
+  M.setIdentity(info.nv, info.nv);
+  h.setZero(info.nv);
   contacts.resize(info.contacts.size());
   for (ContactState& c : contacts) c.J_WC.setZero(6, info.nv);
 }
@@ -19,7 +22,8 @@ void RobotState::Resize(const RobotInfo& info) {
 bool RobotState::IsValid() const {
   bool ok = std::isfinite(time) && p_WCom.allFinite() && v_WCom.allFinite() &&
             J_WCom.allFinite() && q_WB.coeffs().allFinite() && w_WB.allFinite() &&
-            q_joint.allFinite() && v_joint.allFinite();
+            q_joint.allFinite() && v_joint.allFinite() && v.allFinite() && M.allFinite() &&
+            h.allFinite();
   for (const ContactState& c : contacts) {
     ok = ok && c.p_WC.allFinite() && c.R_WC.allFinite() && c.J_WC.allFinite();
   }

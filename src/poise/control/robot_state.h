@@ -54,6 +54,12 @@ struct RobotState {
   Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();   // base angular velocity, in W
   Eigen::VectorXd q_joint;                          // (nu) actuated joint positions
   Eigen::VectorXd v_joint;                          // (nu) actuated joint velocities
+  Eigen::VectorXd v;                                // (nv) generalized velocity
+  // rigid-body dynamics M(q) vdot + h(q, v) = S^T tau + sum_i J_i^T F_i, for the
+  // inverse-dynamics torque mapping: h holds gravity, Coriolis and centrifugal forces less
+  // the model's passive joint forces (damping, springs)
+  MatrixXdR M;                                      // (nv x nv) joint-space inertia
+  Eigen::VectorXd h;                                // (nv)
   std::vector<ContactState> contacts;               // (m)
 
   void Resize(const RobotInfo& info);

@@ -161,7 +161,11 @@ void Robot::ExtractState(mjData* d, control::RobotState* s) const {
   s->p_WCom = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * base_body_);
   mj_jacSubtreeCom(m, d, s->J_WCom.data(), base_body_);
   const Eigen::Map<const Eigen::VectorXd> qvel(d->qvel, nv);
+  s->v = qvel;
   s->v_WCom.noalias() = s->J_WCom * qvel;
+  // dynamics: qM from mj_fwdPosition, bias and passive forces from mj_fwdVelocity
+  mj_fullM(m, s->M.data(), d->qM);
+  for (int i = 0; i < nv; ++i) s->h(i) = d->qfrc_bias[i] - d->qfrc_passive[i];
   // base orientation and world angular velocity
   const mjtNum* q = d->xquat + 4 * base_body_;
   s->q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);

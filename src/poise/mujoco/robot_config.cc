@@ -106,7 +106,8 @@ void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::st
                           control::Preset* p) {
   r.CheckKeys(node, where,
               {"K_t", "D_t", "K_r", "D_r", "Q", "alpha", "mu", "friction_margin",
-               "sole_margin", "dcm_gain", "joint_damping"});
+               "sole_margin", "dcm_gain", "joint_damping", "torque_mapping", "foot_hold_kp",
+               "foot_hold_kd", "posture_kp", "posture_kd"});
   if (node["K_t"]) p->K_t = r.Gains(node["K_t"], where + ".K_t", 3);
   if (node["D_t"]) p->D_t = r.Gains(node["D_t"], where + ".D_t", 3);
   if (node["K_r"]) p->K_r = r.Gains(node["K_r"], where + ".K_r", 3);
@@ -123,6 +124,22 @@ void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::st
   if (node["dcm_gain"]) p->dcm_gain = r.NonNegative(node["dcm_gain"], where + ".dcm_gain");
   if (node["joint_damping"]) {
     p->joint_damping = r.NonNegative(node["joint_damping"], where + ".joint_damping");
+  }
+  if (node["torque_mapping"]) {
+    const std::string key = where + ".torque_mapping";
+    const std::string v = r.String(node["torque_mapping"], key);
+    if (v == control::ToString(control::TorqueMapping::kJacobianTranspose)) {
+      p->torque_mapping = control::TorqueMapping::kJacobianTranspose;
+    } else if (v == control::ToString(control::TorqueMapping::kInverseDynamics)) {
+      p->torque_mapping = control::TorqueMapping::kInverseDynamics;
+    } else {
+      r.Fail(key, "expected jacobian-transpose or inverse-dynamics, got '" + v + "'");
+    }
+  }
+  for (const auto& [name, field] :
+       {std::pair{"foot_hold_kp", &p->foot_hold_kp}, {"foot_hold_kd", &p->foot_hold_kd},
+        {"posture_kp", &p->posture_kp}, {"posture_kd", &p->posture_kd}}) {
+    if (node[name]) *field = r.NonNegative(node[name], where + "." + name);
   }
   try {
     control::ValidatePreset(*p);

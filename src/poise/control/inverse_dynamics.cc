@@ -1,0 +1,110 @@
+#include "poise/control/inverse_dynamics.h"
+
+#include <Eigen/Geometry>
+
+namespace poise::control {
+
+namespace {
+// Regularisation of the least-squares system A A^T, relative to its mean diagonal: keeps
+// the factorisation defined if contact rows are dependent (two contacts on one foot), far
+// below anything that would bend an exactly determined solution.
+constexpr double kRelativeRegularisation = 1e-10;
+// Jacobians older than this are not differenced (a reset, or a paused simulation).
+constexpr double kMaxDifferencingStep = 0.01;  // s
+}  // namespace
+
+InverseDynamics::InverseDynamics(const RobotInfo& info) : nv_(info.nv), q_home_(info.q_home) {
+  joint_of_dof_.assign(nv_, -1);
+  for (int k = 0; k < info.nu; ++k) joint_of_dof_[info.actuated_dof[k]] = k;
+  for (int i = 0; i < nv_; ++i) {
+    if (joint_of_dof_[i] < 0) unactuated_.push_back(i);
+  }
+  const int m = static_cast<int>(info.contacts.size());
+  const int nU = static_cast<int>(unactuated_.size());
+  p_hold_.assign(m, Eigen::Vector3d::Zero());
+  R_hold_.assign(m, Eigen::Matrix3d::Identity());
+  J_previous_.assign(m, MatrixXdR::Zero(6, nv_));
+  for (int k = 0; k <= m; ++k) work_.emplace_back(nU + 6 * k, nv_);
+  vdot_ref_.setZero(nv_);
+  vdot_.setZero(nv_);
+}
+
+void InverseDynamics::Capture(const RobotState& state) {
+  for (size_t i = 0; i < state.contacts.size(); ++i) {
+    p_hold_[i] = state.contacts[i].p_WC;
+    R_hold_[i] = state.contacts[i].R_WC;
+  }
+  have_previous_ = false;
+}
+
+void InverseDynamics::Compute(const Preset& preset, const RobotState& state,
+                              const Eigen::VectorXd& wrenches, Eigen::VectorXd* tau) {
+  const int m = static_cast<int>(state.contacts.size());
+  const int nU = static_cast<int>(unactuated_.size());
+  int k = 0;
+  for (const ContactState& c : state.contacts) k += c.active ? 1 : 0;
+  Workspace& w = work_[k];
+  const double dt = state.time - t_previous_;
+  const bool difference = have_previous_ && dt > 0 && dt < kMaxDifferencingStep;
+
+  // unactuated rows: M_U vdot = J_U^T F - h_U
+  for (int r = 0; r < nU; ++r) {
+    const int i = unactuated_[r];
+    w.A.row(r) = state.M.row(i);
+    double rhs = -state.h(i);
+    for (int c = 0; c < m; ++c) {
+      rhs += state.contacts[c].J_WC.col(i).dot(wrenches.segment<6>(6 * c));
+    }
+    w.b(r) = rhs;
+  }
+  // contact rows: J_i vdot = a_i - Jdot_i v, a_i from the pose hold
+  int row = nU;
+  for (int c = 0; c < m; ++c) {
+    const ContactState& cs = state.contacts[c];
+    if (cs.active) {
+      const Vector6d velocity = cs.J_WC * state.v;
+      const Eigen::AngleAxisd rotation(R_hold_[c] * cs.R_WC.transpose());
+      a_.head<3>() = preset.foot_hold_kp * (p_hold_[c] - cs.p_WC) -
+                     preset.foot_hold_kd * velocity.head<3>();
+      a_.tail<3>() = preset.foot_hold_kp * rotation.angle() * rotation.axis() -
+                     preset.foot_hold_kd * velocity.tail<3>();
+      if (difference) {
+        jdot_v_.noalias() = (cs.J_WC - J_previous_[c]) * state.v / dt;
+      } else {
+        jdot_v_.setZero();
+      }
+      w.A.middleRows<6>(row) = cs.J_WC;
+      w.b.segment<6>(row) = a_ - jdot_v_;
+      row += 6;
+    }
+    J_previous_[c] = cs.J_WC;
+  }
+  t_previous_ = state.time;
+  have_previous_ = true;
+
+  // posture reference on the joints, none on the unactuated dofs
+  for (int i = 0; i < nv_; ++i) {
+    const int j = joint_of_dof_[i];
+    vdot_ref_(i) = j < 0 ? 0.0
+                         : preset.posture_kp * (q_home_(j) - state.q_joint(j)) -
+                               preset.posture_kd * state.v_joint(j);
+  }
+  // vdot = vdot_ref + A^T (A A^T)^-1 (b - A vdot_ref)
+  w.S.noalias() = w.A * w.A.transpose();
+  const double eps = kRelativeRegularisation * w.S.diagonal().mean();
+  w.S.diagonal().array() += eps;
+  w.llt.compute(w.S);
+  w.b.noalias() -= w.A * vdot_ref_;
+  w.lambda = w.llt.solve(w.b);
+  vdot_ = vdot_ref_;
+  vdot_.noalias() += w.A.transpose() * w.lambda;
+
+  // tau = M vdot + h - sum_i J_i^T F_i
+  tau->noalias() = state.M * vdot_;
+  *tau += state.h;
+  for (int c = 0; c < m; ++c) {
+    tau->noalias() -= state.contacts[c].J_WC.transpose() * wrenches.segment<6>(6 * c);
+  }
+}
+
+}  // namespace poise::control

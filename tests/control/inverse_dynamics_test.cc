@@ -1,0 +1,121 @@
+// Whole-body inverse dynamics (step 3): the torques it returns satisfy the equations it
+// states, the foot hold and the posture reference act as documented.
+
+#include "poise/control/inverse_dynamics.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <random>
+
+#include "fictitious_biped.h"
+#include "poise/control/preset.h"
+
+namespace poise::control {
+namespace {
+
+// The solve regularises A A^T by 1e-10 of its mean diagonal, and the biped's entries are
+// O(1)-O(100): the equations hold to ~1e-8 of the right-hand side's scale.
+constexpr double kEquationRelTol = 1e-7;
+
+class InverseDynamicsTest : public ::testing::Test {
+ protected:
+  InverseDynamicsTest() {
+    state_ = testing::MakeBipedState(info_, rng_);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int i = 0; i < info_.nv; ++i) state_.v(i) = 0.3 * u(rng_);
+    for (int k = 0; k < info_.nu; ++k) state_.v_joint(k) = state_.v(6 + k);
+    wrenches_ = testing::RandomMatrix(rng_, 12, 1, 20.0);
+    wrenches_(2) = wrenches_(8) = 0.5 * testing::kBipedMass * info_.gravity;
+    preset_ = FindBuiltinPreset("qp");
+  }
+
+  // M vdot + h - sum J^T F - tau: zero on every row when tau and vdot satisfy the dynamics
+  Eigen::VectorXd DynamicsResidual(const Eigen::VectorXd& vdot, const Eigen::VectorXd& tau,
+                                   const Eigen::VectorXd& F) const {
+    Eigen::VectorXd r = state_.M * vdot + state_.h - tau;
+    for (int c = 0; c < 2; ++c) r -= state_.contacts[c].J_WC.transpose() * F.segment<6>(6 * c);
+    return r;
+  }
+
+  std::mt19937 rng_{23};
+  RobotInfo info_ = testing::MakeBipedInfo();
+  RobotState state_;
+  Eigen::VectorXd wrenches_;
+  Preset preset_;
+};
+
+TEST_F(InverseDynamicsTest, TorquesSatisfyTheDynamicsWithTheFeetHeld) {
+  InverseDynamics id(info_);
+  id.Capture(state_);  // the feet are at their hold poses: zero pose error
+  Eigen::VectorXd tau(info_.nv);
+  id.Compute(preset_, state_, wrenches_, &tau);
+  const Eigen::VectorXd& vdot = id.accelerations();
+  const double scale = state_.h.norm() + wrenches_.norm();
+  // the free base is not actuated: its rows of tau (the residual) vanish
+  EXPECT_LT(tau.head<6>().norm(), kEquationRelTol * scale) << tau.head<6>().transpose();
+  // the actuated rows are what the dynamics need, exactly (tau is built from them)
+  Eigen::VectorXd actuated = tau;
+  actuated.head<6>().setZero();
+  EXPECT_LT(DynamicsResidual(vdot, actuated, wrenches_).norm(), kEquationRelTol * scale);
+  // each held foot accelerates by -kd times its velocity (first tick: no Jdot v term)
+  for (int c = 0; c < 2; ++c) {
+    const Vector6d v = state_.contacts[c].J_WC * state_.v;
+    const Vector6d a = state_.contacts[c].J_WC * vdot;
+    EXPECT_LT((a + preset_.foot_hold_kd * v).norm(), kEquationRelTol * scale) << "contact " << c;
+  }
+}
+
+TEST_F(InverseDynamicsTest, HoldPullsADisplacedFootBack) {
+  InverseDynamics id(info_);
+  id.Capture(state_);
+  state_.v.setZero();
+  state_.v_joint.setZero();
+  const Eigen::Vector3d offset(0.01, -0.004, 0.002);
+  state_.contacts[0].p_WC += offset;
+  // and a small yaw of the right foot
+  const double yaw = 0.02;
+  state_.contacts[1].R_WC = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).matrix();
+  Eigen::VectorXd tau(info_.nv);
+  id.Compute(preset_, state_, wrenches_, &tau);
+  const Vector6d a_left = state_.contacts[0].J_WC * id.accelerations();
+  const Vector6d a_right = state_.contacts[1].J_WC * id.accelerations();
+  const double tol = kEquationRelTol * (state_.h.norm() + wrenches_.norm());
+  EXPECT_LT((a_left.head<3>() + preset_.foot_hold_kp * offset).norm(), tol);
+  EXPECT_LT(a_left.tail<3>().norm(), tol);
+  EXPECT_LT(a_right.head<3>().norm(), tol);
+  EXPECT_LT((a_right.tail<3>() - Eigen::Vector3d(0, 0, -preset_.foot_hold_kp * yaw)).norm(), tol);
+}
+
+// On one foot the equations leave the free leg's 6 dofs open: the accelerations are the
+// posture reference's nearest solution, so their difference from it is orthogonal to the
+// null space of the equations.
+TEST_F(InverseDynamicsTest, OneFootFollowsThePostureReferenceInTheNullSpace) {
+  InverseDynamics id(info_);
+  id.Capture(state_);
+  state_.contacts[1].active = false;
+  wrenches_.segment<6>(6).setZero();
+  for (int k = 0; k < info_.nu; ++k) state_.q_joint(k) += 0.05 * (k % 3 - 1);
+  Eigen::VectorXd tau(info_.nv);
+  id.Compute(preset_, state_, wrenches_, &tau);
+  const Eigen::VectorXd& vdot = id.accelerations();
+  Eigen::VectorXd vdot_ref = Eigen::VectorXd::Zero(info_.nv);
+  for (int k = 0; k < info_.nu; ++k) {
+    vdot_ref(6 + k) = preset_.posture_kp * (info_.q_home(k) - state_.q_joint(k)) -
+                      preset_.posture_kd * state_.v_joint(k);
+  }
+  // the equations: 6 base rows and the left foot's 6 rows
+  Eigen::MatrixXd A(12, info_.nv);
+  A.topRows<6>() = state_.M.topRows<6>();
+  A.bottomRows<6>() = state_.contacts[0].J_WC;
+  const Eigen::MatrixXd N = Eigen::FullPivLU<Eigen::MatrixXd>(A).kernel();
+  ASSERT_EQ(N.cols(), 6);
+  const double scale = vdot_ref.norm() + state_.h.norm();
+  EXPECT_LT((N.transpose() * (vdot - vdot_ref)).norm(), kEquationRelTol * scale);
+  EXPECT_LT(tau.head<6>().norm(), kEquationRelTol * scale);
+  // and the free leg does move towards the posture: not the zero solution
+  EXPECT_GT((N.transpose() * vdot).norm(), 0.1 * (N.transpose() * vdot_ref).norm());
+}
+
+}  // namespace
+}  // namespace poise::control
