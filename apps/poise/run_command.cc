@@ -133,6 +133,14 @@ void AddPresetsCommand(CLI::App& app, std::function<int()>* action) {
                               : fmt::format("model x {}", p.friction_margin),
                      sole, p.joint_damping);
         }
+        std::string extras;
+        if (p.dcm_gain > 0) extras += fmt::format("  capture-point gain {} 1/s", p.dcm_gain);
+        fmt::print("  torques {}{}{}\n", control::ToString(p.torque_mapping),
+                   p.torque_mapping == control::TorqueMapping::kInverseDynamics
+                       ? fmt::format("  foot hold {} / {}  posture {} / {}", p.foot_hold_kp,
+                                     p.foot_hold_kd, p.posture_kp, p.posture_kd)
+                       : "",
+                   extras);
       }
       return kExitOk;
     };

@@ -54,8 +54,14 @@ void DrawPolar(const std::vector<sim::PushLimitResult>& results,
                const std::vector<control::Preset>& presets, double T, const std::string& png) {
   const std::string data = png + ".dat";
   std::string table;
+  const auto of_this_duration = [T](const sim::PushLimitResult& r) {
+    return r.trial.duration == T || (std::isinf(r.trial.duration) && std::isinf(T));
+  };
+  // the radial scale of this duration's plot only
   double r_max = 0;
-  for (const sim::PushLimitResult& r : results) r_max = std::max({r_max, r.capacity, r.bound});
+  for (const sim::PushLimitResult& r : results) {
+    if (of_this_duration(r)) r_max = std::max({r_max, r.capacity, r.bound});
+  }
   r_max *= 1.1;
   // one block per preset (closed loop: first direction repeated), then the bound
   for (size_t p = 0; p <= presets.size(); ++p) {
@@ -63,7 +69,7 @@ void DrawPolar(const std::vector<sim::PushLimitResult>& results,
     table += "# " + name + "\n";
     std::vector<const sim::PushLimitResult*> rows;
     for (const sim::PushLimitResult& r : results) {
-      if (r.trial.duration != T && !(std::isinf(r.trial.duration) && std::isinf(T))) continue;
+      if (!of_this_duration(r)) continue;
       if (r.preset != presets[p < presets.size() ? p : 0].name) continue;
       rows.push_back(&r);
     }

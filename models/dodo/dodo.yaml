@@ -22,4 +22,4 @@ presets:
     D_r: 2
     joint_damping: 0.1
     sole_margin: 0.9
-    dcm_gain: 20
+    dcm_gain: 40

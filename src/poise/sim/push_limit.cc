@@ -145,13 +145,17 @@ PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Pres
   search.resolution = options.resolution_fraction * r.bound;
   search.max_magnitude = options.max_factor * r.bound;
   std::map<double, double> peak_tilt;
+  std::map<double, std::string> failure;
   const CapacitySearchResult found = FindCapacity(
       [&](double magnitude) {
         const TrialOutcome o = RunPushTrial(robot, preset, trial, magnitude, options.criteria);
         peak_tilt[magnitude] = o.peak_tilt_deg;
+        failure[magnitude] = o.failure;
         return o.recovered;
       },
       search);
+  r.first_failure = found.first_failure;
+  if (failure.count(found.first_failure)) r.limited_by = failure[found.first_failure];
   r.capacity = found.capacity;
   r.bracketed = found.bracketed;
   r.simulations = static_cast<int>(found.tested.size());
@@ -184,6 +188,8 @@ std::string ToJson(const PushLimitResult& r) {
   j["above_bound"] = r.above_bound;
   j["peak_base_rotation_deg"] = r.peak_tilt_deg;
   j["bracketed"] = r.bracketed;
+  j["first_failure"] = r.first_failure;
+  j["limited_by"] = r.limited_by;
   j["simulations"] = r.simulations;
   j["stance"] = {{"mass_kg", r.stance.geometry.mass},
                  {"com_height_m", r.stance.geometry.com_height},
@@ -219,6 +225,9 @@ std::string ToText(const PushLimitResult& r) {
       force ? "ankle-strategy" : "static", r.bound, unit, r.simulations);
   if (r.impulse > 0) out += fmt::format(", impulse {:.3f} N s", r.impulse);
   if (!r.bracketed) out += "; every tested magnitude recovered (not bracketed)";
+  if (r.first_failure >= 0) {
+    out += fmt::format("; at {:.2f} {} {}", r.first_failure, unit, r.limited_by);
+  }
   if (r.above_bound) {
     out += fmt::format("; ABOVE the bound, peak base rotation {:.1f} deg", r.peak_tilt_deg);
   }

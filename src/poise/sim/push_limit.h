@@ -90,6 +90,8 @@ struct PushLimitResult {
   bool bracketed = true;
   bool above_bound = false;   // capacity > bound: needs angular momentum, or a bug
   double peak_tilt_deg = 0;   // base rotation during the largest recovered push
+  double first_failure = -1;  // smallest magnitude that failed (-1: none did)
+  std::string limited_by;     // why it failed ("a foot slid 12.3 mm", "fell at 1.2 s", ...)
   int simulations = 0;
   SettledStance stance;
   PushLimitOptions options;
