@@ -459,6 +459,32 @@ TEST(RunPushTrial, TinyPushRecoversAndHugePushFails) {
               huge.failure.c_str(), huge.peak_tilt_deg, 1e3 * huge.max_slip, 1e3 * huge.max_lift);
 }
 
+// The default preset's floor (README, push-sweep): Dodo recovers from pushes at the COM of
+// 75% of the ankle-strategy bound in the sagittal, lateral and diagonal directions, for short,
+// long and sustained pushes. Measured capacities are 96-99% (0.1 s), 82-87% (1 s) and 80-85%
+// (sustained) of the bound, so 75% fails only if the controller lost ground; and the
+// report's QP recovers from none of these pushes (its capacity is below 30% of the bound).
+TEST(RunPushTrial, DefaultPresetRecoversAtThreeQuartersOfTheBound) {
+  constexpr double kShare = 0.75;
+  const TrialCriteria criteria;
+  const control::Preset report_qp = mujoco::FindPreset(Dodo().config(), "report-qp");
+  for (const double angle_deg : {0.0, 90.0, 135.0, -45.0}) {
+    const double a = angle_deg * M_PI / 180.0;
+    const Eigen::Vector3d dir(std::cos(a), std::sin(a), 0.0);
+    for (const double duration : {0.1, 1.0, math::kSustained}) {
+      const PushTrial trial = ForceTrial(dir, duration);
+      const double magnitude = kShare * DodoStance().ForceBound(dir, duration);
+      const TrialOutcome qp = RunPushTrial(Dodo(), Qp(), trial, magnitude, criteria);
+      EXPECT_TRUE(qp.recovered) << angle_deg << " deg, " << duration << " s, " << magnitude
+                                << " N: " << qp.failure;
+      if (duration == 0.1) {
+        const TrialOutcome report = RunPushTrial(Dodo(), report_qp, trial, magnitude, criteria);
+        EXPECT_FALSE(report.recovered) << angle_deg << " deg: report-qp recovered";
+      }
+    }
+  }
+}
+
 // Without a hip strategy the capacity cannot exceed the ankle bound by much: 10% leaves room
 // for the soles' corners rolling and the base's small rotation, while a recovery check that
 // never fails would report the full 3x scan range.
