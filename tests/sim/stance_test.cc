@@ -110,9 +110,10 @@ void ExpectRecovers(const Push& push) {
   EXPECT_FALSE(s.fell);
   EXPECT_TRUE(s.recovered);
   EXPECT_LE(s.recovery_time, kRecoveryTime);
-  // a real push: the COM moved, or the base turned, far more than in quiet stance
+  // a real push: the COM moved, or the base turned, far more than in quiet stance (where
+  // the COM error stays below 0.5 mm; the push moves it about 5 mm)
   if (push.kind == PushKind::kForce) {
-    EXPECT_GT(s.max_com_error, 0.005);
+    EXPECT_GT(s.max_com_error, 0.002);
   } else {
     EXPECT_GT(s.max_tilt_deg, 1.0);
   }

@@ -148,9 +148,10 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
   info_.gravity = g.norm();
 }
 
-void Robot::ResetToKeyframe(mjData* d) const {
-  mj_resetDataKeyframe(model_.get(), d, key_);
-  mj_forward(model_.get(), d);
+void Robot::ResetToKeyframe(mjData* d, const mjModel* m) const {
+  if (m == nullptr) m = model_.get();
+  mj_resetDataKeyframe(m, d, key_);
+  mj_forward(m, d);
 }
 
 void Robot::ExtractState(mjData* d, control::RobotState* s) const {
@@ -189,8 +190,12 @@ void Robot::ExtractState(mjData* d, control::RobotState* s) const {
 }
 
 void Robot::ApplyControls(const control::Command& cmd, mjData* d) const {
+  ApplyControls(cmd.ctrl, d);
+}
+
+void Robot::ApplyControls(const Eigen::VectorXd& ctrl, mjData* d) const {
   for (int a = 0; a < model_->nu; ++a) d->ctrl[a] = 0;
-  for (int k = 0; k < info_.nu; ++k) d->ctrl[actuator_ids_[k]] = cmd.ctrl(k);
+  for (int k = 0; k < info_.nu; ++k) d->ctrl[actuator_ids_[k]] = ctrl(k);
 }
 
 void Robot::MeasureContactWrenches(const mjData* d, Eigen::VectorXd* wrenches,

@@ -34,8 +34,9 @@ class Robot {
   // Actuator id (in the model) of each controlled actuator, (nu).
   const std::vector<int>& actuator_ids() const { return actuator_ids_; }
 
-  // Resets d to the standing keyframe and computes its kinematics.
-  void ResetToKeyframe(mjData* d) const;
+  // Resets d to the standing keyframe and computes its kinematics, with the robot's model
+  // or with m, a copy of it whose parameters (not sizes) differ.
+  void ResetToKeyframe(mjData* d, const mjModel* m = nullptr) const;
 
   // Fills the state from d, whose position and velocity stages must be current (after
   // mj_forward or mj_step1). mjData is not const because MuJoCo's subtree COM Jacobian
@@ -44,6 +45,8 @@ class Robot {
 
   // Writes the command's controls to d->ctrl (other actuators of the model get 0).
   void ApplyControls(const control::Command& cmd, mjData* d) const;
+  // The same for a control vector (nu) of the config's actuators.
+  void ApplyControls(const Eigen::VectorXd& ctrl, mjData* d) const;
 
   // The ground reactions MuJoCo's contact solver produced at each foot, as wrenches
   // (force; moment about the contact frame origin) in W, (6m). Also returns, in

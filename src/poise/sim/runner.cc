@@ -1,7 +1,10 @@
 #include "poise/sim/runner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 #include "poise/math/rotation.h"
 
@@ -16,11 +19,16 @@ double RadToDeg(double r) { return r * 180.0 / M_PI; }
 Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOptions options)
     : robot_(robot),
       options_(std::move(options)),
-      data_(mujoco::MakeData(robot.model())),
       controller_(robot.info(), preset, robot.config().settle) {
   if (!std::isfinite(options_.duration) || options_.duration <= 0) {
     throw std::invalid_argument("run duration must be finite and > 0");
   }
+  const Faults& f = options_.faults;
+  ValidateFaults(f);
+  if (f.ChangesModel()) sim_model_ = MakeFaultyModel(robot_, f);
+  data_ = mujoco::MakeData(model());
+  if (f.ChangesEstimate()) estimate_ = mujoco::MakeData(robot_.model());
+  delay_line_.assign(f.control_delay + 1, Eigen::VectorXd::Zero(robot_.info().nu));
   const mjModel* m = robot_.model();
   for (size_t i = 0; i < options_.pushes.size(); ++i) {
     const Push& p = options_.pushes[i];
@@ -43,7 +51,12 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
 }
 
 void Runner::Reset() {
-  robot_.ResetToKeyframe(data_.get());
+  robot_.ResetToKeyframe(data_.get(), model());
+  PlaceOnFloor(robot_, options_.faults, model(), data_.get());
+  rng_.seed(options_.faults.seed);
+  delay_next_ = 0;
+  delay_filled_ = 0;
+  targets_captured_ = false;
   controller_.Reset();
   command_ = controller_.MakeCommand();
   measured_.setZero();
@@ -56,7 +69,7 @@ void Runner::Reset() {
 
 void Runner::ApplyPushes() {
   mjData* d = data_.get();
-  const mjModel* m = robot_.model();
+  const mjModel* m = model();
   mju_zero(d->xfrc_applied, 6 * m->nbody);
   push_force_.setZero();
   push_torque_.setZero();
@@ -88,33 +101,98 @@ void Runner::ApplyPushes() {
   }
 }
 
-void Runner::Step() {
+void Runner::Estimate() {
   const mjModel* m = robot_.model();
+  const mjData* d = data_.get();
+  mjData* e = estimate_.get();
+  const Faults& f = options_.faults;
+  e->time = d->time;
+  mju_copy(e->qpos, d->qpos, m->nq);
+  mju_copy(e->qvel, d->qvel, m->nv);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int k = 0; k < robot_.info().nu; ++k) {
+    const int j = m->actuator_trnid[2 * robot_.actuator_ids()[k]];
+    if (f.joint_position_noise > 0) e->qpos[m->jnt_qposadr[j]] += f.joint_position_noise * normal(rng_);
+    if (f.joint_velocity_noise > 0) e->qvel[m->jnt_dofadr[j]] += f.joint_velocity_noise * normal(rng_);
+  }
+  if (f.base_orientation_noise > 0) {
+    const int a = m->jnt_qposadr[m->body_jntadr[robot_.base_body()]] + 3;
+    Eigen::Vector3d n;
+    for (int k = 0; k < 3; ++k) n(k) = f.base_orientation_noise * normal(rng_);
+    Eigen::Quaterniond q(e->qpos[a], e->qpos[a + 1], e->qpos[a + 2], e->qpos[a + 3]);
+    if (n.norm() > 0) q = Eigen::Quaterniond(Eigen::AngleAxisd(n.norm(), n.normalized())) * q;
+    e->qpos[a] = q.w();
+    e->qpos[a + 1] = q.x();
+    e->qpos[a + 2] = q.y();
+    e->qpos[a + 3] = q.z();
+  }
+  // kinematics and dynamics of the controller's model at the sensed state
+  mj_fwdPosition(m, e);
+  mj_fwdVelocity(m, e);
+}
+
+const Eigen::VectorXd& Runner::DelayedControl() {
+  const int n = static_cast<int>(delay_line_.size());
+  delay_line_[delay_next_] = command_.ctrl;
+  const int newest = delay_next_;
+  delay_next_ = (delay_next_ + 1) % n;
+  delay_filled_ = std::min(delay_filled_ + 1, n);
+  // the oldest command held: control_delay ticks old once the line is full
+  return delay_line_[(newest - (delay_filled_ - 1) + n) % n];
+}
+
+MetricsTracker::Tick Runner::TrueTick() {
+  // the metrics see the simulation, not the controller's (possibly faulty) estimate
+  const mjData* d = data_.get();
+  const int base = robot_.base_body();
+  const Eigen::Vector3d com(d->subtree_com + 3 * base);
+  const Eigen::Quaterniond q(d->xquat[4 * base], d->xquat[4 * base + 1], d->xquat[4 * base + 2],
+                             d->xquat[4 * base + 3]);
+  const bool balancing = command_.phase == control::Phase::kBalance;
+  if (balancing && !targets_captured_) {
+    true_com_target_ = com;
+    true_base_target_ = q;
+    targets_captured_ = true;
+  }
+  MetricsTracker::Tick t;
+  t.time = d->time;
+  t.balancing = balancing;
+  t.com_error = targets_captured_ ? Eigen::Vector3d(true_com_target_ - com) : Eigen::Vector3d::Zero();
+  t.tilt_from_target_deg =
+      targets_captured_ ? RadToDeg(q.normalized().angularDistance(true_base_target_.normalized())) : 0.0;
+  t.tilt_from_vertical_deg = RadToDeg(math::TiltAngle(q));
+  t.base_height = d->xpos[3 * base + 2];
+  for (size_t i = 0; i < robot_.contact_sites().size(); ++i) {
+    contact_positions_[i] = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * robot_.contact_sites()[i]);
+  }
+  t.contact_positions = &contact_positions_;
+  return t;
+}
+
+void Runner::Step() {
+  const mjModel* m = model();
   mjData* d = data_.get();
   // positions and velocities of this tick
   mj_step1(m, d);
-  robot_.ExtractState(d, &state_);
+  if (estimate_) {
+    Estimate();
+    robot_.ExtractState(estimate_.get(), &state_);
+  } else {
+    robot_.ExtractState(d, &state_);
+  }
   controller_.Compute(state_, &command_);
-  robot_.ApplyControls(command_, d);
+  if (options_.faults.control_delay > 0) {
+    robot_.ApplyControls(DelayedControl(), d);
+  } else {
+    robot_.ApplyControls(command_, d);
+  }
+  // metrics of this tick's state (before integration), then the push and the step
+  MetricsTracker::Tick t = TrueTick();
   ApplyPushes();
   // accelerations, contact forces, integration
   mj_step2(m, d);
   robot_.MeasureContactWrenches(d, &measured_, &contact_points_);
 
-  // metrics, from the state the controller saw this tick
-  MetricsTracker::Tick t;
-  t.time = state_.time;
-  t.balancing = command_.phase == control::Phase::kBalance;
-  const control::BalanceTargets& target = controller_.targets();
-  t.com_error = target.p_WCom - state_.p_WCom;
-  t.tilt_from_target_deg =
-      RadToDeg(state_.q_WB.normalized().angularDistance(target.q_WB.normalized()));
-  t.tilt_from_vertical_deg = RadToDeg(math::TiltAngle(state_.q_WB));
-  t.base_height = d->xpos[3 * robot_.base_body() + 2];
-  for (size_t i = 0; i < state_.contacts.size(); ++i) {
-    contact_positions_[i] = state_.contacts[i].p_WC;
-  }
-  t.contact_positions = &contact_positions_;
   t.solver_failed = command_.status == control::ControlStatus::kSolverFailed;
   t.invalid_state = command_.status == control::ControlStatus::kInvalidState;
   t.saturated = command_.saturated;
@@ -125,7 +203,7 @@ void Runner::Step() {
 
 bool Runner::Finished() const {
   if (options_.stop_on_fall && metrics_.fell()) return true;
-  return data_->time >= options_.duration - 0.5 * robot_.model()->opt.timestep;
+  return data_->time >= options_.duration - 0.5 * model()->opt.timestep;
 }
 
 RunSummary Runner::Summary() const {

@@ -2,6 +2,7 @@
 // The simulation loop shared by the CLI, the tests, the experiments and the viewer:
 // extract state -> control -> apply -> push -> step physics -> measure.
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "poise/control/balance_controller.h"
 #include "poise/mujoco/model.h"
 #include "poise/mujoco/robot.h"
+#include "poise/sim/faults.h"
 #include "poise/sim/metrics.h"
 #include "poise/sim/push.h"
 
@@ -21,6 +23,7 @@ struct RunOptions {
   FallCriteria fall;
   RecoveryCriteria recovery;
   bool stop_on_fall = true;       // end the run at the tick the fall is detected
+  Faults faults;                  // none by default
 };
 
 class Runner {
@@ -51,13 +54,15 @@ class Runner {
   RunSummary Summary() const;
 
   const mujoco::Robot& robot() const { return robot_; }
-  const mjModel* model() const { return robot_.model(); }
+  // The simulated model: the robot's, or its faulty copy.
+  const mjModel* model() const { return sim_model_ ? sim_model_.get() : robot_.model(); }
   const mjData* data() const { return data_.get(); }
   mjData* mutable_data() { return data_.get(); }
   control::BalanceController& controller() { return controller_; }
   const control::BalanceController& controller() const { return controller_; }
   const RunOptions& options() const { return options_; }
-  // Of the last step: the state the controller saw, its command, the contact wrenches
+  // Of the last step: the state the controller saw (with faults: from its own model and
+  // noisy sensors), its command, the contact wrenches
   // MuJoCo produced (6m, W, about each contact frame origin), and the push applied (W).
   const control::RobotState& state() const { return state_; }
   const control::Command& command() const { return command_; }
@@ -69,10 +74,24 @@ class Runner {
 
  private:
   void ApplyPushes();
+  // The controller's view of data_: noisy sensors on the robot's own (nominal) model.
+  void Estimate();
+  // The control to apply this tick: the command's, or the one of control_delay ticks ago.
+  const Eigen::VectorXd& DelayedControl();
+  MetricsTracker::Tick TrueTick();
 
   const mujoco::Robot& robot_;
   RunOptions options_;
+  mujoco::ModelPtr sim_model_;  // the faulty copy, or null
   mujoco::DataPtr data_;
+  mujoco::DataPtr estimate_;    // the controller's data when faults change what it sees
+  std::mt19937 rng_;
+  std::vector<Eigen::VectorXd> delay_line_;
+  int delay_next_ = 0;
+  int delay_filled_ = 0;
+  bool targets_captured_ = false;
+  Eigen::Vector3d true_com_target_ = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond true_base_target_ = Eigen::Quaterniond::Identity();
   control::BalanceController controller_;
   control::RobotState state_;
   control::Command command_;

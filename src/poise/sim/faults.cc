@@ -1,0 +1,254 @@
+#include "poise/sim/faults.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "poise/sim/push.h"
+
+namespace poise::sim {
+
+bool Faults::Any() const { return ChangesModel() || ChangesEstimate() || control_delay > 0; }
+
+bool Faults::ChangesModel() const {
+  return mass_scale != 1.0 || payload_mass > 0 || floor_friction > 0 || floor_tilt_deg != 0 ||
+         torque_scale != 1.0;
+}
+
+bool Faults::ChangesEstimate() const {
+  return joint_position_noise > 0 || joint_velocity_noise > 0 || base_orientation_noise > 0 ||
+         mass_scale != 1.0 || payload_mass > 0;
+}
+
+namespace {
+
+void Require(bool ok, const std::string& field, const std::string& range, double value) {
+  if (!ok || !std::isfinite(value)) {
+    throw std::invalid_argument(fmt::format("fault {} = {}: must be {}", field, value, range));
+  }
+}
+
+}  // namespace
+
+void ValidateFaults(const Faults& f) {
+  Require(f.joint_position_noise >= 0 && f.joint_position_noise <= 1, "joint-noise",
+          "in [0, 1] rad", f.joint_position_noise);
+  Require(f.joint_velocity_noise >= 0 && f.joint_velocity_noise <= 100, "joint-vel-noise",
+          "in [0, 100] rad/s", f.joint_velocity_noise);
+  Require(f.base_orientation_noise >= 0 && f.base_orientation_noise <= 1, "base-noise",
+          "in [0, 1] rad", f.base_orientation_noise);
+  Require(f.control_delay >= 0 && f.control_delay <= 1000, "delay", "in [0, 1000] ticks",
+          f.control_delay);
+  Require(f.mass_scale > 0 && f.mass_scale <= 10, "mass-scale", "in (0, 10]", f.mass_scale);
+  Require(f.payload_mass >= 0 && f.payload_mass <= 1000, "payload", "in [0, 1000] kg",
+          f.payload_mass);
+  Require(f.payload_offset.allFinite() && f.payload_offset.norm() <= 10, "payload-offset",
+          "finite and within 10 m", f.payload_offset.norm());
+  Require(f.floor_friction >= 0 && f.floor_friction <= 10, "friction",
+          "in [0, 10] (0: the model's)", f.floor_friction);
+  Require(std::abs(f.floor_tilt_deg) < 45, "floor-tilt", "within (-45, 45) deg",
+          f.floor_tilt_deg);
+  Require(f.torque_scale > 0 && f.torque_scale <= 10, "torque-scale", "in (0, 10]",
+          f.torque_scale);
+}
+
+const char* FaultHelp() {
+  return "joint-noise=RAD, joint-vel-noise=RAD/S, base-noise=RAD (Gaussian std dev per "
+         "tick), delay=TICKS, mass-scale=S (every body's mass and inertia), payload=KG on the "
+         "base at payload-offset=X:Y:Z (m, base frame, from the base's COM), friction=MU (floor "
+         "and soles), floor-tilt=DEG (floor sloping down towards +x), torque-scale=S (actuator "
+         "ranges), seed=N (of the noise); the controller is not told";
+}
+
+void ParseFault(const std::string& spec, Faults* f) {
+  const size_t eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) {
+    throw std::invalid_argument("fault '" + spec + "': expected name=value (" +
+                                std::string(FaultHelp()) + ")");
+  }
+  const std::string name = spec.substr(0, eq);
+  const std::string value = spec.substr(eq + 1);
+  const std::string what = "fault '" + spec + "'";
+  Faults g = *f;
+  if (name == "joint-noise") {
+    g.joint_position_noise = ParseNumber(value, what);
+  } else if (name == "joint-vel-noise") {
+    g.joint_velocity_noise = ParseNumber(value, what);
+  } else if (name == "base-noise") {
+    g.base_orientation_noise = ParseNumber(value, what);
+  } else if (name == "delay" || name == "seed") {
+    const double n = ParseNumber(value, what);
+    if (!(n >= 0) || n != std::floor(n) || n > 4e9) {
+      throw std::invalid_argument(what + ": expected a whole number >= 0");
+    }
+    if (name == "delay") {
+      g.control_delay = n > 1e6 ? 1000001 : static_cast<int>(n);
+    } else {
+      g.seed = static_cast<unsigned>(n);
+    }
+  } else if (name == "mass-scale") {
+    g.mass_scale = ParseNumber(value, what);
+  } else if (name == "payload") {
+    g.payload_mass = ParseNumber(value, what);
+  } else if (name == "payload-offset") {
+    const size_t a = value.find(':');
+    const size_t b = a == std::string::npos ? a : value.find(':', a + 1);
+    if (b == std::string::npos || value.find(':', b + 1) != std::string::npos) {
+      throw std::invalid_argument(what + ": expected x:y:z");
+    }
+    g.payload_offset = Eigen::Vector3d(ParseNumber(value.substr(0, a), what),
+                                       ParseNumber(value.substr(a + 1, b - a - 1), what),
+                                       ParseNumber(value.substr(b + 1), what));
+  } else if (name == "friction") {
+    g.floor_friction = ParseNumber(value, what);
+    if (g.floor_friction == 0) throw std::invalid_argument(what + ": friction must be > 0");
+  } else if (name == "floor-tilt") {
+    g.floor_tilt_deg = ParseNumber(value, what);
+  } else if (name == "torque-scale") {
+    g.torque_scale = ParseNumber(value, what);
+  } else {
+    throw std::invalid_argument(what + ": unknown fault '" + name + "' (known: " +
+                                std::string(FaultHelp()) + ")");
+  }
+  try {
+    ValidateFaults(g);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(what + ": " + e.what());
+  }
+  *f = g;
+}
+
+std::string ToString(const Faults& f) {
+  std::string s;
+  const auto add = [&s](const std::string& item) { s += (s.empty() ? "" : ", ") + item; };
+  if (f.joint_position_noise > 0) add(fmt::format("joint-noise={:g}", f.joint_position_noise));
+  if (f.joint_velocity_noise > 0) add(fmt::format("joint-vel-noise={:g}", f.joint_velocity_noise));
+  if (f.base_orientation_noise > 0) add(fmt::format("base-noise={:g}", f.base_orientation_noise));
+  if (f.control_delay > 0) add(fmt::format("delay={}", f.control_delay));
+  if (f.mass_scale != 1.0) add(fmt::format("mass-scale={:g}", f.mass_scale));
+  if (f.payload_mass > 0) {
+    add(fmt::format("payload={:g}", f.payload_mass));
+    add(fmt::format("payload-offset={:g}:{:g}:{:g}", f.payload_offset.x(), f.payload_offset.y(),
+                    f.payload_offset.z()));
+  }
+  if (f.floor_friction > 0) add(fmt::format("friction={:g}", f.floor_friction));
+  if (f.floor_tilt_deg != 0) add(fmt::format("floor-tilt={:g}", f.floor_tilt_deg));
+  if (f.torque_scale != 1.0) add(fmt::format("torque-scale={:g}", f.torque_scale));
+  if (f.Any() && f.seed != 1) add(fmt::format("seed={}", f.seed));
+  return s;
+}
+
+namespace {
+
+// The point between the contact frames at the keyframe (where the feet touch the floor).
+Eigen::Vector3d FeetCentre(const mujoco::Robot& robot, const mjData* d) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const int site : robot.contact_sites()) {
+    c += Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
+  }
+  return c / static_cast<double>(robot.contact_sites().size());
+}
+
+Eigen::Matrix3d TiltRotation(double deg) {
+  return Eigen::AngleAxisd(deg * M_PI / 180.0, Eigen::Vector3d::UnitY()).matrix();
+}
+
+// Adds a point mass at p (body frame) to body b, keeping its inertia exact: the combined
+// inertia about the new COM, diagonalised again into body_inertia and body_iquat.
+void AddPointMass(mjModel* m, int b, double mass, const Eigen::Vector3d& p) {
+  const double M = m->body_mass[b];
+  const Eigen::Vector3d c(m->body_ipos + 3 * b);
+  const Eigen::Quaterniond iq(m->body_iquat[4 * b], m->body_iquat[4 * b + 1],
+                              m->body_iquat[4 * b + 2], m->body_iquat[4 * b + 3]);
+  const Eigen::Matrix3d R = iq.normalized().toRotationMatrix();
+  const Eigen::Vector3d diag(m->body_inertia + 3 * b);
+  const double total = M + mass;
+  const Eigen::Vector3d c_new = (M * c + mass * p) / total;
+  const auto shift = [](double k, const Eigen::Vector3d& r) {
+    return k * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  };
+  const Eigen::Matrix3d I = R * diag.asDiagonal() * R.transpose() + shift(M, c - c_new) +
+                            shift(mass, p - c_new);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+  const Eigen::Quaterniond q(axes);
+  m->body_mass[b] = total;
+  for (int k = 0; k < 3; ++k) {
+    m->body_ipos[3 * b + k] = c_new(k);
+    m->body_inertia[3 * b + k] = eig.eigenvalues()(k);
+  }
+  m->body_iquat[4 * b] = q.w();
+  m->body_iquat[4 * b + 1] = q.x();
+  m->body_iquat[4 * b + 2] = q.y();
+  m->body_iquat[4 * b + 3] = q.z();
+}
+
+}  // namespace
+
+mujoco::ModelPtr MakeFaultyModel(const mujoco::Robot& robot, const Faults& f) {
+  ValidateFaults(f);
+  mujoco::ModelPtr model(mj_copyModel(nullptr, robot.model()));
+  if (!model) throw std::runtime_error("MuJoCo could not copy the model");
+  mjModel* m = model.get();
+  for (int b = 1; b < m->nbody; ++b) {
+    m->body_mass[b] *= f.mass_scale;
+    for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] *= f.mass_scale;
+  }
+  if (f.payload_mass > 0) {
+    const int base = robot.base_body();
+    const Eigen::Vector3d p = Eigen::Vector3d(m->body_ipos + 3 * base) + f.payload_offset;
+    AddPointMass(m, base, f.payload_mass, p);
+  }
+  if (f.floor_friction > 0) {
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0) {
+        m->geom_friction[3 * g] = f.floor_friction;
+      }
+    }
+  }
+  for (int a = 0; a < m->nu; ++a) {
+    for (int k = 0; k < 2; ++k) {
+      m->actuator_ctrlrange[2 * a + k] *= f.torque_scale;
+      m->actuator_forcerange[2 * a + k] *= f.torque_scale;
+    }
+  }
+  mujoco::DataPtr d = mujoco::MakeData(m);
+  mj_setConst(m, d.get());
+  if (f.floor_tilt_deg != 0) {
+    robot.ResetToKeyframe(d.get(), m);
+    const Eigen::Vector3d c = FeetCentre(robot, d.get());
+    const Eigen::Quaterniond q(TiltRotation(f.floor_tilt_deg));
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != 0 || m->geom_type[g] != mjGEOM_PLANE) continue;
+      for (int k = 0; k < 3; ++k) m->geom_pos[3 * g + k] = c(k);
+      m->geom_quat[4 * g] = q.w();
+      m->geom_quat[4 * g + 1] = q.x();
+      m->geom_quat[4 * g + 2] = q.y();
+      m->geom_quat[4 * g + 3] = q.z();
+    }
+  }
+  return model;
+}
+
+void PlaceOnFloor(const mujoco::Robot& robot, const Faults& f, const mjModel* m, mjData* d) {
+  if (f.floor_tilt_deg == 0) return;
+  const Eigen::Vector3d c = FeetCentre(robot, d);
+  const Eigen::Matrix3d R = TiltRotation(f.floor_tilt_deg);
+  const int j = m->body_jntadr[robot.base_body()];
+  const int a = m->jnt_qposadr[j];
+  Eigen::Map<Eigen::Vector3d> p(d->qpos + a);
+  p = c + R * (p - c);
+  Eigen::Quaterniond q(d->qpos[a + 3], d->qpos[a + 4], d->qpos[a + 5], d->qpos[a + 6]);
+  q = (Eigen::Quaterniond(R) * q).normalized();
+  d->qpos[a + 3] = q.w();
+  d->qpos[a + 4] = q.x();
+  d->qpos[a + 5] = q.y();
+  d->qpos[a + 6] = q.z();
+  mj_forward(m, d);
+}
+
+}  // namespace poise::sim
