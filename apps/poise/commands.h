@@ -24,12 +24,20 @@ void AddPresetsCommand(CLI::App& app, std::function<int()>* action);
 void AddPushLimitCommand(CLI::App& app, std::function<int()>* action);
 void AddPushSweepCommand(CLI::App& app, std::function<int()>* action);
 void AddPlotCommand(CLI::App& app, std::function<int()>* action);
+void AddFaultMatrixCommand(CLI::App& app, std::function<int()>* action);
+// A progress bar on stderr: [####....] done/total.
+void PrintProgress(int done, int total);
 
 // Shared by push-limit and push-sweep.
 struct LimitArgs {
   std::string robot;
   sim::PushLimitOptions options;
+  std::vector<std::string> faults;
 };
+// Registers --fault (repeatable) on a command.
+void AddFaultOption(CLI::App* cmd, std::vector<std::string>* specs);
+// Parses --fault specs; throws std::invalid_argument naming the bad one.
+sim::Faults ParseFaults(const std::vector<std::string>& specs);
 void AddLimitOptions(CLI::App* cmd, LimitArgs* args);
 void ValidateLimitOptions(const sim::PushLimitOptions& options);
 // "0.1" -> 0.1 s, "sustained" -> infinity; throws std::invalid_argument.

@@ -34,6 +34,19 @@ void AddLimitOptions(CLI::App* cmd, LimitArgs* a) {
   cmd->add_option("--max-factor", a->options.max_factor,
                   "scan up to this multiple of the physical bound")
       ->default_val(3.0);
+  AddFaultOption(cmd, &a->faults);
+}
+
+void AddFaultOption(CLI::App* cmd, std::vector<std::string>* specs) {
+  cmd->add_option("--fault", *specs,
+                  std::string("a fault of the simulated world, repeatable: NAME=VALUE with ") +
+                      sim::FaultHelp());
+}
+
+sim::Faults ParseFaults(const std::vector<std::string>& specs) {
+  sim::Faults f;
+  for (const std::string& s : specs) sim::ParseFault(s, &f);
+  return f;
 }
 
 void ValidateLimitOptions(const sim::PushLimitOptions& o) {
@@ -68,6 +81,7 @@ int RunPushLimit(const PushLimitArgs& a) {
   trial.direction = sim::ParseDirection(a.direction);
   trial.duration = ParseDuration(a.duration);
   trial.body = a.body;
+  trial.faults = ParseFaults(a.limit.faults);
   const sim::PushLimitResult r = sim::MeasurePushLimit(robot, preset, trial, a.limit.options);
   std::fputs(sim::ToText(r).c_str(), stdout);
   if (!a.json.empty()) {

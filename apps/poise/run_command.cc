@@ -37,6 +37,7 @@ struct RunArgs {
   std::string preset;
   double duration = 5.0;
   std::vector<std::string> pushes;
+  std::vector<std::string> faults;
   std::string log;
   int log_every = 1;
   std::string summary;
@@ -51,6 +52,7 @@ int Run(const RunArgs& a) {
   sim::RunOptions options;
   options.duration = a.duration;
   for (const std::string& spec : a.pushes) options.pushes.push_back(sim::ParsePush(spec));
+  options.faults = ParseFaults(a.faults);
   sim::Runner runner(robot, preset, options);
 
   std::unique_ptr<sim::CsvLog> log;
@@ -62,6 +64,7 @@ int Run(const RunArgs& a) {
   if (!a.summary.empty()) WriteTextFile(a.summary, json + "\n");
   if (!a.quiet) {
     std::fputs(sim::ToText(summary).c_str(), stdout);
+    if (options.faults.Any()) std::printf("faults: %s\n", sim::ToString(options.faults).c_str());
     if (!a.log.empty()) std::printf("log: %s\n", a.log.c_str());
     if (!a.summary.empty()) std::printf("summary: %s\n", a.summary.c_str());
   }
@@ -92,6 +95,7 @@ void AddRunCommand(CLI::App& app, std::function<int()>* action) {
       "(30deg) or a vector ax:ay:az; S start time, s; T duration, s; B a body name "
       "(default: the whole-body COM for a force, the base for a torque). "
       "Example: --push force,dir=y,mag=40,start=1,dur=0.1");
+  AddFaultOption(run, &args->faults);
   run->add_option("--log", args->log, "write a per-tick CSV log to this file");
   run->add_option("--log-every", args->log_every, "log one tick in N (>= 1)")
       ->default_val(1)

@@ -18,6 +18,15 @@
 
 namespace poise::app {
 
+void PrintProgress(int done, int total) {
+  const int width = 30;
+  const int filled = total > 0 ? width * done / total : width;
+  std::fprintf(stderr, "\r  [%s%s] %d/%d", std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), done, total);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
 namespace {
 
 // Writes the file, creating its folder first (outputs default to out/).
@@ -32,14 +41,6 @@ std::string DurationLabel(double T) {
 }
 
 // A progress bar on stderr: jobs done, simulations per second.
-void PrintProgress(int done, int total) {
-  const int width = 30;
-  const int filled = total > 0 ? width * done / total : width;
-  std::fprintf(stderr, "\r  [%s%s] %d/%d", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done, total);
-  if (done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
-}
 
 std::vector<control::Preset> ResolvePresets(const mujoco::RobotConfig& config,
                                             const std::vector<std::string>& names) {
@@ -127,6 +128,7 @@ int RunPushSweep(const SweepArgs& a) {
   const std::vector<control::Preset> presets = ResolvePresets(config, a.presets);
   std::vector<double> durations;
   for (const std::string& d : a.durations) durations.push_back(ParseDuration(d));
+  const sim::Faults faults = ParseFaults(a.limit.faults);
 
   std::vector<sim::SweepJob> jobs;
   for (size_t p = 0; p < presets.size(); ++p) {
@@ -137,6 +139,7 @@ int RunPushSweep(const SweepArgs& a) {
         job.preset = static_cast<int>(p);
         job.trial.direction = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
         job.trial.duration = T;
+        job.trial.faults = faults;
         jobs.push_back(job);
       }
     }
@@ -191,6 +194,7 @@ int RunReportTable(const TableArgs& a) {
   const std::vector<control::Preset> presets = ResolvePresets(config, a.presets);
   std::vector<double> durations;
   for (const std::string& d : a.durations) durations.push_back(ParseDuration(d));
+  const sim::Faults faults = ParseFaults(a.limit.faults);
   // the report's rows: force along x, force along y, torque about x
   struct Row {
     const char* label;
@@ -209,6 +213,7 @@ int RunReportTable(const TableArgs& a) {
         job.trial.kind = row.kind;
         job.trial.direction = row.dir;
         job.trial.duration = T;
+        job.trial.faults = faults;
         jobs.push_back(job);
       }
     }

@@ -4,3 +4,4 @@ poise_test(push_limit_test SOURCES push_limit_test.cc DEPS poise::sim LABELS sim
 poise_test(cli_test SOURCES cli_test.cc DEPS poise::sim LABELS sim)
 target_compile_definitions(cli_test PRIVATE POISE_BINARY="$<TARGET_FILE:poise>")
 add_dependencies(cli_test poise)
+poise_test(fault_test SOURCES fault_test.cc DEPS poise::sim LABELS sim)

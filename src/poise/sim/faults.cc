@@ -141,6 +141,30 @@ std::string ToString(const Faults& f) {
   return s;
 }
 
+std::vector<FaultCase> StandardFaultCases() {
+  std::vector<FaultCase> cases;
+  const auto add = [&cases](const std::string& name, const std::vector<std::string>& specs) {
+    Faults f;
+    for (const std::string& s : specs) ParseFault(s, &f);
+    cases.push_back({name, f});
+  };
+  add("joint position noise 0.005 rad", {"joint-noise=0.005"});
+  add("joint velocity noise 0.1 rad/s", {"joint-vel-noise=0.1"});
+  add("base orientation noise 0.005 rad", {"base-noise=0.005"});
+  add("all three sensor noises", {"joint-noise=0.005", "joint-vel-noise=0.1", "base-noise=0.005"});
+  add("control delay 1 tick", {"delay=1"});
+  add("control delay 5 ticks", {"delay=5"});
+  add("control delay 10 ticks", {"delay=10"});
+  add("robot 20% heavier", {"mass-scale=1.2"});
+  add("1 kg payload 5 cm ahead of and above the base COM",
+      {"payload=1", "payload-offset=0.05:0:0.05"});
+  add("floor friction 0.3", {"friction=0.3"});
+  add("floor tilted 5 deg (downhill ahead)", {"floor-tilt=5"});
+  add("floor tilted 5 deg (uphill ahead)", {"floor-tilt=-5"});
+  add("torque limits 30% lower", {"torque-scale=0.7"});
+  return cases;
+}
+
 namespace {
 
 // The point between the contact frames at the keyframe (where the feet touch the floor).

@@ -50,6 +50,14 @@ const char* FaultHelp();
 // "mass-scale=1.2, delay=5" (empty for none).
 std::string ToString(const Faults& faults);
 
+// The fault suite: the faults a balance controller must survive, each at the size a
+// test and the README's matrix use.
+struct FaultCase {
+  std::string name;  // e.g. "control delay 5 ticks"
+  Faults faults;
+};
+std::vector<FaultCase> StandardFaultCases();
+
 // A copy of the robot's model with the model faults applied (masses, payload, friction,
 // floor tilt, actuator ranges).
 mujoco::ModelPtr MakeFaultyModel(const mujoco::Robot& robot, const Faults& faults);

@@ -92,6 +92,7 @@ TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& pre
   options.duration = push.end() + (sustained ? 0.0 : c.window);
   options.recovery.com_error = c.com_error;
   options.recovery.tilt_deg = c.tilt_deg;
+  options.faults = trial.faults;
   Runner runner(robot, preset, options);
   const RunSummary s = runner.Run();
 
@@ -178,6 +179,7 @@ std::string ToJson(const PushLimitResult& r) {
   j["duration_s"] = std::isinf(r.trial.duration) ? nlohmann::ordered_json("sustained")
                                                  : nlohmann::ordered_json(r.trial.duration);
   j["applied_at"] = r.trial.body.empty() ? (force ? "whole-body COM" : "base") : r.trial.body;
+  j["faults"] = ToString(r.trial.faults);
   j["capacity"] = r.capacity;
   j["unit"] = force ? "N" : "N m";
   j["impulse_Ns"] = r.impulse;
@@ -224,6 +226,7 @@ std::string ToText(const PushLimitResult& r) {
       r.trial.direction.z(), duration, r.capacity, unit, 100 * r.share,
       force ? "ankle-strategy" : "static", r.bound, unit, r.simulations);
   if (r.impulse > 0) out += fmt::format(", impulse {:.3f} N s", r.impulse);
+  if (r.trial.faults.Any()) out += "; faults: " + ToString(r.trial.faults);
   if (!r.bracketed) out += "; every tested magnitude recovered (not bracketed)";
   if (r.first_failure >= 0) {
     out += fmt::format("; at {:.2f} {} {}", r.first_failure, unit, r.limited_by);

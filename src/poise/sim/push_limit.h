@@ -10,6 +10,7 @@
 
 #include "poise/control/preset.h"
 #include "poise/mujoco/robot.h"
+#include "poise/sim/faults.h"
 #include "poise/sim/push.h"
 #include "poise/sim/stance_geometry.h"
 
@@ -55,6 +56,7 @@ struct PushTrial {
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit, in W
   double duration = 0.1;   // s, or math::kSustained
   std::string body;        // empty: whole-body COM (force) / base (torque)
+  Faults faults;           // the scenario's faults (none by default)
 };
 
 struct TrialOutcome {
