@@ -40,6 +40,7 @@ struct RunArgs {
   std::vector<std::string> faults;
   std::string log;
   int log_every = 1;
+  bool log_no_timing = false;
   std::string summary;
   bool quiet = false;
 };
@@ -56,7 +57,7 @@ int Run(const RunArgs& a) {
   sim::Runner runner(robot, preset, options);
 
   std::unique_ptr<sim::CsvLog> log;
-  if (!a.log.empty()) log = std::make_unique<sim::CsvLog>(a.log, runner, a.log_every);
+  if (!a.log.empty()) log = std::make_unique<sim::CsvLog>(a.log, runner, a.log_every, !a.log_no_timing);
   const sim::RunSummary summary = runner.Run([&](const sim::Runner& r) {
     if (log) log->Write(r);
   });
@@ -100,6 +101,8 @@ void AddRunCommand(CLI::App& app, std::function<int()>* action) {
   run->add_option("--log-every", args->log_every, "log one tick in N (>= 1)")
       ->default_val(1)
       ->check(CLI::PositiveNumber);
+  run->add_flag("--log-no-timing", args->log_no_timing,
+                "leave out the control_us column (wall time), so identical runs give byte-identical logs");
   run->add_option("--summary", args->summary, "write the JSON summary to this file");
   run->add_flag("--quiet,-q", args->quiet, "print nothing on success");
   run->callback([args, action]() {

@@ -81,34 +81,68 @@ TEST(RobotConfig, MalformedYamlAndModel) {
                 {"bad.xml", "could not be loaded"});
 }
 
-TEST(RobotConfig, UnknownKeysAndNames) {
-  ExpectRefused(DodoVariant("unknown_key", "keyframe: stand", "keyframe: stand\nspeed: 3"),
-                {"speed", "unknown key"});
-  ExpectRefused(DodoVariant("unknown_site", "site: l_sole", "site: l_heel"),
-                {"contacts[0].site", "l_heel"});
-  ExpectRefused(DodoVariant("unknown_body", "base: torso", "base: pelvis"), {"base", "pelvis"});
-  ExpectRefused(DodoVariant("unknown_key_frame", "keyframe: stand", "keyframe: crouch"),
-                {"keyframe", "crouch"});
-  ExpectRefused(DodoVariant("unknown_actuator", "[l_hip_yaw,", "[l_hip_yawn,"),
-                {"actuators[0]", "l_hip_yawn"});
-  ExpectRefused(DodoVariant("unknown_preset", "  qp:\n", "  qp-fast:\n"),
-                {"presets.qp-fast", "no built-in preset"});
-  ExpectRefused(DodoVariant("not_free", "base: torso", "base: l_foot"), {"base", "free joint"});
+// One edit of Dodo's config each: the error names the key (and the bad value or name).
+struct BadEdit {
+  const char* name;
+  const char* from;
+  const char* to;
+  std::vector<std::string> needles;
+};
+
+TEST(RobotConfig, EveryBadEditIsRefusedNamingTheKey) {
+  const std::vector<BadEdit> edits = {
+      // unknown or misplaced keys, repeated keys
+      {"unknown_key", "keyframe: stand", "keyframe: stand\nspeed: 3", {"speed", "unknown key"}},
+      {"duplicate_key", "keyframe: stand", "keyframe: stand\nkeyframe: stand", {"keyframe", "duplicate key"}},
+      {"duplicate_preset_key", "    sole_margin: 0.9", "    sole_margin: 0.9\n    sole_margin: 0.8",
+       {"presets.qp.sole_margin", "duplicate key"}},
+      {"unknown_contact_key", "site: l_sole,", "site: l_sole, toe: 1,", {"contacts[0].toe", "unknown key"}},
+      {"unknown_preset_key", "    dcm_gain: 40", "    dcm_gain: 40\n    gain: 1", {"presets.qp.gain", "unknown key"}},
+      {"unknown_settle_key", "kd: 1}", "kd: 1, ki: 2}", {"settle.ki", "unknown key"}},
+      // names the model does not have
+      {"unknown_site", "site: l_sole", "site: l_heel", {"contacts[0].site", "l_heel"}},
+      {"unknown_body", "base: torso", "base: pelvis", {"base", "pelvis"}},
+      {"unknown_keyframe", "keyframe: stand", "keyframe: crouch", {"keyframe", "crouch"}},
+      {"unknown_actuator", "[l_hip_yaw,", "[l_hip_yawn,", {"actuators[0]", "l_hip_yawn"}},
+      {"unknown_preset", "  qp:\n", "  qp-fast:\n", {"presets.qp-fast", "no built-in preset"}},
+      {"valid_control_case", "  qp:\n", "  qp:\n    alpha: 0.01\n", {}},  // accepted
+      {"base_without_free_joint", "base: torso", "base: l_foot", {"base", "free joint"}},
+      {"duplicate_actuator", "[l_hip_yaw, l_hip_roll,", "[l_hip_yaw, l_hip_yaw,", {"actuators", "l_hip_yaw"}},
+      {"duplicate_contact", "{name: right,", "{name: left,", {"contacts[1].name", "duplicate contact"}},
+      {"site_on_base", "site: r_sole", "site: imu", {"contacts[1].site", "imu"}},
+      {"missing_contacts", "contacts:", "contacts_off:", {"contacts_off", "unknown key"}},
+      // numbers: sign, finiteness, type, length, size
+      {"negative_gain", "K_t: [100, 100, 3000]", "K_t: [100, -100, 3000]", {"presets.qp.K_t[1]", ">= 0"}},
+      {"nan_gain", "K_r: 20", "K_r: .nan", {"presets.qp.K_r", "finite"}},
+      {"inf_gain", "D_r: 2", "D_r: .inf", {"presets.qp.D_r", "finite"}},
+      {"huge_gain", "K_r: 20", "K_r: 1e12", {"presets.qp.K_r", "out of range"}},
+      {"text_gain", "D_r: 2", "D_r: soft", {"presets.qp.D_r", "number"}},
+      {"list_for_scalar", "dcm_gain: 40", "dcm_gain: [40]", {"presets.qp.dcm_gain", "number"}},
+      {"short_gain", "D_t: [20, 20, 100]", "D_t: [20, 20]", {"presets.qp.D_t", "3 numbers"}},
+      {"long_gain", "D_t: [20, 20, 100]", "D_t: [20, 20, 100, 1]", {"presets.qp.D_t", "3 numbers"}},
+      {"zero_sole", "sole: [0.150, 0.075]", "sole: [0.150, 0]", {"contacts[0].sole[1]", "> 0"}},
+      {"sole_in_mm", "sole: [0.150, 0.075]", "sole: [150, 75]", {"contacts[0].sole", "metres"}},
+      {"sole_one_number", "sole: [0.150, 0.075]", "sole: [0.150]", {"contacts[0].sole", "[length, width]"}},
+      {"margin_above_one", "sole_margin: 0.9", "sole_margin: 1.5", {"presets.qp", "sole_margin"}},
+      {"negative_settle", "kp: 50", "kp: -5", {"settle.kp", ">= 0"}},
+      {"bad_mapping", "    dcm_gain: 40", "    torque_mapping: magic", {"presets.qp.torque_mapping", "magic"}},
+      {"unset_env", "model: /", "model: ${POISE_NO_SUCH_VARIABLE}/", {"model", "POISE_NO_SUCH_VARIABLE"}},
+  };
+  for (const BadEdit& e : edits) {
+    SCOPED_TRACE(e.name);
+    const std::string path = DodoVariant(e.name, e.from, e.to);
+    if (e.needles.empty()) {
+      EXPECT_NO_THROW(Robot(LoadRobotConfig(path)));
+    } else {
+      ExpectRefused(path, e.needles);
+    }
+  }
 }
 
-TEST(RobotConfig, BadNumbers) {
-  ExpectRefused(DodoVariant("negative_gain", "K_t: [100, 100, 3000]", "K_t: [100, -100, 3000]"),
-                {"presets.qp.K_t[1]", ">= 0"});
-  ExpectRefused(DodoVariant("nan_gain", "K_r: 20", "K_r: .nan"), {"presets.qp.K_r", "finite"});
-  ExpectRefused(DodoVariant("inf_gain", "D_r: 2", "D_r: .inf"), {"presets.qp.D_r", "finite"});
-  ExpectRefused(DodoVariant("text_gain", "D_r: 2", "D_r: soft"), {"presets.qp.D_r", "number"});
-  ExpectRefused(DodoVariant("short_gain", "D_t: [20, 20, 100]", "D_t: [20, 20]"),
-                {"presets.qp.D_t", "3 numbers"});
-  ExpectRefused(DodoVariant("zero_sole", "sole: [0.150, 0.075]", "sole: [0.150, 0]"),
-                {"contacts[0].sole[1]", "> 0"});
-  ExpectRefused(DodoVariant("margin", "sole_margin: 0.9", "sole_margin: 1.5"),
-                {"presets.qp", "sole_margin"});
-  ExpectRefused(DodoVariant("settle", "kp: 50", "kp: -5"), {"settle.kp", ">= 0"});
+TEST(RobotConfig, EmptyAndNonMappingFiles) {
+  ExpectRefused(testing::WriteTempFile("empty.yaml", ""), {"empty.yaml", "empty"});
+  ExpectRefused(testing::WriteTempFile("list.yaml", "- a\n- b\n"), {"list.yaml", "mapping"});
+  ExpectRefused(testing::WriteTempFile("scalar.yaml", "dodo\n"), {"scalar.yaml", "mapping"});
 }
 
 TEST(RobotConfig, PositionServosAreRefused) {

@@ -141,37 +141,36 @@ TEST(Push, HopelessPushIsAFall) {
   EXPECT_GT(s.fall_time, p.start);
 }
 
-std::string ReadWithoutTimingColumn(const std::string& path) {
-  // the control_us column is wall time; every other column must be reproducible
-  std::ifstream in(path);
-  std::string line, out;
-  int timing_col = -1;
-  while (std::getline(in, line)) {
-    std::stringstream fields(line);
-    std::string field;
-    int col = 0;
-    while (std::getline(fields, field, ',')) {
-      if (field == "control_us") timing_col = col;
-      if (col != timing_col) out += field + ",";
-      ++col;
-    }
-    out += "\n";
-  }
-  return out;
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
-TEST(Determinism, IdenticalRunsGiveIdenticalLogs) {
+// Without the wall-time column, two runs of the same scenario write the same bytes: the
+// simulation, the controller and the noise of faulty runs are deterministic.
+TEST(Determinism, IdenticalRunsGiveByteIdenticalLogs) {
   const Push p = MakePush(PushKind::kForce, Eigen::Vector3d::UnitY(), kPushY);
-  std::string logs[2];
-  for (int i = 0; i < 2; ++i) {
-    const std::string path = testing::WriteTempFile("det" + std::to_string(i) + ".csv", "");
-    Runner runner = MakeRunner("qp", 2.0, {p});
-    CsvLog log(path, runner);
-    runner.Run([&](const Runner& r) { log.Write(r); });
-    logs[i] = ReadWithoutTimingColumn(path);
+  for (const bool noisy : {false, true}) {
+    std::string logs[2];
+    for (int i = 0; i < 2; ++i) {
+      const std::string path = testing::WriteTempFile("det" + std::to_string(i) + ".csv", "");
+      RunOptions options;
+      options.duration = 2.0;
+      options.pushes = {p};
+      if (noisy) {
+        ParseFault("joint-noise=0.005", &options.faults);
+        ParseFault("delay=3", &options.faults);
+      }
+      Runner runner(Dodo(), mujoco::FindPreset(Dodo().config(), "qp"), options);
+      CsvLog log(path, runner, 1, /*timing=*/false);
+      runner.Run([&](const Runner& r) { log.Write(r); });
+      logs[i] = ReadFile(path);
+    }
+    EXPECT_GT(logs[0].size(), 100000u);
+    EXPECT_TRUE(logs[0] == logs[1]) << (noisy ? "noisy" : "nominal") << " runs differ";
   }
-  EXPECT_GT(logs[0].size(), 100000u);
-  EXPECT_EQ(logs[0], logs[1]);
 }
 
 }  // namespace

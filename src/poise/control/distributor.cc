@@ -80,7 +80,7 @@ class QpDistributor final : public WrenchDistributor {
     }
     // one workspace per number of active contacts, so nothing is allocated per tick
     for (int k = 1; k <= m_; ++k) {
-      work_.emplace_back(k, rows_);
+      work_.emplace_back(k, rows_, preset.qp_max_iterations);
     }
     previous_.setZero(6 * m_);
   }
@@ -143,16 +143,17 @@ class QpDistributor final : public WrenchDistributor {
   static constexpr double kReportBound = 1e7;
 
   // successive ticks solve nearly the same QP: start from the last active set
-  static qp::SolverOptions WarmStart() {
+  static qp::SolverOptions WarmStart(int max_iterations) {
     qp::SolverOptions o;
     o.warm_start = true;
+    if (max_iterations > 0) o.max_iterations = max_iterations;
     return o;
   }
 
   // the QP of k active contacts, each with `rows` constraint rows
   struct Workspace {
-    Workspace(int k, int rows)
-        : solver(6 * k, 0, rows * k, WarmStart()),
+    Workspace(int k, int rows, int max_iterations)
+        : solver(6 * k, 0, rows * k, WarmStart(max_iterations)),
           G(Matrix6Xd::Zero(6, 6 * k)),
           QG(Matrix6Xd::Zero(6, 6 * k)),
           H(Eigen::MatrixXd::Zero(6 * k, 6 * k)),

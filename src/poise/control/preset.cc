@@ -127,6 +127,7 @@ void ValidatePreset(const Preset& p) {
   CheckNonNegative(p.name, "D_r", p.D_r);
   CheckNonNegative(p.name, "Q", p.Q);
   CheckNonNegative(p.name, "alpha", p.alpha);
+  CheckNonNegative(p.name, "qp_max_iterations", static_cast<double>(p.qp_max_iterations));
   CheckNonNegative(p.name, "mu", p.mu);
   CheckNonNegative(p.name, "joint_damping", p.joint_damping);
   CheckNonNegative(p.name, "dcm_gain", p.dcm_gain);

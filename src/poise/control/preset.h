@@ -37,6 +37,9 @@ struct Preset {
   // step 2 weights (report eq. 11): Q diagonal on the wrench error, alpha on |F_c|^2
   Vector6d Q = Vector6d::Ones();
   double alpha = 0;
+  // the QP solver's limit on active-set changes per solve (0 = the solver's default); a
+  // solve that reaches it keeps the last tick's wrenches and reports solver-failed
+  int qp_max_iterations = 0;
   // friction: a fixed coefficient (the report's mu = 0.1), or, when mu = 0, the model's
   // coefficient times friction_margin
   double mu = 0;

@@ -14,6 +14,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// No number in a robot config is meaningfully larger (gains, sizes, times).
+constexpr double kLargest = 1e9;
+// Largest sole side, m: a typo in the units (mm for m) rather than a foot.
+constexpr double kLargestSole = 2.0;
+
 // Error helper: "<file>: <key>: <what>".
 class Reader {
  public:
@@ -25,9 +30,14 @@ class Reader {
 
   void CheckKeys(const YAML::Node& node, const std::string& where,
                  const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) Fail(where, "expected a mapping");
+    if (!node.IsMap()) Fail(where.empty() ? "(top level)" : where, "expected a mapping");
+    std::set<std::string> seen;
     for (const auto& kv : node) {
       const std::string key = kv.first.as<std::string>();
+      // YAML forbids repeated keys, but the parser keeps the first silently
+      if (!seen.insert(key).second) {
+        Fail(where.empty() ? key : where + "." + key, "duplicate key");
+      }
       if (!allowed.count(key)) {
         std::ostringstream known;
         for (const std::string& a : allowed) known << (known.tellp() > 0 ? ", " : "") << a;
@@ -51,6 +61,7 @@ class Reader {
       Fail(key, "expected a number, got '" + node.as<std::string>() + "'");
     }
     if (!std::isfinite(v)) Fail(key, "must be finite");
+    if (std::abs(v) > kLargest) Fail(key, "out of range (|value| > 1e9): " + node.as<std::string>());
     return v;
   }
 
@@ -107,13 +118,19 @@ void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::st
   r.CheckKeys(node, where,
               {"K_t", "D_t", "K_r", "D_r", "Q", "alpha", "mu", "friction_margin",
                "sole_margin", "dcm_gain", "joint_damping", "torque_mapping", "foot_hold_kp",
-               "foot_hold_kd", "posture_kp", "posture_kd"});
+               "foot_hold_kd", "posture_kp", "posture_kd", "qp_max_iterations"});
   if (node["K_t"]) p->K_t = r.Gains(node["K_t"], where + ".K_t", 3);
   if (node["D_t"]) p->D_t = r.Gains(node["D_t"], where + ".D_t", 3);
   if (node["K_r"]) p->K_r = r.Gains(node["K_r"], where + ".K_r", 3);
   if (node["D_r"]) p->D_r = r.Gains(node["D_r"], where + ".D_r", 3);
   if (node["Q"]) p->Q = r.Gains(node["Q"], where + ".Q", 6);
   if (node["alpha"]) p->alpha = r.NonNegative(node["alpha"], where + ".alpha");
+  if (node["qp_max_iterations"]) {
+    const std::string key = where + ".qp_max_iterations";
+    const double n = r.NonNegative(node["qp_max_iterations"], key);
+    if (n != std::floor(n) || n > 100000) r.Fail(key, "expected a whole number in [0, 100000]");
+    p->qp_max_iterations = static_cast<int>(n);
+  }
   if (node["mu"]) p->mu = r.NonNegative(node["mu"], where + ".mu");
   if (node["friction_margin"]) {
     p->friction_margin = r.Positive(node["friction_margin"], where + ".friction_margin");
@@ -162,6 +179,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
     throw ConfigError(path + ": malformed YAML: " + e.what());
   }
   const Reader r(path);
+  if (root.IsNull()) r.Fail("(top level)", "the file is empty");
   if (!root.IsMap()) r.Fail("(top level)", "expected a mapping of keys");
   r.CheckKeys(root, "",
               {"name", "model", "keyframe", "base", "actuators", "contacts", "settle",
@@ -203,6 +221,9 @@ RobotConfig LoadRobotConfig(const std::string& path) {
     }
     cc.length = r.Positive(sole[0], where + ".sole[0] (length)");
     cc.width = r.Positive(sole[1], where + ".sole[1] (width)");
+    if (cc.length > kLargestSole || cc.width > kLargestSole) {
+      r.Fail(where + ".sole", "a sole side above 2 m (sizes are in metres)");
+    }
     for (const ContactConfig& other : c.contacts) {
       if (other.name == cc.name) r.Fail(where + ".name", "duplicate contact '" + cc.name + "'");
     }

@@ -12,8 +12,8 @@ const char* kAxes[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
 
 }  // namespace
 
-CsvLog::CsvLog(const std::string& path, const Runner& runner, int every_n)
-    : out_(path), path_(path), every_n_(every_n) {
+CsvLog::CsvLog(const std::string& path, const Runner& runner, int every_n, bool timing)
+    : out_(path), path_(path), every_n_(every_n), timing_(timing) {
   if (!out_) throw std::runtime_error("cannot write log file '" + path + "'");
   if (every_n_ < 1) throw std::invalid_argument("log decimation must be >= 1");
   const control::RobotInfo& info = runner.robot().info();
@@ -27,7 +27,8 @@ CsvLog::CsvLog(const std::string& path, const Runner& runner, int every_n)
     for (const char* a : kAxes) h += fmt::format(",meas_{}_{}", c.name, a);
   }
   for (const std::string& a : info.actuator_names) h += fmt::format(",tau_{}", a);
-  h += ",saturated,status,qp_status,qp_iterations,force_residual,moment_residual,control_us";
+  h += ",saturated,status,qp_status,qp_iterations,force_residual,moment_residual";
+  if (timing_) h += ",control_us";
   h += ",push_fx,push_fy,push_fz,push_tx,push_ty,push_tz";
   out_ << h << '\n';
 }
@@ -59,9 +60,10 @@ void CsvLog::Write(const Runner& r) {
     fmt::format_to(out, ",{:.6g}", r.measured_wrenches()(k));
   }
   for (int k = 0; k < info.nu; ++k) fmt::format_to(out, ",{:.6g}", c.ctrl(k) * info.gear(k));
-  fmt::format_to(out, ",{},{},{},{},{:.6g},{:.6g},{:.2f}", c.saturated, control::ToString(c.status),
+  fmt::format_to(out, ",{},{},{},{},{:.6g},{:.6g}", c.saturated, control::ToString(c.status),
                  qp::ToString(c.distribution.qp_status), c.distribution.qp_iterations,
-                 c.distribution.force_residual, c.distribution.moment_residual, c.compute_us);
+                 c.distribution.force_residual, c.distribution.moment_residual);
+  if (timing_) fmt::format_to(out, ",{:.2f}", c.compute_us);
   for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", r.push_force()(k));
   for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", r.push_torque()(k));
   b.push_back('\n');

@@ -13,8 +13,10 @@ namespace poise::sim {
 class CsvLog {
  public:
   // Opens the file and writes the header for this runner's robot. every_n: log one tick
-  // in every_n (>= 1). Throws std::runtime_error naming the file if it cannot be written.
-  CsvLog(const std::string& path, const Runner& runner, int every_n = 1);
+  // in every_n (>= 1). timing: include the control_us column (wall time, the one column that
+  // differs between identical runs). Throws std::runtime_error naming the file if it cannot
+  // be written.
+  CsvLog(const std::string& path, const Runner& runner, int every_n = 1, bool timing = true);
   // Appends the runner's last tick (a no-op on ticks skipped by every_n).
   void Write(const Runner& runner);
 
@@ -22,6 +24,7 @@ class CsvLog {
   std::ofstream out_;
   std::string path_;
   int every_n_;
+  bool timing_;
   long tick_ = 0;
 };
 

@@ -1,0 +1,112 @@
+// Never a NaN: a broken state, a QP the solver gives up on, both feet unloaded, a state
+// MuJoCo itself rejects: every applied control is finite, the status says what happened,
+// the run's summary counts it, nothing crashes.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "poise/sim/runner.h"
+#include "support/paths.h"
+
+namespace poise::sim {
+namespace {
+
+const mujoco::Robot& Dodo() {
+  static const mujoco::Robot robot(mujoco::LoadRobotConfig(testing::DodoConfig()));
+  return robot;
+}
+
+control::Preset Qp() { return mujoco::FindPreset(Dodo().config(), "qp"); }
+
+bool AppliedControlsFinite(const Runner& r) {
+  for (int a = 0; a < r.model()->nu; ++a) {
+    if (!std::isfinite(r.data()->ctrl[a])) return false;
+  }
+  return r.command().ctrl.allFinite() && r.command().tau.allFinite();
+}
+
+// An upward push of three times the weight lifts Dodo off the floor: the desired vertical
+// force turns negative, which no unilateral contact can give. The sole cones are
+// homogeneous (zero is always feasible), so the QP still solves: zero wrenches, finite
+// torques, and the robot lands or falls without a NaN.
+TEST(NeverNaN, BothFeetUnloadedByAnUpwardPush) {
+  RunOptions o;
+  o.duration = 3.0;
+  o.stop_on_fall = false;
+  Push p;
+  p.direction = Eigen::Vector3d::UnitZ();
+  p.magnitude = 3.0 * Dodo().info().mass * Dodo().info().gravity;
+  p.start = 1.0;
+  p.duration = 0.15;
+  o.pushes = {p};
+  Runner runner(Dodo(), Qp(), o);
+  bool airborne = false;
+  double max_planned_fz = 0;
+  runner.Run([&](const Runner& r) {
+    ASSERT_TRUE(AppliedControlsFinite(r)) << "t = " << r.state().time;
+    if (r.contact_points().sum() == 0 && r.state().time > p.start) airborne = true;
+    if (r.state().time > p.start + 0.05 && r.state().time < p.end()) {
+      max_planned_fz = std::max(max_planned_fz, r.command().distribution.wrenches(2));
+    }
+  });
+  EXPECT_TRUE(airborne);  // the push did lift the robot
+  // while lifted the plan asks no pull from the ground: at most the rounding of the QP
+  EXPECT_LT(max_planned_fz, 1e-6);
+  EXPECT_EQ(runner.Summary().solver_failures, 0);
+  EXPECT_EQ(runner.Summary().invalid_states, 0);
+}
+
+// A solver allowed a single active-set change cannot finish the QPs of a push: those ticks
+// keep the previous wrenches, report solver-failed, and the summary counts them.
+TEST(NeverNaN, SolverIterationLimitIsReportedAndTheTorquesStayFinite) {
+  control::Preset preset = Qp();
+  preset.qp_max_iterations = 1;
+  RunOptions o;
+  o.duration = 2.0;
+  o.stop_on_fall = false;
+  Push p;
+  p.direction = Eigen::Vector3d::UnitY();
+  p.magnitude = 15.0;
+  p.start = 1.0;
+  p.duration = 0.1;
+  o.pushes = {p};
+  Runner runner(Dodo(), preset, o);
+  int limited = 0;
+  runner.Run([&](const Runner& r) {
+    ASSERT_TRUE(AppliedControlsFinite(r)) << "t = " << r.state().time;
+    if (r.command().distribution.qp_status == qp::Status::kIterationLimit) {
+      ++limited;
+      EXPECT_EQ(r.command().status, control::ControlStatus::kSolverFailed);
+    }
+  });
+  EXPECT_GT(limited, 0);
+  EXPECT_EQ(runner.Summary().solver_failures, limited);
+}
+
+// A NaN velocity in the simulation: MuJoCo's own check resets the data and warns; the
+// controller then sees a valid (reset) state, the controls stay finite and the summary
+// counts the warning.
+TEST(NeverNaN, NaNInTheSimulationIsCaughtAndCounted) {
+  RunOptions o;
+  o.duration = 1.5;
+  o.stop_on_fall = false;
+  Runner runner(Dodo(), Qp(), o);
+  bool poisoned = false;
+  int ticks = 0;
+  while (!runner.Finished() && ticks < 5000) {
+    if (!poisoned && runner.data()->time > 1.0) {
+      runner.mutable_data()->qvel[3] = std::numeric_limits<double>::quiet_NaN();
+      poisoned = true;
+    }
+    runner.Step();
+    ++ticks;
+    ASSERT_TRUE(AppliedControlsFinite(runner)) << "tick " << ticks;
+  }
+  EXPECT_TRUE(poisoned);
+  EXPECT_GT(runner.Summary().mujoco_warnings, 0);
+}
+
+}  // namespace
+}  // namespace poise::sim
