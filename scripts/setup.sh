@@ -21,6 +21,7 @@ packages=(
   libbenchmark-dev                # benchmarks
   coinor-libipopt-dev             # reference QP solver (Ipopt), tests only
   gnuplot-nox                     # plots (PNG) drawn by poise push-sweep and poise plot
+  clang                           # libFuzzer and the sanitizer build (scripts/fuzz.sh, sanitize.sh)
 )
 
 missing=()

@@ -143,6 +143,13 @@ TEST(RobotConfig, EmptyAndNonMappingFiles) {
   ExpectRefused(testing::WriteTempFile("empty.yaml", ""), {"empty.yaml", "empty"});
   ExpectRefused(testing::WriteTempFile("list.yaml", "- a\n- b\n"), {"list.yaml", "mapping"});
   ExpectRefused(testing::WriteTempFile("scalar.yaml", "dodo\n"), {"scalar.yaml", "mapping"});
+  // found by the fuzz target: a key that is itself a list
+  ExpectRefused(testing::WriteTempFile("list_key.yaml", "model: x.xml\n[a, b]: 1\n"),
+                {"list_key.yaml", "plain name"});
+  ExpectRefused(testing::WriteTempFile("list_key2.yaml",
+                                       "model: x.xml\nkeyframe: k\nbase: b\ncontacts:\n"
+                                       "  - {name: l, site: s, [x]: 1}\n"),
+                {"contacts[0]", "plain name"});
 }
 
 TEST(RobotConfig, PositionServosAreRefused) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -33,6 +34,7 @@ class Reader {
     if (!node.IsMap()) Fail(where.empty() ? "(top level)" : where, "expected a mapping");
     std::set<std::string> seen;
     for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) Fail(where.empty() ? "(top level)" : where, "a key is not a plain name");
       const std::string key = kv.first.as<std::string>();
       // YAML forbids repeated keys, but the parser keeps the first silently
       if (!seen.insert(key).second) {
@@ -172,9 +174,32 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   if (!fs::is_regular_file(path, ec)) {
     throw ConfigError("robot config '" + path + "' does not exist or is not a file");
   }
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in.good() && !in.eof()) throw ConfigError("robot config '" + path + "' cannot be read");
+  return ParseRobotConfig(text.str(), path);
+}
+
+namespace {
+RobotConfig ParseRoot(const std::string& text, const std::string& path);
+}  // namespace
+
+RobotConfig ParseRobotConfig(const std::string& text, const std::string& path) {
+  try {
+    return ParseRoot(text, path);
+  } catch (const YAML::Exception& e) {
+    // a node of an unexpected kind met by a conversion: still the file's fault
+    throw ConfigError(path + ": unexpected YAML structure: " + e.what());
+  }
+}
+
+namespace {
+
+RobotConfig ParseRoot(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ": malformed YAML: " + e.what());
   }
@@ -241,6 +266,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   if (const YAML::Node ps = root["presets"]) {
     if (!ps.IsMap()) r.Fail("presets", "expected a mapping of preset name to overrides");
     for (const auto& kv : ps) {
+      if (!kv.first.IsScalar()) r.Fail("presets", "a preset name is not a plain name");
       const std::string name = kv.first.as<std::string>();
       control::Preset* target = nullptr;
       for (control::Preset& p : c.presets) {
@@ -260,6 +286,8 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   }
   return c;
 }
+
+}  // namespace
 
 control::Preset FindPreset(const RobotConfig& config, const std::string& name) {
   std::ostringstream known;

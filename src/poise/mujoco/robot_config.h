@@ -41,6 +41,8 @@ struct RobotConfig {
 // Reads and validates a robot config (keys, types, ranges; names are checked against the
 // model when a Robot is built). Throws ConfigError.
 RobotConfig LoadRobotConfig(const std::string& path);
+// The same from YAML text; path names the file in messages and anchors a relative model.
+RobotConfig ParseRobotConfig(const std::string& text, const std::string& path);
 
 // The preset of that name with this robot's overrides; throws ConfigError listing the
 // known names.
