@@ -20,7 +20,10 @@ if(POISE_WERROR)
   list(APPEND POISE_WARNINGS -Werror)
 endif()
 if(POISE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # -O1 and line tables only: a quick build whose reports still name file and line
+  # (scripts/sanitize.sh configures it with CMAKE_BUILD_TYPE=None so these are the flags)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -116,6 +116,8 @@ void BM_QpFamily(benchmark::State& state, const poise::qp::QpInstanceSet* set, b
   const double chol_med = Median(&chol_ns);
   state.counters["solve_med_us"] = solve_med * 1e-3;
   state.counters["solve_p90_us"] = Quantile(&solve_ns, 0.9) * 1e-3;
+  state.counters["solve_p99_us"] = Quantile(&solve_ns, 0.99) * 1e-3;
+  state.counters["p99_over_med"] = Quantile(&solve_ns, 0.99) / solve_med;
   state.counters["solve_max_us"] = *std::max_element(solve_ns.begin(), solve_ns.end()) * 1e-3;
   state.counters["chol_med_us"] = chol_med * 1e-3;
   state.counters["ratio"] = solve_med / chol_med;

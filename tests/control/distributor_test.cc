@@ -168,7 +168,8 @@ TEST_F(DistributorTest, SoleQpDeliversComfortablyFeasibleWrench) {
         G.transpose() * (GGt + bias * Matrix6d::Identity()).llt().solve(t.F_d);
     bool inside = true;
     for (int i = 0; i < 2; ++i) {
-      const auto rows = SoleQpCone(p, i, t.state.contacts[i].R_WC) * F_star.segment<6>(6 * i);
+      const Eigen::Matrix<double, math::kSoleConeRows, 1> rows =
+          SoleQpCone(p, i, t.state.contacts[i].R_WC) * F_star.segment<6>(6 * i);
       inside = inside && rows.minCoeff() > kComfortShare * F_star(6 * i + 2);
     }
     if (!inside) continue;
@@ -260,7 +261,8 @@ TEST_F(DistributorTest, InactiveContactGetsZeroWrench) {
         } else if (p.distribution == Distribution::kSoleQp) {
           // the active foot is held to its own cone, not the other foot's
           const double tol = kSolverFeasTol + kConeRoundingRel * F_on.norm();
-          const auto rows = SoleQpCone(p, on, t.state.contacts[on].R_WC) * F_on;
+          const Eigen::Matrix<double, math::kSoleConeRows, 1> rows =
+              SoleQpCone(p, on, t.state.contacts[on].R_WC) * F_on;
           EXPECT_GE(rows.minCoeff(), -tol) << "trial " << trial << ": " << rows.transpose();
         } else {
           EXPECT_LE(std::abs(F_on(0) + F_on(1)),

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Builds poise and its tests with AddressSanitizer + UndefinedBehaviorSanitizer (clang,
+# -O1, line tables) into build-asan/ and runs the whole test suite there. Any sanitizer
+# report fails the test that triggered it. Extra arguments go to ctest.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${POISE_ASAN_BUILD_DIR:-$here/build-asan}"
+POISE_BUILD_DIR="$build_dir" \
+  POISE_BUILD_TYPE=None \
+  POISE_CMAKE_ARGS="-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPOISE_SANITIZE=ON -DPOISE_BUILD_BENCH=OFF ${POISE_CMAKE_ARGS:-}" \
+  "$here/scripts/setup.sh"
+# halt on the first report of either sanitizer; MuJoCo's own library is not instrumented
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc 2>/dev/null || echo 2)" "$@"
