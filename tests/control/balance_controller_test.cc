@@ -174,19 +174,23 @@ TEST_F(BalanceControllerTest, BalanceTickChainsTheThreeSteps) {
     auto distributor = MakeDistributor(preset, info_);
     DistributionResult r;
     r.wrenches.setZero(12);
-    distributor->Distribute(F_d, testing::ContactMapOf(s), s, &r);
-    EXPECT_LT((cmd.distribution.wrenches - r.wrenches).norm(), kChainRelTol * r.wrenches.norm());
     Eigen::VectorXd tau(info_.nv);
     if (preset.torque_mapping == TorqueMapping::kInverseDynamics) {
-      // the same history as the controller's: captured and computed once at state_
+      // the same history as the controller's: captured and prepared once at state_; the
+      // distribution sees the torque map
       InverseDynamics id(info_);
       id.Capture(state_);
-      id.Compute(preset, state_, r.wrenches, &tau);
-      id.Compute(preset, s, r.wrenches, &tau);
+      id.Prepare(preset, state_);
+      id.Prepare(preset, s);
+      const TorqueMap map{&id.T(), &id.t0()};
+      distributor->Distribute(F_d, testing::ContactMapOf(s), s, &map, &r);
+      id.Torques(r.wrenches, &tau);
     } else {
+      distributor->Distribute(F_d, testing::ContactMapOf(s), s, &r);
       ContactWrenchesToTorques(s, r.wrenches, &tau);
+      for (int k = 0; k < info_.nu; ++k) tau(6 + k) -= preset.joint_damping * s.v_joint(k);
     }
-    for (int k = 0; k < info_.nu; ++k) tau(6 + k) -= preset.joint_damping * s.v_joint(k);
+    EXPECT_LT((cmd.distribution.wrenches - r.wrenches).norm(), kChainRelTol * r.wrenches.norm());
     EXPECT_LT((cmd.tau - tau).norm(), kChainRelTol * tau.norm());
   }
 }

@@ -18,6 +18,7 @@ namespace {
 constexpr double kForceTol = 1e-9;
 // a point on the polygon's boundary, from the ray clamp: rounding of O(0.1 m) lengths
 constexpr double kBoundaryTol = 1e-12;
+const Eigen::Vector2d kNoPush = Eigen::Vector2d::Zero();
 
 class CapturePointTest : public ::testing::Test {
  protected:
@@ -59,7 +60,7 @@ class CapturePointTest : public ::testing::Test {
 TEST_F(CapturePointTest, AtTargetAtRestIsZero) {
   state_.v_WCom.setZero();
   Eigen::Vector2d cop;
-  const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, &cop);
+  const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop);
   EXPECT_LT(f.norm(), kForceTol);
   EXPECT_LT((cop - state_.p_WCom.head<2>()).norm(), kBoundaryTol);
 }
@@ -70,7 +71,7 @@ TEST_F(CapturePointTest, InsideThePolygonItIsAPd) {
   targets_.p_WCom.head<2>() += Eigen::Vector2d(0.004, -0.003);
   state_.v_WCom = Eigen::Vector3d(0.01, 0.02, 0.0);
   Eigen::Vector2d cop;
-  const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, &cop);
+  const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop);
   const Eigen::Vector2d e = state_.p_WCom.head<2>() - targets_.p_WCom.head<2>();
   const Eigen::Vector2d expected = -m * w * k * e - m * (w + k) * state_.v_WCom.head<2>();
   EXPECT_LT((f - expected).norm(), kForceTol) << f.transpose() << " vs " << expected.transpose();
@@ -86,7 +87,7 @@ TEST_F(CapturePointTest, OutsideThePolygonTheCopIsClamped) {
     const double a = angle(rng_);
     state_.v_WCom = Eigen::Vector3d(2.0 * std::cos(a), 2.0 * std::sin(a), 0.0);
     Eigen::Vector2d cop;
-    const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, &cop);
+    const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop);
     // on the boundary: inside, with no room left along the direction of the clamp
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
     for (const Eigen::Vector2d& v : polygon) centre += v;
@@ -105,7 +106,24 @@ TEST_F(CapturePointTest, NoActiveContactGivesNoForce) {
   for (ContactState& c : state_.contacts) c.active = false;
   state_.v_WCom = Eigen::Vector3d(1, 0, 0);
   Eigen::Vector2d cop;
-  EXPECT_EQ(law_.HorizontalForce(info_, preset_, targets_, state_, &cop), Eigen::Vector2d::Zero());
+  EXPECT_EQ(law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop), Eigen::Vector2d::Zero());
+}
+
+// A known external force is met by the centre of pressure: while the shifted centre stays
+// inside the polygon, the ground's horizontal force changes by exactly minus the push.
+TEST_F(CapturePointTest, ExternalForceIsCancelledInsideThePolygon) {
+  state_.v_WCom.setZero();
+  Eigen::Vector2d cop0, cop1;
+  const Eigen::Vector2d f0 = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop0);
+  const Eigen::Vector2d push(3.0, -2.0);  // N: a CoP shift of ~1 cm for this 30 kg biped
+  const Eigen::Vector2d f1 = law_.HorizontalForce(info_, preset_, targets_, state_, push, &cop1);
+  EXPECT_LT((f1 - f0 + push).norm(), kForceTol);
+  const double w = Omega();
+  EXPECT_LT((cop1 - cop0 - push / (info_.mass * w * w)).norm(), kBoundaryTol);
+  // far beyond what the feet can resist, the centre of pressure stops at the boundary
+  Eigen::Vector2d cop2;
+  law_.HorizontalForce(info_, preset_, targets_, state_, 1e4 * push, &cop2);
+  EXPECT_LT(math::DistanceToEdge(Polygon(), cop2, push.normalized()), 1e-9);
 }
 
 }  // namespace

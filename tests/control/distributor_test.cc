@@ -293,5 +293,65 @@ TEST_F(DistributorTest, NoActiveContactGivesNoContactAndZeroWrenches) {
   }
 }
 
+// With a torque map tau = t0 + T F the sole QP keeps every actuated joint's torque inside
+// its actuator's range (gear x control range), on top of the cones; large T entries make
+// the torque rows bind for the biped's 30-120 N m limits and its 294 N weight.
+TEST_F(DistributorTest, TorqueRowsKeepEveryJointInsideItsLimits) {
+  const Preset p = FindBuiltinPreset("qp");
+  ASSERT_TRUE(p.torque_limits);
+  auto distributor = MakeDistributor(p, info_);
+  int binding = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Trial t = RandomTrial(false);
+    const Eigen::MatrixXd T = testing::RandomMatrix(rng_, info_.nv, 12, 1.5);
+    const Eigen::VectorXd t0 = testing::RandomMatrix(rng_, info_.nv, 1, 10.0);
+    const TorqueMap map{&T, &t0};
+    DistributionResult r = MakeResult();
+    distributor->Distribute(t.F_d, testing::ContactMapOf(t.state), t.state, &map, &r);
+    ASSERT_EQ(r.status, DistributionStatus::kOk) << "trial " << trial;
+    EXPECT_TRUE(r.torque_limited);
+    const Eigen::VectorXd tau = t0 + T * r.wrenches;
+    bool at_limit = false;
+    for (int k = 0; k < info_.nu; ++k) {
+      const double lo = std::min(info_.gear(k) * info_.ctrl_min(k), info_.gear(k) * info_.ctrl_max(k));
+      const double hi = std::max(info_.gear(k) * info_.ctrl_min(k), info_.gear(k) * info_.ctrl_max(k));
+      const double t_k = tau(info_.actuated_dof[k]);
+      // the solver's tolerance on the row, plus rounding of a 12-term product of O(100)
+      EXPECT_GE(t_k, lo - kSolverFeasTol - 1e-9) << "trial " << trial << " joint " << k;
+      EXPECT_LE(t_k, hi + kSolverFeasTol + 1e-9) << "trial " << trial << " joint " << k;
+      at_limit = at_limit || t_k < lo + 1e-3 || t_k > hi - 1e-3;
+    }
+    binding += at_limit ? 1 : 0;
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Matrix<double, math::kSoleConeRows, 1> rows =
+          SoleQpCone(p, i, t.state.contacts[i].R_WC) * r.wrenches.segment<6>(6 * i);
+      EXPECT_GE(rows.minCoeff(), -kSolverFeasTol - kConeRoundingRel * r.wrenches.norm());
+    }
+  }
+  EXPECT_GT(binding, 10);  // the rows did constrain the solution, in most trials
+}
+
+// Torque limits no wrench can meet (a joint whose torque does not depend on F, held far
+// outside its range) do not cost the contact limits: the QP is solved again without the
+// torque rows, and says so.
+TEST_F(DistributorTest, UnreachableTorqueLimitsFallBackToTheCones) {
+  const Preset p = FindBuiltinPreset("qp");
+  auto distributor = MakeDistributor(p, info_);
+  const Trial t = RandomTrial(false);
+  Eigen::MatrixXd T = testing::RandomMatrix(rng_, info_.nv, 12, 0.1);
+  Eigen::VectorXd t0 = Eigen::VectorXd::Zero(info_.nv);
+  T.row(info_.actuated_dof[3]).setZero();
+  t0(info_.actuated_dof[3]) = 1e4;  // N m, far above every limit
+  const TorqueMap map{&T, &t0};
+  DistributionResult r = MakeResult();
+  distributor->Distribute(t.F_d, testing::ContactMapOf(t.state), t.state, &map, &r);
+  EXPECT_EQ(r.status, DistributionStatus::kOk);
+  EXPECT_FALSE(r.torque_limited);
+  DistributionResult plain = MakeResult();
+  auto fresh = MakeDistributor(p, info_);
+  fresh->Distribute(t.F_d, testing::ContactMapOf(t.state), t.state, &plain);
+  EXPECT_LT((r.wrenches - plain.wrenches).norm(), 1e-9 * plain.wrenches.norm());
+}
+
 }  // namespace
 }  // namespace poise::control

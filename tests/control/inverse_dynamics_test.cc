@@ -28,6 +28,7 @@ class InverseDynamicsTest : public ::testing::Test {
     wrenches_ = testing::RandomMatrix(rng_, 12, 1, 20.0);
     wrenches_(2) = wrenches_(8) = 0.5 * testing::kBipedMass * info_.gravity;
     preset_ = FindBuiltinPreset("qp");
+    preset_.joint_damping = 0;  // the equations below are those of the dynamics alone
   }
 
   // M vdot + h - sum J^T F - tau: zero on every row when tau and vdot satisfy the dynamics
@@ -115,6 +116,32 @@ TEST_F(InverseDynamicsTest, OneFootFollowsThePostureReferenceInTheNullSpace) {
   EXPECT_LT(tau.head<6>().norm(), kEquationRelTol * scale);
   // and the free leg does move towards the posture: not the zero solution
   EXPECT_GT((N.transpose() * vdot).norm(), 0.1 * (N.transpose() * vdot_ref).norm());
+}
+
+// tau is affine in the wrenches: t0 + T F equals a fresh computation for any F, and the
+// preset's joint damping enters t0 as -d v on the actuated rows.
+TEST_F(InverseDynamicsTest, TorqueMapIsAffineInTheWrenchesWithDampingInT0) {
+  InverseDynamics id(info_);
+  id.Capture(state_);
+  id.Prepare(preset_, state_);
+  const Eigen::VectorXd t0 = id.t0();
+  const Eigen::MatrixXd T = id.T();
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd F = testing::RandomMatrix(rng_, 12, 1, 30.0);
+    Eigen::VectorXd tau(info_.nv);
+    InverseDynamics fresh(info_);
+    fresh.Capture(state_);
+    fresh.Compute(preset_, state_, F, &tau);
+    EXPECT_LT((tau - (t0 + T * F)).norm(), 1e-9 * tau.norm()) << "trial " << trial;
+  }
+  Preset damped = preset_;
+  damped.joint_damping = 0.3;
+  InverseDynamics with_damping(info_);
+  with_damping.Capture(state_);
+  with_damping.Prepare(damped, state_);
+  for (int k = 0; k < info_.nu; ++k) {
+    EXPECT_NEAR(with_damping.t0()(6 + k), t0(6 + k) - 0.3 * state_.v_joint(k), 1e-9) << k;
+  }
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ bool AppliedControlsFinite(const Runner& r) {
 
 // An upward push of three times the weight lifts Dodo off the floor: the desired vertical
 // force turns negative, which no unilateral contact can give. The sole cones are
-// homogeneous (zero is always feasible), so the QP still solves: zero wrenches, finite
+// homogeneous (zero is always feasible), so the QP still solves: no pulling wrench, finite
 // torques, and the robot lands or falls without a NaN.
 TEST(NeverNaN, BothFeetUnloadedByAnUpwardPush) {
   RunOptions o;
@@ -43,17 +43,21 @@ TEST(NeverNaN, BothFeetUnloadedByAnUpwardPush) {
   o.pushes = {p};
   Runner runner(Dodo(), Qp(), o);
   bool airborne = false;
-  double max_planned_fz = 0;
+  double min_planned_fz = 0;
   runner.Run([&](const Runner& r) {
     ASSERT_TRUE(AppliedControlsFinite(r)) << "t = " << r.state().time;
     if (r.contact_points().sum() == 0 && r.state().time > p.start) airborne = true;
-    if (r.state().time > p.start + 0.05 && r.state().time < p.end()) {
-      max_planned_fz = std::max(max_planned_fz, r.command().distribution.wrenches(2));
+    // the normal force in each contact frame (the feet may end up tilted or upside down)
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector3d normal = r.state().contacts[i].R_WC.col(2);
+      min_planned_fz = std::min(min_planned_fz,
+                                normal.dot(r.command().distribution.wrenches.segment<3>(6 * i)));
     }
   });
   EXPECT_TRUE(airborne);  // the push did lift the robot
-  // while lifted the plan asks no pull from the ground: at most the rounding of the QP
-  EXPECT_LT(max_planned_fz, 1e-6);
+  // the plan never asks the ground to pull: the normal force along each sole's normal is
+  // >= 0 up to the QP's feasibility tolerance
+  EXPECT_GE(min_planned_fz, -1e-6);
   EXPECT_EQ(runner.Summary().solver_failures, 0);
   EXPECT_EQ(runner.Summary().invalid_states, 0);
 }

@@ -1,4 +1,4 @@
 poise_layer(control
   SOURCES robot_state.cc preset.cc wrench_law.cc distributor.cc torque_mapper.cc
-          balance_controller.cc capture_point.cc inverse_dynamics.cc
+          balance_controller.cc capture_point.cc inverse_dynamics.cc push_observer.cc
   DEPS poise::math poise::qp)

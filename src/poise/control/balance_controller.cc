@@ -144,35 +144,51 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
       targets_.q_WB = state.q_WB.normalized();
       targets_.w_WB.setZero();
       inverse_dynamics_.Capture(state);
+      push_observer_.Reset();
+      last_ground_force_.setZero();
       balancing_ = true;
     }
     cmd->phase = Phase::kBalance;
     // step 1: desired COM wrench
     cmd->wrench_desired = DesiredComWrench(info_, preset_, targets_, state);
+    cmd->push_estimate =
+        push_observer_.Update(info_, preset_.push_observer_gain, state, last_ground_force_);
     if (preset_.dcm_gain > 0) {
       // horizontal force from capture-point feedback, CoP kept in the polygon
-      cmd->wrench_desired.head<2>() =
-          capture_point_.HorizontalForce(info_, preset_, targets_, state, &cmd->cop_command);
+      cmd->wrench_desired.head<2>() = capture_point_.HorizontalForce(
+          info_, preset_, targets_, state, cmd->push_estimate, &cmd->cop_command);
     }
     // step 2: contact map (eq. 9) from the COM-to-contact lever arms, then distribution
     for (size_t i = 0; i < state.contacts.size(); ++i) {
       levers_.col(static_cast<Eigen::Index>(i)) = state.contacts[i].p_WC - state.p_WCom;
     }
     math::FillContactMap(levers_, &G_);
-    distributor_->Distribute(cmd->wrench_desired, G_, state, &cmd->distribution);
+    const bool inverse_dynamics = preset_.torque_mapping == TorqueMapping::kInverseDynamics;
+    TorqueMap map;
+    if (inverse_dynamics) {
+      inverse_dynamics_.Prepare(preset_, state);
+      map.T = &inverse_dynamics_.T();
+      map.t0 = &inverse_dynamics_.t0();
+    }
+    distributor_->Distribute(cmd->wrench_desired, G_, state, inverse_dynamics ? &map : nullptr,
+                             &cmd->distribution);
+    last_ground_force_.setZero();
+    for (Eigen::Index i = 0; i < cmd->distribution.wrenches.size() / 6; ++i) {
+      last_ground_force_ += cmd->distribution.wrenches.segment<3>(6 * i);
+    }
     if (cmd->distribution.status == DistributionStatus::kSolverFailed) {
       cmd->status = ControlStatus::kSolverFailed;
     } else if (cmd->distribution.status == DistributionStatus::kNoContact) {
       cmd->status = ControlStatus::kNoContact;
     }
-    // step 3: torques, plus optional joint damping
-    if (preset_.torque_mapping == TorqueMapping::kInverseDynamics) {
-      inverse_dynamics_.Compute(preset_, state, cmd->distribution.wrenches, &cmd->tau);
+    // step 3: torques, plus optional joint damping (inside the inverse dynamics' t0)
+    if (inverse_dynamics) {
+      inverse_dynamics_.Torques(cmd->distribution.wrenches, &cmd->tau);
     } else {
       ContactWrenchesToTorques(state, cmd->distribution.wrenches, &cmd->tau);
-    }
-    for (int k = 0; k < info_.nu; ++k) {
-      cmd->tau(info_.actuated_dof[k]) -= preset_.joint_damping * state.v_joint(k);
+      for (int k = 0; k < info_.nu; ++k) {
+        cmd->tau(info_.actuated_dof[k]) -= preset_.joint_damping * state.v_joint(k);
+      }
     }
     cmd->saturated = TorquesToControls(info_, cmd->tau, &cmd->ctrl_unclamped, &cmd->ctrl);
     if (!cmd->ctrl.allFinite()) {

@@ -14,6 +14,7 @@
 #include "poise/control/capture_point.h"
 #include "poise/control/distributor.h"
 #include "poise/control/inverse_dynamics.h"
+#include "poise/control/push_observer.h"
 #include "poise/control/preset.h"
 #include "poise/control/robot_state.h"
 #include "poise/control/wrench_law.h"
@@ -48,6 +49,7 @@ struct Command {
   Eigen::VectorXd tau;              // (nv) generalized forces of step 3 (base rows unused)
   Vector6d wrench_desired = Vector6d::Zero();  // F_d of step 1, about the COM, in W
   Eigen::Vector2d cop_command = Eigen::Vector2d::Zero();  // capture-point law's CoP, W (x, y)
+  Eigen::Vector2d push_estimate = Eigen::Vector2d::Zero();  // push observer's force, W (x, y)
   DistributionResult distribution;  // step 2 result
   double compute_us = 0;            // wall time of Compute(), microseconds
 };
@@ -82,6 +84,8 @@ class BalanceController {
   std::unique_ptr<WrenchDistributor> distributor_;
   CapturePointLaw capture_point_;
   InverseDynamics inverse_dynamics_;
+  PushObserver push_observer_;
+  Eigen::Vector3d last_ground_force_ = Eigen::Vector3d::Zero();  // planned at the last tick
   BalanceTargets targets_;
   bool balancing_ = false;
   // workspace

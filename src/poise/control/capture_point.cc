@@ -14,7 +14,9 @@ CapturePointLaw::CapturePointLaw(const RobotInfo& info) {
 
 Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Preset& preset,
                                                  const BalanceTargets& targets,
-                                                 const RobotState& state, Eigen::Vector2d* cop) {
+                                                 const RobotState& state,
+                                                 const Eigen::Vector2d& external,
+                                                 Eigen::Vector2d* cop) {
   // support polygon: corners of the active soles (shrunk by the sole margin) in W
   corners_.clear();
   double ground_z = 0;
@@ -43,7 +45,9 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Pr
   // p_cmd = xi_d + (1 + k / w) (xi - xi_d),  xi = x + v / w
   const Eigen::Vector2d xi = x + state.v_WCom.head<2>() / w;
   const Eigen::Vector2d xi_d = targets.p_WCom.head<2>();
-  const Eigen::Vector2d p_cmd = xi_d + (1.0 + preset.dcm_gain / w) * (xi - xi_d);
+  // x'' = w^2 (x - p) + f_ext / m: the push is cancelled by p += f_ext / (m w^2)
+  const Eigen::Vector2d p_cmd =
+      xi_d + (1.0 + preset.dcm_gain / w) * (xi - xi_d) + external / (info.mass * w * w);
 
   // clamp into the polygon along the ray from its vertex centroid (inside a convex polygon)
   math::ConvexHullInto(&corners_, &hull_);

@@ -26,10 +26,12 @@ class CapturePointLaw {
   explicit CapturePointLaw(const RobotInfo& info);
 
   // The horizontal ground force (x, y) on the robot, N; *cop receives the clamped centre
-  // of pressure. With no active contact, returns zero. Allocates nothing.
+  // of pressure. external: an estimate of the other horizontal force on the robot (a push),
+  // N, met by moving the centre of pressure by external / (m w^2) before the clamp. With no
+  // active contact, returns zero. Allocates nothing.
   Eigen::Vector2d HorizontalForce(const RobotInfo& info, const Preset& preset,
                                   const BalanceTargets& targets, const RobotState& state,
-                                  Eigen::Vector2d* cop);
+                                  const Eigen::Vector2d& external, Eigen::Vector2d* cop);
 
  private:
   // below this COM height (m) the pendulum model is meaningless; it bounds w

@@ -1,6 +1,8 @@
 #include "poise/control/distributor.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
 
 #include "poise/math/wrench_cone.h"
 
@@ -36,9 +38,11 @@ class PseudoInverseDistributor final : public WrenchDistributor {
   explicit PseudoInverseDistributor(int m) : G_active_(6, 6 * m) {}
 
   void Distribute(const Vector6d& F_d, const Matrix6Xd& G, const RobotState& state,
+                  const TorqueMap* /*torques: the pseudo-inverse has no limits*/,
                   DistributionResult* out) override {
     out->qp_status = qp::Status::kSolved;
     out->qp_iterations = 0;
+    out->torque_limited = false;
     if (CountActive(state) == 0) {
       out->wrenches.setZero();
       out->status = DistributionStatus::kNoContact;
@@ -67,9 +71,11 @@ class PseudoInverseDistributor final : public WrenchDistributor {
 // (report eq. 11), written as  min 1/2 x^T H x + g^T x  with  H = G^T Q G + alpha I,
 // g = -G^T Q F_d, over the wrenches of the active contacts.
 class QpDistributor final : public WrenchDistributor {
+  struct Workspace;
+
  public:
   QpDistributor(const Preset& preset, const RobotInfo& info)
-      : preset_(preset), m_(static_cast<int>(info.contacts.size())) {
+      : preset_(preset), m_(static_cast<int>(info.contacts.size())), nu_(info.nu) {
     rows_ = preset.distribution == Distribution::kReportQp ? kReportRows : math::kSoleConeRows;
     for (const ContactInfo& c : info.contacts) {
       math::SoleLimits sole = c.sole;
@@ -78,17 +84,32 @@ class QpDistributor final : public WrenchDistributor {
       sole.half_width *= preset.sole_margin;
       soles_.push_back(sole);
     }
-    // one workspace per number of active contacts, so nothing is allocated per tick
+    // one workspace per number of active contacts, so nothing is allocated per tick: with
+    // the actuators' torque rows, and without them (when no torque map is given, or the
+    // torque limits leave no feasible wrench)
+    const int torque_rows = preset.torque_limits ? 2 * nu_ : 0;
     for (int k = 1; k <= m_; ++k) {
-      work_.emplace_back(k, rows_, preset.qp_max_iterations);
+      work_.emplace_back(k, rows_, torque_rows, preset.qp_max_iterations);
+      plain_.emplace_back(k, rows_, 0, preset.qp_max_iterations);
     }
     previous_.setZero(6 * m_);
+    // torque limits (N m) from the control ranges: tau = gear x ctrl
+    dof_ = info.actuated_dof;
+    tau_lo_.resize(nu_);
+    tau_hi_.resize(nu_);
+    for (int a = 0; a < nu_; ++a) {
+      const double x = info.gear(a) * info.ctrl_min(a);
+      const double y = info.gear(a) * info.ctrl_max(a);
+      tau_lo_(a) = std::min(x, y) + kTorqueSlack;
+      tau_hi_(a) = std::max(x, y) - kTorqueSlack;
+    }
   }
 
   void Distribute(const Vector6d& F_d, const Matrix6Xd& G, const RobotState& state,
-                  DistributionResult* out) override {
+                  const TorqueMap* torques, DistributionResult* out) override {
     const int k = CountActive(state);
     out->wrenches.setZero();
+    out->torque_limited = false;
     if (k == 0) {
       out->status = DistributionStatus::kNoContact;
       out->qp_status = qp::Status::kSolved;
@@ -96,27 +117,23 @@ class QpDistributor final : public WrenchDistributor {
       FinishResult(F_d, G, out);
       return;
     }
-    Workspace& w = work_[k - 1];
-    // gather the active contacts' blocks of G and their constraint rows
-    int j = 0;
-    for (int i = 0; i < m_; ++i) {
-      if (!state.contacts[i].active) continue;
-      w.G.middleCols<6>(6 * j) = G.middleCols<6>(6 * i);
-      FillRows(i, state.contacts[i], j, &w);
-      ++j;
+    const bool limit_torques = torques != nullptr && torques->T != nullptr && preset_.torque_limits;
+    qp::Result r = Solve(F_d, G, state, limit_torques ? torques : nullptr, &work_[k - 1]);
+    Workspace* solved = &work_[k - 1];
+    out->torque_limited = limit_torques && r.status == qp::Status::kSolved;
+    if (limit_torques && r.status != qp::Status::kSolved) {
+      // no wrench inside the cones keeps every torque in range: drop the torque rows (the
+      // actuators will clamp) rather than the contact limits
+      const int first_iterations = r.iterations;
+      r = Solve(F_d, G, state, nullptr, &plain_[k - 1]);
+      r.iterations += first_iterations;
+      solved = &plain_[k - 1];
     }
-    // H = G^T Q G + alpha I,  g = -G^T Q F_d
-    // (products split so that Eigen needs no heap temporaries)
-    w.QG.noalias() = preset_.Q.asDiagonal() * w.G;
-    w.H.noalias() = w.G.transpose() * w.QG;
-    w.H.diagonal().array() += preset_.alpha;
-    w.QF = -preset_.Q.cwiseProduct(F_d);
-    w.g.noalias() = w.G.transpose() * w.QF;
-    const qp::Result r = w.solver.Solve(w.H, w.g, w.A, w.b, w.C, w.d, &w.x);
+    Workspace& w = *solved;
     out->qp_status = r.status;
     out->qp_iterations = r.iterations;
     if (r.status == qp::Status::kSolved) {
-      j = 0;
+      int j = 0;
       for (int i = 0; i < m_; ++i) {
         if (!state.contacts[i].active) continue;
         out->wrenches.segment<6>(6 * i) = w.x.segment<6>(6 * j);
@@ -134,7 +151,53 @@ class QpDistributor final : public WrenchDistributor {
     FinishResult(F_d, G, out);
   }
 
+  qp::Result Solve(const Vector6d& F_d, const Matrix6Xd& G, const RobotState& state,
+                   const TorqueMap* torques, Workspace* work) {
+    Workspace& w = *work;
+    // gather the active contacts' blocks of G and their constraint rows
+    int j = 0;
+    for (int i = 0; i < m_; ++i) {
+      if (!state.contacts[i].active) continue;
+      w.G.middleCols<6>(6 * j) = G.middleCols<6>(6 * i);
+      FillRows(i, state.contacts[i], j, &w);
+      if (torques) {
+        // tau_a = t0_a + T_a,i F_i + ...:  T_a F >= lo - t0_a,  -T_a F >= t0_a - hi
+        for (int a = 0; a < nu_; ++a) {
+          const auto row = torques->T->block<1, 6>(dof_[a], 6 * i);
+          w.C.block<1, 6>(w.cone_rows + 2 * a, 6 * j) = row;
+          w.C.block<1, 6>(w.cone_rows + 2 * a + 1, 6 * j) = -row;
+        }
+      }
+      ++j;
+    }
+    if (torques) {
+      for (int a = 0; a < nu_; ++a) {
+        const double t0 = (*torques->t0)(dof_[a]);
+        const bool bounded = std::isfinite(tau_lo_(a)) && std::isfinite(tau_hi_(a));
+        // an unlimited actuator: a zero row, always satisfied
+        if (!bounded) {
+          w.C.row(w.cone_rows + 2 * a).setZero();
+          w.C.row(w.cone_rows + 2 * a + 1).setZero();
+        }
+        w.d(w.cone_rows + 2 * a) = bounded ? tau_lo_(a) - t0 : -1.0;
+        w.d(w.cone_rows + 2 * a + 1) = bounded ? t0 - tau_hi_(a) : -1.0;
+      }
+    }
+    // H = G^T Q G + alpha I,  g = -G^T Q F_d
+    // (products split so that Eigen needs no heap temporaries)
+    w.QG.noalias() = preset_.Q.asDiagonal() * w.G;
+    w.H.noalias() = w.G.transpose() * w.QG;
+    w.H.diagonal().array() += preset_.alpha;
+    w.QF = -preset_.Q.cwiseProduct(F_d);
+    w.g.noalias() = w.G.transpose() * w.QF;
+    return w.solver.Solve(w.H, w.g, w.A, w.b, w.C, w.d, &w.x);
+  }
+
  private:
+  // planned torques stay this far inside the actuator ranges, N m: the QP meets its rows to
+  // its feasibility tolerance, and a torque on the limit must not count as clamped
+  static constexpr double kTorqueSlack = 1e-6;
+
   // The report's Fig. 13 rows for one foot, on world components (f_x f_y f_z m_x m_y m_z),
   // each two-sided bound l <= a x <= u split into a x >= l and -a x >= -u:
   //   0 <= f_z <= 1e7,  -1e7 <= f_x + f_y - mu f_z <= 0,  0 <= f_x + f_y + mu f_z <= 1e7.
@@ -152,17 +215,19 @@ class QpDistributor final : public WrenchDistributor {
 
   // the QP of k active contacts, each with `rows` constraint rows
   struct Workspace {
-    Workspace(int k, int rows, int max_iterations)
-        : solver(6 * k, 0, rows * k, WarmStart(max_iterations)),
+    Workspace(int k, int rows, int torque_rows, int max_iterations)
+        : cone_rows(rows * k),
+          solver(6 * k, 0, rows * k + torque_rows, WarmStart(max_iterations)),
           G(Matrix6Xd::Zero(6, 6 * k)),
           QG(Matrix6Xd::Zero(6, 6 * k)),
           H(Eigen::MatrixXd::Zero(6 * k, 6 * k)),
           A(Eigen::MatrixXd::Zero(0, 6 * k)),
-          C(Eigen::MatrixXd::Zero(rows * k, 6 * k)),
+          C(Eigen::MatrixXd::Zero(rows * k + torque_rows, 6 * k)),
           g(Eigen::VectorXd::Zero(6 * k)),
           b(Eigen::VectorXd::Zero(0)),
-          d(Eigen::VectorXd::Zero(rows * k)),
+          d(Eigen::VectorXd::Zero(rows * k + torque_rows)),
           x(Eigen::VectorXd::Zero(6 * k)) {}
+    int cone_rows;
     qp::DenseQpSolver solver;
     Matrix6Xd G, QG;
     Vector6d QF = Vector6d::Zero();
@@ -191,9 +256,12 @@ class QpDistributor final : public WrenchDistributor {
 
   Preset preset_;
   int m_;
+  int nu_;
   int rows_;
   std::vector<math::SoleLimits> soles_;
-  std::vector<Workspace> work_;
+  std::vector<Workspace> work_, plain_;
+  std::vector<int> dof_;
+  Eigen::VectorXd tau_lo_, tau_hi_;
   Eigen::VectorXd previous_;
 };
 

@@ -29,6 +29,15 @@ struct DistributionResult {
   DistributionStatus status = DistributionStatus::kOk;
   qp::Status qp_status = qp::Status::kSolved;  // kSolved for the pseudo-inverse
   int qp_iterations = 0;
+  bool torque_limited = false;     // the torque rows were part of the QP that solved
+};
+
+// The generalized forces as an affine function of the contact wrenches, tau = t0 + T F
+// (inverse_dynamics.h): with it the QP keeps every actuated joint's torque inside its
+// actuator's range.
+struct TorqueMap {
+  const Eigen::MatrixXd* T = nullptr;   // (nv x 6m)
+  const Eigen::VectorXd* t0 = nullptr;  // (nv)
 };
 
 // One interface, one implementation per Distribution. Distribute() does not allocate
@@ -37,9 +46,14 @@ class WrenchDistributor {
  public:
   virtual ~WrenchDistributor() = default;
   // F_d: desired wrench about the COM (6), G: contact map (6 x 6m) of all contacts, active
-  // or not; state: contact frames and activity.
+  // or not; state: contact frames and activity; torques: the torque map, or null (no
+  // torque limits in the distribution; only the QP distributions use it).
   virtual void Distribute(const Vector6d& F_d, const Matrix6Xd& G, const RobotState& state,
-                          DistributionResult* out) = 0;
+                          const TorqueMap* torques, DistributionResult* out) = 0;
+  void Distribute(const Vector6d& F_d, const Matrix6Xd& G, const RobotState& state,
+                  DistributionResult* out) {
+    Distribute(F_d, G, state, nullptr, out);
+  }
 };
 
 std::unique_ptr<WrenchDistributor> MakeDistributor(const Preset& preset, const RobotInfo& info);

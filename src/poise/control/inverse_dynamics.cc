@@ -24,9 +24,16 @@ InverseDynamics::InverseDynamics(const RobotInfo& info) : nv_(info.nv), q_home_(
   p_hold_.assign(m, Eigen::Vector3d::Zero());
   R_hold_.assign(m, Eigen::Matrix3d::Identity());
   J_previous_.assign(m, MatrixXdR::Zero(6, nv_));
-  for (int k = 0; k <= m; ++k) work_.emplace_back(nU + 6 * k, nv_);
+  for (int k = 0; k <= m; ++k) work_.emplace_back(nU + 6 * k, nv_, nU);
   vdot_ref_.setZero(nv_);
+  vdot0_.setZero(nv_);
   vdot_.setZero(nv_);
+  JU_.setZero(nU, 6 * m);
+  MAtX_.setZero(nv_, nU);
+  uF_.setZero(nU);
+  AtX_ = &work_[0].AtX;
+  T_.setZero(nv_, 6 * m);
+  t0_.setZero(nv_);
 }
 
 void InverseDynamics::Capture(const RobotState& state) {
@@ -37,8 +44,7 @@ void InverseDynamics::Capture(const RobotState& state) {
   have_previous_ = false;
 }
 
-void InverseDynamics::Compute(const Preset& preset, const RobotState& state,
-                              const Eigen::VectorXd& wrenches, Eigen::VectorXd* tau) {
+void InverseDynamics::Prepare(const Preset& preset, const RobotState& state) {
   const int m = static_cast<int>(state.contacts.size());
   const int nU = static_cast<int>(unactuated_.size());
   int k = 0;
@@ -47,15 +53,18 @@ void InverseDynamics::Compute(const Preset& preset, const RobotState& state,
   const double dt = state.time - t_previous_;
   const bool difference = have_previous_ && dt > 0 && dt < kMaxDifferencingStep;
 
-  // unactuated rows: M_U vdot = J_U^T F - h_U
+  // unactuated rows: M_U vdot = J_U^T F - h_U  (the F part is in P_ below)
   for (int r = 0; r < nU; ++r) {
     const int i = unactuated_[r];
     w.A.row(r) = state.M.row(i);
-    double rhs = -state.h(i);
+    w.b(r) = -state.h(i);
     for (int c = 0; c < m; ++c) {
-      rhs += state.contacts[c].J_WC.col(i).dot(wrenches.segment<6>(6 * c));
+      if (state.contacts[c].active) {
+        JU_.block<1, 6>(r, 6 * c) = state.contacts[c].J_WC.col(i).transpose();
+      } else {
+        JU_.block<1, 6>(r, 6 * c).setZero();
+      }
     }
-    w.b(r) = rhs;
   }
   // contact rows: J_i vdot = a_i - Jdot_i v, a_i from the pose hold
   int row = nU;
@@ -89,22 +98,59 @@ void InverseDynamics::Compute(const Preset& preset, const RobotState& state,
                          : preset.posture_kp * (q_home_(j) - state.q_joint(j)) -
                                preset.posture_kd * state.v_joint(j);
   }
-  // vdot = vdot_ref + A^T (A A^T)^-1 (b - A vdot_ref)
-  w.S.noalias() = w.A * w.A.transpose();
-  const double eps = kRelativeRegularisation * w.S.diagonal().mean();
-  w.S.diagonal().array() += eps;
-  w.llt.compute(w.S);
-  w.b.noalias() -= w.A * vdot_ref_;
-  w.lambda = w.llt.solve(w.b);
-  vdot_ = vdot_ref_;
-  vdot_.noalias() += w.A.transpose() * w.lambda;
-
-  // tau = M vdot + h - sum_i J_i^T F_i
-  tau->noalias() = state.M * vdot_;
-  *tau += state.h;
-  for (int c = 0; c < m; ++c) {
-    tau->noalias() -= state.contacts[c].J_WC.transpose() * wrenches.segment<6>(6 * c);
+  // As many equations as unknowns (a biped with two 6-D feet and one actuator per joint,
+  // in double support): vdot = A^-1 b, and d vdot / d(unactuated rows' rhs) = A^-1 E_U.
+  // Otherwise the least-squares correction of the posture reference,
+  //   vdot0 = vdot_ref + A^T S^-1 (b0 - A vdot_ref),  S = A A^T,  and A^T S^-1 E_U.
+  bool solved = false;
+  if (w.A.rows() == nv_) {
+    w.lu.compute(w.A);
+    vdot0_ = w.lu.solve(w.b);
+    w.AtX = w.lu.solve(w.E);
+    // a singular A (a straight knee, a foot on a singular leg) gives no finite solution
+    solved = vdot0_.allFinite() && w.AtX.allFinite();
   }
+  if (!solved) {
+    w.S.noalias() = w.A * w.A.transpose();
+    const double eps = kRelativeRegularisation * w.S.diagonal().mean();
+    w.S.diagonal().array() += eps;
+    w.llt.compute(w.S);
+    w.b.noalias() -= w.A * vdot_ref_;
+    w.lambda = w.llt.solve(w.b);
+    vdot0_ = vdot_ref_;
+    vdot0_.noalias() += w.A.transpose() * w.lambda;
+    w.X = w.llt.solve(w.E);
+    w.AtX.noalias() = w.A.transpose() * w.X;
+  }
+  MAtX_.noalias() = state.M * w.AtX;
+  AtX_ = &w.AtX;
+
+  // t0 = M vdot0 + h - joint damping;  T = (M AtX) J_U^T - J^T
+  t0_.noalias() = state.M * vdot0_;
+  t0_ += state.h;
+  for (int i = 0; i < nv_; ++i) {
+    const int j = joint_of_dof_[i];
+    if (j >= 0) t0_(i) -= preset.joint_damping * state.v_joint(j);
+  }
+  T_.noalias() = MAtX_ * JU_;
+  for (int c = 0; c < m; ++c) {
+    T_.middleCols<6>(6 * c) -= state.contacts[c].J_WC.transpose();
+    if (!state.contacts[c].active) T_.middleCols<6>(6 * c).setZero();
+  }
+}
+
+void InverseDynamics::Torques(const Eigen::VectorXd& wrenches, Eigen::VectorXd* tau) {
+  uF_.noalias() = JU_ * wrenches;
+  vdot_ = vdot0_;
+  vdot_.noalias() += *AtX_ * uF_;
+  *tau = t0_;
+  tau->noalias() += T_ * wrenches;
+}
+
+void InverseDynamics::Compute(const Preset& preset, const RobotState& state,
+                              const Eigen::VectorXd& wrenches, Eigen::VectorXd* tau) {
+  Prepare(preset, state);
+  Torques(wrenches, tau);
 }
 
 }  // namespace poise::control

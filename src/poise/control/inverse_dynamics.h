@@ -17,11 +17,15 @@
 // robot with two 6-D feet has exactly 12 actuated joints the equations fix vdot, and the
 // posture term has no effect in double support; on one foot it moves the free leg.
 // Jdot_i v comes from differencing J_i between ticks (zero on the first tick).
+// Only the unactuated rows' right-hand side depends on F, so vdot = vdot0 + P F and
+// tau = M vdot + h - J^T F = t0 + T F with P = A^T S^-1 E_U J_U^T, T = M P - J^T (formed
+// as (M A^T S^-1 E_U) J_U^T, the cheaper order).
 
 #include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include "poise/control/preset.h"
 #include "poise/control/robot_state.h"
@@ -29,6 +33,9 @@
 
 namespace poise::control {
 
+// The joint torques are affine in the planned wrenches F: tau = t0 + T F. Prepare() builds
+// t0 and T for this tick (so the distribution can keep the torques inside the actuators'
+// limits), Torques() evaluates them for the wrenches it chose.
 class InverseDynamics {
  public:
   explicit InverseDynamics(const RobotInfo& info);
@@ -37,29 +44,47 @@ class InverseDynamics {
   // Jacobian history.
   void Capture(const RobotState& state);
 
-  // Writes tau (nv): joint torques on the actuated rows; on the unactuated rows the
-  // residual of their equations (zero up to rounding). wrenches: (6m) ground reactions in
-  // W about each contact frame origin; inactive contacts must have zero wrench. Does not
-  // allocate.
+  // This tick's equations and the map tau = t0 + T F (nv; the preset's joint damping is
+  // included in t0). Does not allocate.
+  void Prepare(const Preset& preset, const RobotState& state);
+  // (nv) and (nv x 6m); the columns of inactive contacts are zero.
+  const Eigen::VectorXd& t0() const { return t0_; }
+  const Eigen::MatrixXd& T() const { return T_; }
+
+  // Writes tau = t0 + T F (nv): joint torques on the actuated rows; on the unactuated rows
+  // the residual of their equations (zero up to rounding). wrenches: (6m) ground
+  // reactions in W about each contact frame origin; inactive contacts must have zero
+  // wrench. Also sets accelerations(). Does not allocate.
+  void Torques(const Eigen::VectorXd& wrenches, Eigen::VectorXd* tau);
+
+  // Prepare() then Torques().
   void Compute(const Preset& preset, const RobotState& state, const Eigen::VectorXd& wrenches,
                Eigen::VectorXd* tau);
 
-  // The accelerations of the last Compute(), (nv).
+  // The accelerations of the last Torques(), (nv).
   const Eigen::VectorXd& accelerations() const { return vdot_; }
 
  private:
   // The equations of k active contacts: nU + 6k rows.
   struct Workspace {
-    Workspace(int rows, int nv)
+    Workspace(int rows, int nv, int nU)
         : A(Eigen::MatrixXd::Zero(rows, nv)),
+          lu(rows == nv ? rows : 0),
           b(Eigen::VectorXd::Zero(rows)),
           S(Eigen::MatrixXd::Zero(rows, rows)),
           lambda(Eigen::VectorXd::Zero(rows)),
+          E(Eigen::MatrixXd::Identity(rows, nU)),
+          X(Eigen::MatrixXd::Zero(rows, nU)),
+          AtX(Eigen::MatrixXd::Zero(nv, nU)),
           llt(rows) {}
     Eigen::MatrixXd A;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // used when A is square
     Eigen::VectorXd b;
     Eigen::MatrixXd S;
     Eigen::VectorXd lambda;
+    Eigen::MatrixXd E;    // the first nU columns of the identity
+    Eigen::MatrixXd X;    // S^-1 E
+    Eigen::MatrixXd AtX;  // A^T X: how the unactuated rows' right-hand side moves vdot
     Eigen::LLT<Eigen::MatrixXd> llt;
   };
 
@@ -73,7 +98,13 @@ class InverseDynamics {
   double t_previous_ = 0;
   bool have_previous_ = false;
   std::vector<Workspace> work_;        // by number of active contacts, 0..m
-  Eigen::VectorXd vdot_ref_, vdot_;
+  Eigen::VectorXd vdot_ref_, vdot0_, vdot_;
+  Eigen::MatrixXd JU_;                 // (nU x 6m) J_U^T: unactuated columns of the Jacobians
+  Eigen::MatrixXd MAtX_;               // (nv x nU) M A^T X
+  const Eigen::MatrixXd* AtX_;         // this tick's workspace's A^T X
+  Eigen::VectorXd uF_;                 // (nU) J_U^T F
+  Eigen::MatrixXd T_;                  // (nv x 6m)
+  Eigen::VectorXd t0_;                 // (nv)
   Vector6d a_, jdot_v_;
 };
 

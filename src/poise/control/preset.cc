@@ -77,6 +77,7 @@ std::vector<Preset> BuiltinPresets() {
   qp.friction_margin = 0.8;
   qp.joint_damping = 0.1;
   qp.torque_mapping = TorqueMapping::kInverseDynamics;
+  qp.torque_limits = true;
   qp.foot_hold_kp = 400.0;
   qp.foot_hold_kd = 40.0;
   qp.posture_kp = 100.0;
@@ -131,6 +132,7 @@ void ValidatePreset(const Preset& p) {
   CheckNonNegative(p.name, "mu", p.mu);
   CheckNonNegative(p.name, "joint_damping", p.joint_damping);
   CheckNonNegative(p.name, "dcm_gain", p.dcm_gain);
+  CheckNonNegative(p.name, "push_observer_gain", p.push_observer_gain);
   CheckNonNegative(p.name, "foot_hold_kp", p.foot_hold_kp);
   CheckNonNegative(p.name, "foot_hold_kd", p.foot_hold_kd);
   CheckNonNegative(p.name, "posture_kp", p.posture_kp);

@@ -40,6 +40,9 @@ struct Preset {
   // the QP solver's limit on active-set changes per solve (0 = the solver's default); a
   // solve that reaches it keeps the last tick's wrenches and reports solver-failed
   int qp_max_iterations = 0;
+  // QP distributions with inverse dynamics: keep every planned joint torque inside its
+  // actuator's range (rows of the QP), rather than clamping downstream
+  bool torque_limits = false;
   // friction: a fixed coefficient (the report's mu = 0.1), or, when mu = 0, the model's
   // coefficient times friction_margin
   double mu = 0;
@@ -50,6 +53,9 @@ struct Preset {
   // capture-point feedback gain k, 1/s (0 = the report's PD of eq. 3 for the horizontal
   // force; > 0 = CapturePointLaw, which then replaces K_t and D_t along x and y)
   double dcm_gain = 0;
+  // bandwidth of the push observer (push_observer.h), 1/s: the capture-point law moves its
+  // centre of pressure to meet the estimated external force (0 = no observer)
+  double push_observer_gain = 0;
   // joint velocity damping added to the step 3 torques, N m s/rad (0 = none, as the report)
   double joint_damping = 0;
   // step 3

@@ -67,6 +67,14 @@ class Reader {
     return v;
   }
 
+  bool Bool(const YAML::Node& node, const std::string& key) const {
+    if (!node || !node.IsScalar()) Fail(key, "expected true or false");
+    const std::string v = node.as<std::string>();
+    if (v == "true") return true;
+    if (v == "false") return false;
+    Fail(key, "expected true or false, got '" + v + "'");
+  }
+
   double NonNegative(const YAML::Node& node, const std::string& key) const {
     const double v = Number(node, key);
     if (v < 0) Fail(key, "must be >= 0, got " + std::to_string(v));
@@ -120,7 +128,9 @@ void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::st
   r.CheckKeys(node, where,
               {"K_t", "D_t", "K_r", "D_r", "Q", "alpha", "mu", "friction_margin",
                "sole_margin", "dcm_gain", "joint_damping", "torque_mapping", "foot_hold_kp",
-               "foot_hold_kd", "posture_kp", "posture_kd", "qp_max_iterations"});
+               "foot_hold_kd", "posture_kp", "posture_kd", "qp_max_iterations",
+               "push_observer_gain", "torque_limits"});
+  if (node["torque_limits"]) p->torque_limits = r.Bool(node["torque_limits"], where + ".torque_limits");
   if (node["K_t"]) p->K_t = r.Gains(node["K_t"], where + ".K_t", 3);
   if (node["D_t"]) p->D_t = r.Gains(node["D_t"], where + ".D_t", 3);
   if (node["K_r"]) p->K_r = r.Gains(node["K_r"], where + ".K_r", 3);
@@ -157,7 +167,8 @@ void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::st
   }
   for (const auto& [name, field] :
        {std::pair{"foot_hold_kp", &p->foot_hold_kp}, {"foot_hold_kd", &p->foot_hold_kd},
-        {"posture_kp", &p->posture_kp}, {"posture_kd", &p->posture_kd}}) {
+        {"posture_kp", &p->posture_kp}, {"posture_kd", &p->posture_kd},
+        {"push_observer_gain", &p->push_observer_gain}}) {
     if (node[name]) *field = r.NonNegative(node[name], where + "." + name);
   }
   try {

@@ -78,6 +78,8 @@ const char* ToString(Status status) {
       return "iteration limit";
     case Status::kInvalidInput:
       return "invalid input";
+    case Status::kNumericalFailure:
+      return "numerical failure";
   }
   return "unknown";
 }
@@ -157,7 +159,11 @@ Result DenseQpSolver::Solve(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
   Result result;
   const bool warm = opts_.warm_start && warm_count_ > 0;
   Status status = Run(A, b, C, d, warm, &result.iterations);
-  if (warm && status != Status::kSolved) status = Run(A, b, C, d, false, &result.iterations);
+  if (status == Status::kSolved && !Satisfies(A, b, C, d)) status = Status::kNumericalFailure;
+  if (warm && status != Status::kSolved) {
+    status = Run(A, b, C, d, false, &result.iterations);
+    if (status == Status::kSolved && !Satisfies(A, b, C, d)) status = Status::kNumericalFailure;
+  }
   result.status = status;
 
   // outputs: x (finite by construction; zeros otherwise), multipliers, active set.
@@ -199,6 +205,29 @@ Result DenseQpSolver::Solve(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
     warm_count_ = 0;
   }
   return result;
+}
+
+bool DenseQpSolver::Satisfies(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
+                              const Eigen::MatrixXd& C, const Eigen::VectorXd& d) {
+  // every row, active ones included: the dual loop only ever checks the inactive ones, and
+  // an active set whose factors lost accuracy can leave x off its own active rows
+  if (!x_.allFinite()) return false;
+  const double x_inf = x_.lpNorm<Eigen::Infinity>();
+  const double tol = opts_.feasibility_tol;
+  for (int i = 0; i < n_eq_; ++i) {
+    const double residual = A.row(i).dot(x_) - b[i];
+    if (std::abs(residual) > EqualityTolerance(tol, A.row(i).lpNorm<1>(), x_inf, b[i])) {
+      return false;
+    }
+  }
+  if (n_ineq_ > 0) {
+    s_.noalias() = C * x_;
+    s_ -= d;
+    for (int i = 0; i < n_ineq_; ++i) {
+      if (s_[i] < -EqualityTolerance(tol, C.row(i).lpNorm<1>(), x_inf, d[i])) return false;
+    }
+  }
+  return true;
 }
 
 Result DenseQpSolver::InvalidResult(Eigen::VectorXd* x) {

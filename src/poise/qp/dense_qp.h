@@ -12,6 +12,9 @@ enum class Status {
   kInfeasible,      // the constraints admit no point; x is the last (finite) iterate
   kIterationLimit,  // max_iterations add/drop steps were not enough; x is the last iterate
   kInvalidInput,    // wrong sizes, non-finite data or H not positive definite; x is zero
+  kNumericalFailure,  // the active-set factors lost accuracy: the final x violates a
+                      // constraint (checked on every row after each attempt); x is the
+                      // last iterate
 };
 
 // Short English name of a status, e.g. "solved".
@@ -104,6 +107,9 @@ class DenseQpSolver {
   void SolveOnActiveSet(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
                         const Eigen::MatrixXd& C, const Eigen::VectorXd& d);
   // Clears every output for a kInvalidInput return.
+  // Whether x_ meets every equality and inequality to the (scale-aware) tolerance.
+  bool Satisfies(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::MatrixXd& C,
+                 const Eigen::VectorXd& d);
   Result InvalidResult(Eigen::VectorXd* x);
 
   int n_;
