@@ -21,5 +21,6 @@ presets:
     K_r: 20
     D_r: 2
     joint_damping: 0.1
-    sole_margin: 0.9
+    sole_margin: 0.95
     dcm_gain: 40
+    push_observer_gain: 100   # 1/s: meets a held push with the centre of pressure at once

@@ -161,7 +161,9 @@ TEST_F(BalanceControllerTest, CapturesTargetsAtFirstTickAfterSettle) {
 
 // A balance tick is step 1, the contact map, step 2 and step 3 in a row.
 TEST_F(BalanceControllerTest, BalanceTickChainsTheThreeSteps) {
-  for (const Preset& preset : BuiltinPresets()) {
+  for (Preset preset : BuiltinPresets()) {
+    // a fresh distributor below has no history for the load-aware tangential term
+    preset.tangential_weight = 0;
     SCOPED_TRACE(preset.name);
     BalanceController controller(info_, preset, TestSettle());
     Command cmd = controller.MakeCommand();

@@ -153,7 +153,9 @@ TEST_F(DistributorTest, SoleQpWrenchesStayInsideCones) {
 // lies between (alpha/q) / (lambda_max + alpha/q) |F_d| and (alpha/q) / lambda_min |F_d|
 // (eigenvalues of G G^T): the regularizer's bias, no more and no less.
 TEST_F(DistributorTest, SoleQpDeliversComfortablyFeasibleWrench) {
-  const Preset p = FindBuiltinPreset("qp");
+  // the closed form below is eq. 11's cost; the load-aware tangential term is tested apart
+  Preset p = FindBuiltinPreset("qp");
+  p.tangential_weight = 0;
   ASSERT_EQ(p.Q, Vector6d::Constant(p.Q(0)));
   const double q = p.Q(0);
   const double bias = p.alpha / q;
@@ -351,6 +353,36 @@ TEST_F(DistributorTest, UnreachableTorqueLimitsFallBackToTheCones) {
   auto fresh = MakeDistributor(p, info_);
   fresh->Distribute(t.F_d, testing::ContactMapOf(t.state), t.state, &plain);
   EXPECT_LT((r.wrenches - plain.wrenches).norm(), 1e-9 * plain.wrenches.norm());
+}
+
+// The load-aware tangential term: after a tick that loaded the left foot more than the
+// right, a sideways force (free for the tracking term: both feet are at the same height)
+// is split as the minimum of sum_i (w / f_z,i + alpha) f_y,i^2, that is f_y,i proportional
+// to 1 / (w / f_z,i + alpha), with f_z,i the previous tick's loads.
+TEST_F(DistributorTest, TangentialForceGoesToTheLoadedFoot) {
+  Preset p = FindBuiltinPreset("qp");
+  p.tangential_weight = 10.0;  // 1/N: well above alpha for this 294 N biped's loads
+  auto distributor = MakeDistributor(p, info_);
+  RobotState s = state_;
+  // first tick: a roll moment that loads the left foot
+  Vector6d F_d = Vector6d::Zero();
+  F_d(2) = Weight();
+  F_d(3) = Weight() * (2.0 / 3.0) * testing::kBipedFootY;
+  DistributionResult r = MakeResult();
+  distributor->Distribute(F_d, testing::ContactMapOf(s), s, &r);
+  ASSERT_EQ(r.status, DistributionStatus::kOk);
+  const double fz_left = r.wrenches(2), fz_right = r.wrenches(8);
+  EXPECT_GT(fz_left, 1.3 * fz_right);
+  // second tick: the same, plus 20 N sideways
+  F_d(1) = 20.0;
+  distributor->Distribute(F_d, testing::ContactMapOf(s), s, &r);
+  ASSERT_EQ(r.status, DistributionStatus::kOk);
+  const double w = p.tangential_weight;
+  const double predicted = (w / fz_right + p.alpha) / (w / fz_left + p.alpha);
+  // 2%: the QP's weights on the moments couple the split weakly through the feet's
+  // different soles and frames
+  EXPECT_NEAR(r.wrenches(1) / r.wrenches(7), predicted, 0.02 * predicted);
+  EXPECT_NEAR(r.wrenches(1) + r.wrenches(7), 20.0, 0.01);
 }
 
 }  // namespace

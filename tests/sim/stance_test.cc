@@ -110,10 +110,11 @@ void ExpectRecovers(const Push& push) {
   EXPECT_FALSE(s.fell);
   EXPECT_TRUE(s.recovered);
   EXPECT_LE(s.recovery_time, kRecoveryTime);
-  // a real push: the COM moved, or the base turned, far more than in quiet stance (where
-  // the COM error stays below 0.5 mm; the push moves it about 5 mm)
+  // a real push: the COM moved, or the base turned, more than in quiet stance (where the
+  // COM error stays below 0.5 mm; the push moves it about 2 mm, the push observer and the
+  // capture-point law meeting it within a few ticks)
   if (push.kind == PushKind::kForce) {
-    EXPECT_GT(s.max_com_error, 0.002);
+    EXPECT_GT(s.max_com_error, 0.001);
   } else {
     EXPECT_GT(s.max_tilt_deg, 1.0);
   }

@@ -188,6 +188,18 @@ class QpDistributor final : public WrenchDistributor {
     w.QG.noalias() = preset_.Q.asDiagonal() * w.G;
     w.H.noalias() = w.G.transpose() * w.QG;
     w.H.diagonal().array() += preset_.alpha;
+    if (preset_.tangential_weight > 0) {
+      // w (I - n n^T) / f_z,last on each foot's force block: load-aware tangential split
+      j = 0;
+      for (int i = 0; i < m_; ++i) {
+        if (!state.contacts[i].active) continue;
+        const Eigen::Vector3d n = state.contacts[i].R_WC.col(2);
+        const double fz = std::max(n.dot(previous_.segment<3>(6 * i)), kMinTangentialLoad);
+        w.H.block<3, 3>(6 * j, 6 * j) +=
+            (preset_.tangential_weight / fz) * (Eigen::Matrix3d::Identity() - n * n.transpose());
+        ++j;
+      }
+    }
     w.QF = -preset_.Q.cwiseProduct(F_d);
     w.g.noalias() = w.G.transpose() * w.QF;
     return w.solver.Solve(w.H, w.g, w.A, w.b, w.C, w.d, &w.x);
@@ -197,6 +209,9 @@ class QpDistributor final : public WrenchDistributor {
   // planned torques stay this far inside the actuator ranges, N m: the QP meets its rows to
   // its feasibility tolerance, and a torque on the limit must not count as clamped
   static constexpr double kTorqueSlack = 1e-6;
+  // the normal load (N) below which a foot's tangential weight stops growing: an unloaded
+  // foot gets a large but finite weight
+  static constexpr double kMinTangentialLoad = 1.0;
 
   // The report's Fig. 13 rows for one foot, on world components (f_x f_y f_z m_x m_y m_z),
   // each two-sided bound l <= a x <= u split into a x >= l and -a x >= -u:

@@ -78,6 +78,7 @@ std::vector<Preset> BuiltinPresets() {
   qp.joint_damping = 0.1;
   qp.torque_mapping = TorqueMapping::kInverseDynamics;
   qp.torque_limits = true;
+  qp.tangential_weight = 1.0;
   qp.foot_hold_kp = 400.0;
   qp.foot_hold_kd = 40.0;
   qp.posture_kp = 100.0;
@@ -128,6 +129,7 @@ void ValidatePreset(const Preset& p) {
   CheckNonNegative(p.name, "D_r", p.D_r);
   CheckNonNegative(p.name, "Q", p.Q);
   CheckNonNegative(p.name, "alpha", p.alpha);
+  CheckNonNegative(p.name, "tangential_weight", p.tangential_weight);
   CheckNonNegative(p.name, "qp_max_iterations", static_cast<double>(p.qp_max_iterations));
   CheckNonNegative(p.name, "mu", p.mu);
   CheckNonNegative(p.name, "joint_damping", p.joint_damping);

@@ -40,6 +40,10 @@ struct Preset {
   // the QP solver's limit on active-set changes per solve (0 = the solver's default); a
   // solve that reaches it keeps the last tick's wrenches and reports solver-failed
   int qp_max_iterations = 0;
+  // sole-qp: weight of each foot's tangential force over its normal force of the last tick,
+  // w |f_t|^2 / f_z (1/N): the free split of the horizontal force between the feet goes to
+  // the loaded one instead of sliding the light one (0 = the plain alpha regulariser)
+  double tangential_weight = 0;
   // QP distributions with inverse dynamics: keep every planned joint torque inside its
   // actuator's range (rows of the QP), rather than clamping downstream
   bool torque_limits = false;
