@@ -197,6 +197,9 @@ TEST(FaultSuite, DefaultPresetStandsAndRecoversUnderEveryFault) {
       const double magnitude = 0.5 * stance.ForceBound(dir, trial.duration);
       const TrialOutcome out = RunPushTrial(Dodo(), Qp(), trial, magnitude, TrialCriteria{});
       EXPECT_TRUE(out.recovered) << dir.transpose() << " " << magnitude << " N: " << out.failure;
+      // the plans stay inside the soles' physical cones (a lower floor friction is a fault
+      // of the world, not of the plan's cone)
+      EXPECT_LT(out.max_cone_violation, 1e-6);
     }
   }
 }

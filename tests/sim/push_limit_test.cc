@@ -477,6 +477,9 @@ TEST(RunPushTrial, DefaultPresetRecoversAtThreeQuartersOfTheBound) {
       const TrialOutcome qp = RunPushTrial(Dodo(), Qp(), trial, magnitude, criteria);
       EXPECT_TRUE(qp.recovered) << angle_deg << " deg, " << duration << " s, " << magnitude
                                 << " N: " << qp.failure;
+      // every plan inside the soles' physical cones and the actuators' ranges
+      EXPECT_LT(qp.max_cone_violation, 1e-6);
+      EXPECT_EQ(qp.saturated_ticks, 0);
       if (duration == 0.1) {
         const TrialOutcome report = RunPushTrial(Dodo(), report_qp, trial, magnitude, criteria);
         EXPECT_FALSE(report.recovered) << angle_deg << " deg: report-qp recovered";

@@ -80,15 +80,45 @@ TEST(QuietStance, MeasuredWrenchesCarryTheWeightAsPlanned) {
 constexpr double kStandMaxError = 0.01;
 constexpr double kStandFinalError = 0.002;
 
+// The default preset plans only wrenches inside each sole's physical cone (its own cone is
+// the model's friction x 0.8 on 95% of the sole, so the margin is exact up to the QP's 1e-9
+// feasibility tolerance) and only torques inside the actuators' ranges (no tick clamped).
+constexpr double kConeTol = 1e-6;
+// The feet are held and the COM and base are regulated to where they were after settling,
+// which fixes the legs' posture in double support: over 10 s no joint moves by more than
+// 0.002 rad (0.1 deg; measured 1e-5); an X-shaped drift of the legs is a steady rotation of
+// the hips that would pass it within a second.
+constexpr double kPostureDrift = 0.002;
+
+void ExpectPlansWithinLimits(const std::string& preset, const RunSummary& s) {
+  if (preset != "qp") return;
+  EXPECT_LT(s.max_cone_violation, kConeTol);
+  EXPECT_EQ(s.saturated_ticks, 0);
+}
+
 void ExpectStands(const std::string& preset) {
   Runner runner = MakeRunner(preset, 10.0);
-  const RunSummary s = runner.Run();
+  Eigen::VectorXd q_balance_start;
+  const RunSummary s = runner.Run([&](const Runner& r) {
+    if (q_balance_start.size() == 0 && r.command().phase == control::Phase::kBalance) {
+      q_balance_start = r.state().q_joint;
+    }
+  });
   EXPECT_FALSE(s.fell) << preset;
   EXPECT_NEAR(s.sim_time, 10.0, 1e-9);
   EXPECT_LT(s.max_com_error, kStandMaxError) << preset;
   EXPECT_LT(s.final_com_error, kStandFinalError) << preset;
   EXPECT_EQ(s.solver_failures, 0);
   EXPECT_EQ(s.mujoco_warnings, 0);
+  ExpectPlansWithinLimits(preset, s);
+  // no posture drift: after 10 s every joint is within kPostureDrift of where it was when
+  // balancing began (the settle phase leaves the knees 0.021 rad off the keyframe under
+  // the legs' load, a constant offset)
+  const double drift = (runner.state().q_joint - q_balance_start).cwiseAbs().maxCoeff();
+  if (preset == "qp") {
+    EXPECT_LT(drift, kPostureDrift);
+  }
+  std::printf("%s: largest joint drift over 10 s of balancing %.5f rad\n", preset.c_str(), drift);
   std::printf("%s: 10 s stance, max COM error %.2f mm, final %.2f mm\n", preset.c_str(),
               1e3 * s.max_com_error, 1e3 * s.final_com_error);
 }
@@ -119,6 +149,7 @@ void ExpectRecovers(const Push& push) {
     EXPECT_GT(s.max_tilt_deg, 1.0);
   }
   EXPECT_LT(s.max_foot_slip, 0.01);
+  ExpectPlansWithinLimits("qp", s);
 }
 
 TEST(Push, QpRecoversAlongX) {

@@ -1,5 +1,6 @@
 #include "poise/control/balance_controller.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -7,6 +8,7 @@
 
 #include "poise/control/torque_mapper.h"
 #include "poise/math/contact_map.h"
+#include "poise/math/wrench_cone.h"
 
 namespace poise::control {
 
@@ -124,6 +126,7 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
   cmd->distribution.status = DistributionStatus::kOk;
   cmd->distribution.qp_status = qp::Status::kSolved;
   cmd->distribution.qp_iterations = 0;
+  cmd->cone_violation = 0;
 
   if (!state.IsValid()) {
     // refuse to act on a broken state (non-finite, or no orientation): zero torques
@@ -173,8 +176,14 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
     distributor_->Distribute(cmd->wrench_desired, G_, state, inverse_dynamics ? &map : nullptr,
                              &cmd->distribution);
     last_ground_force_.setZero();
-    for (Eigen::Index i = 0; i < cmd->distribution.wrenches.size() / 6; ++i) {
-      last_ground_force_ += cmd->distribution.wrenches.segment<3>(6 * i);
+    cmd->cone_violation = 0;
+    for (size_t i = 0; i < info_.contacts.size(); ++i) {
+      const auto F = cmd->distribution.wrenches.segment<6>(6 * static_cast<Eigen::Index>(i));
+      last_ground_force_ += F.head<3>();
+      if (!state.contacts[i].active) continue;
+      const double worst =
+          (math::SoleConeRowsWorld(info_.contacts[i].sole, state.contacts[i].R_WC) * F).minCoeff();
+      cmd->cone_violation = std::max(cmd->cone_violation, -worst);
     }
     if (cmd->distribution.status == DistributionStatus::kSolverFailed) {
       cmd->status = ControlStatus::kSolverFailed;

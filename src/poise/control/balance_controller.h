@@ -51,6 +51,10 @@ struct Command {
   Eigen::Vector2d cop_command = Eigen::Vector2d::Zero();  // capture-point law's CoP, W (x, y)
   Eigen::Vector2d push_estimate = Eigen::Vector2d::Zero();  // push observer's force, W (x, y)
   DistributionResult distribution;  // step 2 result
+  // the largest violation of a sole's physical contact wrench cone (the model's friction,
+  // the whole sole; wrench_cone.h rows) by a planned wrench: 0 when every plan is one the
+  // feet can transmit
+  double cone_violation = 0;
   double compute_us = 0;            // wall time of Compute(), microseconds
 };
 

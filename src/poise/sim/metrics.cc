@@ -55,6 +55,7 @@ void MetricsTracker::Add(const Tick& t) {
   s.solver_failures += t.solver_failed ? 1 : 0;
   s.saturated_ticks += t.saturated > 0 ? 1 : 0;
   s.max_force_residual = std::max(s.max_force_residual, t.force_residual);
+  s.max_cone_violation = std::max(s.max_cone_violation, t.cone_violation);
   compute_sum_ += t.compute_us;
   ++balance_ticks_;
   s.max_compute_us = std::max(s.max_compute_us, t.compute_us);
@@ -114,6 +115,7 @@ std::string ToJson(const RunSummary& s) {
   j["invalid_states"] = s.invalid_states;
   j["saturated_ticks"] = s.saturated_ticks;
   j["max_force_residual_N"] = s.max_force_residual;
+  j["max_cone_violation"] = s.max_cone_violation;
   j["mean_control_us"] = s.mean_compute_us;
   j["max_control_us"] = s.max_compute_us;
   j["mujoco_warnings"] = s.mujoco_warnings;
@@ -151,9 +153,9 @@ std::string ToText(const RunSummary& s) {
       1e3 * s.max_foot_lift);
   out += fmt::format(
       "control: {:.1f} us mean, {:.1f} us max per tick; solver failures {}; saturated ticks {}; "
-      "MuJoCo warnings {}\n",
+      "largest sole-cone violation of a plan {:.2g}; MuJoCo warnings {}\n",
       s.mean_compute_us, s.max_compute_us, s.solver_failures, s.saturated_ticks,
-      s.mujoco_warnings);
+      s.max_cone_violation, s.mujoco_warnings);
   return out;
 }
 

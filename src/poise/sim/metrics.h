@@ -42,6 +42,8 @@ struct RunSummary {
   int invalid_states = 0;         // ticks with a non-finite state
   int saturated_ticks = 0;        // ticks with at least one actuator clamped
   double max_force_residual = 0;  // N, |f_d - G F_c| while balancing
+  double max_cone_violation = 0;  // largest violation of a sole's physical wrench cone by a
+                                  // planned contact wrench (row units: N, N m), while balancing
   double mean_compute_us = 0;     // controller time per tick
   double max_compute_us = 0;
   int mujoco_warnings = 0;        // MuJoCo's own warning counters summed
@@ -69,6 +71,7 @@ class MetricsTracker {
     bool invalid_state;
     int saturated;
     double force_residual;
+    double cone_violation;
     double compute_us;
   };
   void Add(const Tick& tick);

@@ -101,6 +101,8 @@ TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& pre
   out.max_slip = s.max_foot_slip;
   out.max_lift = s.max_foot_lift;
   out.peak_tilt_deg = s.max_tilt_deg;
+  out.max_cone_violation = s.max_cone_violation;
+  out.saturated_ticks = s.saturated_ticks;
   if (s.fell) {
     out.failure = fmt::format("fell at {:.3f} s", s.fall_time);
   } else if (s.max_foot_slip > c.max_slip) {

@@ -64,6 +64,8 @@ struct TrialOutcome {
   bool fell = false;
   double max_slip = 0, max_lift = 0;  // m
   double peak_tilt_deg = 0;           // base rotation from its target, whole run
+  double max_cone_violation = 0;      // see RunSummary
+  int saturated_ticks = 0;
   std::string failure;                // why it did not recover ("" if it did)
 };
 

@@ -197,6 +197,7 @@ void Runner::Step() {
   t.invalid_state = command_.status == control::ControlStatus::kInvalidState;
   t.saturated = command_.saturated;
   t.force_residual = command_.distribution.force_residual;
+  t.cone_violation = command_.cone_violation;
   t.compute_us = command_.compute_us;
   metrics_.Add(t);
 }
