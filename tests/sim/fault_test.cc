@@ -12,20 +12,14 @@
 #include "poise/sim/push_limit.h"
 #include "poise/sim/runner.h"
 #include "poise/sim/stance_geometry.h"
+#include "support/dodo.h"
 #include "support/paths.h"
 
 namespace poise::sim {
 namespace {
 
-const mujoco::Robot& Dodo() {
-  static const mujoco::Robot robot(mujoco::LoadRobotConfig(testing::DodoConfig()));
-  return robot;
-}
-
-const control::Preset& Qp() {
-  static const control::Preset preset = mujoco::FindPreset(Dodo().config(), "qp");
-  return preset;
-}
+using testing::Dodo;
+using testing::Qp;
 
 Faults Parse(const std::vector<std::string>& specs) {
   Faults f;

@@ -21,6 +21,7 @@
 #include "poise/mujoco/robot_config.h"
 #include "poise/sim/runner.h"
 #include "poise/sim/stance_geometry.h"
+#include "support/dodo.h"
 #include "support/paths.h"
 
 namespace poise::sim {
@@ -241,15 +242,8 @@ TEST(StanceBounds, TorqueBoundUsesTheEdgeAlongAxisCrossEz) {
 
 // --- Dodo in MuJoCo ---------------------------------------------------------------------
 
-const mujoco::Robot& Dodo() {
-  static const mujoco::Robot robot(mujoco::LoadRobotConfig(testing::DodoConfig()));
-  return robot;
-}
-
-const control::Preset& Qp() {
-  static const control::Preset preset = mujoco::FindPreset(Dodo().config(), "qp");
-  return preset;
-}
+using testing::Dodo;
+using testing::Qp;
 
 // MeasureSettledStance's default quiet time after the settle phase
 constexpr double kQuiet = 0.5;  // s

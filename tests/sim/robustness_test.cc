@@ -8,17 +8,14 @@
 #include <limits>
 
 #include "poise/sim/runner.h"
+#include "support/dodo.h"
 #include "support/paths.h"
 
 namespace poise::sim {
 namespace {
 
-const mujoco::Robot& Dodo() {
-  static const mujoco::Robot robot(mujoco::LoadRobotConfig(testing::DodoConfig()));
-  return robot;
-}
-
-control::Preset Qp() { return mujoco::FindPreset(Dodo().config(), "qp"); }
+using testing::Dodo;
+using testing::Qp;
 
 bool AppliedControlsFinite(const Runner& r) {
   for (int a = 0; a < r.model()->nu; ++a) {

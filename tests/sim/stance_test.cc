@@ -11,16 +11,13 @@
 
 #include "poise/sim/csv_log.h"
 #include "poise/sim/runner.h"
+#include "support/dodo.h"
 #include "support/paths.h"
 
 namespace poise::sim {
 namespace {
 
-const mujoco::Robot& Dodo() {
-  static const mujoco::Robot robot(mujoco::LoadRobotConfig(testing::DodoConfig()));
-  return robot;
-}
-
+using testing::Dodo;
 Runner MakeRunner(const std::string& preset, double duration, std::vector<Push> pushes = {}) {
   RunOptions options;
   options.duration = duration;

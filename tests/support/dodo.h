@@ -1,0 +1,21 @@
+#pragma once
+// The bundled Dodo robot for the simulation tests, loaded once per test executable, and
+// its default preset (with Dodo's overrides).
+
+#include "poise/mujoco/robot.h"
+#include "poise/mujoco/robot_config.h"
+#include "support/paths.h"
+
+namespace poise::testing {
+
+inline const mujoco::Robot& Dodo() {
+  static const mujoco::Robot robot(mujoco::LoadRobotConfig(DodoConfig()));
+  return robot;
+}
+
+inline const control::Preset& Qp() {
+  static const control::Preset preset = mujoco::FindPreset(Dodo().config(), "qp");
+  return preset;
+}
+
+}  // namespace poise::testing
