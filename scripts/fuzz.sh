@@ -13,6 +13,15 @@ POISE_BUILD_DIR="${POISE_FUZZ_BUILD_DIR:-$here/build-fuzz}" \
 corpus="$(mktemp -d)"
 trap 'rm -rf "$corpus"' EXIT
 cp "$here"/fuzz/corpus/* "$corpus"/
-"${POISE_FUZZ_BUILD_DIR:-$here/build-fuzz}/fuzz/poise_parsers_fuzz" "$corpus" \
+build="${POISE_FUZZ_BUILD_DIR:-$here/build-fuzz}"
+log="$build/fuzz.log"
+# libFuzzer prints a line per new input: keep them in the log, show the end on a failure
+echo "fuzz: poise_parsers_fuzz for ${seconds} s (log: $log)"
+if ! "$build/fuzz/poise_parsers_fuzz" "$corpus" \
   -max_total_time="$seconds" -print_final_stats=1 -max_len=4096 \
-  -artifact_prefix="${POISE_FUZZ_BUILD_DIR:-$here/build-fuzz}/crash-"
+  -artifact_prefix="$build/crash-" > "$log" 2>&1; then
+  tail -n 80 "$log"
+  echo "fuzz: FAILED (the input that failed is in $build/crash-*)"
+  exit 1
+fi
+grep -E "^Done|stat::number_of_executed_units|stat::new_units_added" "$log" || true
