@@ -142,6 +142,13 @@ void AddPresetsCommand(CLI::App& app, std::function<int()>* action) {
         }
         std::string extras;
         if (p.dcm_gain > 0) extras += fmt::format("  capture-point gain {} 1/s", p.dcm_gain);
+        if (p.push_observer_gain > 0) {
+          extras += fmt::format("  push observer {} 1/s", p.push_observer_gain);
+        }
+        if (p.torque_limits) extras += "  torque limits in the QP";
+        if (p.tangential_weight > 0) {
+          extras += fmt::format("  tangential weight {} 1/N", p.tangential_weight);
+        }
         fmt::print("  torques {}{}{}\n", control::ToString(p.torque_mapping),
                    p.torque_mapping == control::TorqueMapping::kInverseDynamics
                        ? fmt::format("  foot hold {} / {}  posture {} / {}", p.foot_hold_kp,

@@ -65,7 +65,8 @@ std::vector<Preset> BuiltinPresets() {
   qp.description =
       "sole-constrained QP: each foot's contact wrench cone (friction pyramid with the "
       "model's mu x margin, CoP inside the sole x margin, yaw torsion), tracking weights "
-      "(large Q, small alpha); torques by whole-body inverse dynamics with the feet held";
+      "(large Q, small alpha), joint torque limits, load-aware tangential split; torques by "
+      "whole-body inverse dynamics with the feet held";
   qp.distribution = Distribution::kSoleQp;
   qp.K_t = Eigen::Vector3d(300.0, 300.0, 3000.0);
   qp.D_t = Eigen::Vector3d(30.0, 30.0, 100.0);
