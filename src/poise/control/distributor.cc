@@ -90,7 +90,8 @@ class QpDistributor final : public WrenchDistributor {
     const int torque_rows = preset.torque_limits ? 2 * nu_ : 0;
     for (int k = 1; k <= m_; ++k) {
       work_.emplace_back(k, rows_, torque_rows, preset.qp_max_iterations);
-      plain_.emplace_back(k, rows_, 0, preset.qp_max_iterations);
+      // the fallback without torque rows; without torque limits work_ is that already
+      if (torque_rows > 0) plain_.emplace_back(k, rows_, 0, preset.qp_max_iterations);
     }
     previous_.setZero(6 * m_);
     // torque limits (N m) from the control ranges: tau = gear x ctrl

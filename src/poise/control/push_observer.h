@@ -24,8 +24,6 @@ class PushObserver {
   Eigen::Vector2d Update(const RobotInfo& info, double gain, const RobotState& state,
                          const Eigen::Vector3d& previous_ground_force);
 
-  const Eigen::Vector2d& estimate() const { return estimate_; }
-
  private:
   bool started_ = false;
   double t_previous_ = 0;
