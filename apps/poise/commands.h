@@ -33,7 +33,11 @@ struct LimitArgs {
   std::string robot;
   sim::PushLimitOptions options;
   std::vector<std::string> faults;
+  std::string one_foot;  // --one-foot spec, or empty
 };
+// The trial fields shared by push-limit, push-sweep and report-table (faults, one foot);
+// throws std::invalid_argument naming a bad spec.
+void FillTrialScenario(const LimitArgs& args, sim::PushTrial* trial);
 // Registers --fault (repeatable) on a command.
 void AddFaultOption(CLI::App* cmd, std::vector<std::string>* specs);
 // Parses --fault specs; throws std::invalid_argument naming the bad one.

@@ -35,6 +35,15 @@ void AddLimitOptions(CLI::App* cmd, LimitArgs* a) {
                   "scan up to this multiple of the physical bound")
       ->default_val(3.0);
   AddFaultOption(cmd, &a->faults);
+  cmd->add_option("--one-foot", a->one_foot,
+                  "push while standing on one foot: FOOT[,shift=S][,ramp=S][,lift=M]"
+                  "[,lift-time=S] as for `poise run --one-foot`; the push comes 0.5 s into the "
+                  "one-foot hold, and the bound is that of the one-foot support polygon");
+}
+
+void FillTrialScenario(const LimitArgs& a, sim::PushTrial* trial) {
+  trial->faults = ParseFaults(a.faults);
+  if (!a.one_foot.empty()) trial->one_foot = sim::ParseOneFootStance(a.one_foot);
 }
 
 void AddFaultOption(CLI::App* cmd, std::vector<std::string>* specs) {
@@ -81,7 +90,7 @@ int RunPushLimit(const PushLimitArgs& a) {
   trial.direction = sim::ParseDirection(a.direction);
   trial.duration = ParseDuration(a.duration);
   trial.body = a.body;
-  trial.faults = ParseFaults(a.limit.faults);
+  FillTrialScenario(a.limit, &trial);
   const sim::PushLimitResult r = sim::MeasurePushLimit(robot, preset, trial, a.limit.options);
   std::fputs(sim::ToText(r).c_str(), stdout);
   if (!a.json.empty()) {

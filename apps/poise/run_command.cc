@@ -38,6 +38,7 @@ struct RunArgs {
   double duration = 5.0;
   std::vector<std::string> pushes;
   std::vector<std::string> faults;
+  std::string one_foot;
   std::string log;
   int log_every = 1;
   bool log_no_timing = false;
@@ -54,6 +55,7 @@ int Run(const RunArgs& a) {
   options.duration = a.duration;
   for (const std::string& spec : a.pushes) options.pushes.push_back(sim::ParsePush(spec));
   options.faults = ParseFaults(a.faults);
+  if (!a.one_foot.empty()) options.one_foot = sim::ParseOneFootStance(a.one_foot);
   sim::Runner runner(robot, preset, options);
 
   std::unique_ptr<sim::CsvLog> log;
@@ -97,6 +99,14 @@ void AddRunCommand(CLI::App& app, std::function<int()>* action) {
       "(default: the whole-body COM for a force, the base for a torque). "
       "Example: --push force,dir=y,mag=40,start=1,dur=0.1");
   AddFaultOption(run, &args->faults);
+  run->add_option("--one-foot", args->one_foot,
+                  "stand on one foot and back: FOOT[,start=S][,shift=S][,ramp=S][,lift=M]"
+                  "[,lift-time=S][,hold=S][,return=yes|no]. FOOT a contact name (left, right "
+                  "for Dodo). The COM target moves over FOOT's sole (shift, 1.5 s), the other "
+                  "foot's load ramps to zero (ramp, 0.5 s), it rises by lift (0.03 m) in "
+                  "lift-time (0.5 s), the robot stands on FOOT for hold (5 s), then the same "
+                  "backwards unless return=no. start defaults to 0.5 s after the settle phase. "
+                  "Example: --one-foot left,hold=30 -t 36");
   run->add_option("--log", args->log, "write a per-tick CSV log to this file");
   run->add_option("--log-every", args->log_every, "log one tick in N (>= 1)")
       ->default_val(1)

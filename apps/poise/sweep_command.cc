@@ -120,15 +120,32 @@ struct SweepArgs {
   bool no_plot = false;
 };
 
-int RunPushSweep(const SweepArgs& a) {
-  ValidateLimitOptions(a.limit.options);
-  if (a.directions < 1) throw std::invalid_argument("--directions must be >= 1");
-  const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.limit.robot);
-  const mujoco::Robot robot(config);
-  const std::vector<control::Preset> presets = ResolvePresets(config, a.presets);
+// What push-sweep and report-table set up alike: the robot, the presets, the durations,
+// and the scenario (faults, one foot) every trial shares. Throws on bad input.
+struct SweepSetup {
+  SweepSetup(const LimitArgs& limit, const std::vector<std::string>& preset_names,
+             const std::vector<std::string>& duration_texts)
+      : config(LoadValidated(limit)), robot(config), presets(ResolvePresets(config, preset_names)) {
+    for (const std::string& d : duration_texts) durations.push_back(ParseDuration(d));
+    FillTrialScenario(limit, &scenario);
+  }
+  static mujoco::RobotConfig LoadValidated(const LimitArgs& limit) {
+    ValidateLimitOptions(limit.options);
+    return mujoco::LoadRobotConfig(limit.robot);
+  }
+  mujoco::RobotConfig config;
+  mujoco::Robot robot;
+  std::vector<control::Preset> presets;
   std::vector<double> durations;
-  for (const std::string& d : a.durations) durations.push_back(ParseDuration(d));
-  const sim::Faults faults = ParseFaults(a.limit.faults);
+  sim::PushTrial scenario;  // a trial with only the shared scenario fields set
+};
+
+int RunPushSweep(const SweepArgs& a) {
+  if (a.directions < 1) throw std::invalid_argument("--directions must be >= 1");
+  const SweepSetup setup(a.limit, a.presets, a.durations);
+  const mujoco::Robot& robot = setup.robot;
+  const std::vector<control::Preset>& presets = setup.presets;
+  const std::vector<double>& durations = setup.durations;
 
   std::vector<sim::SweepJob> jobs;
   for (size_t p = 0; p < presets.size(); ++p) {
@@ -137,9 +154,9 @@ int RunPushSweep(const SweepArgs& a) {
         const double angle = 2 * M_PI * k / a.directions;
         sim::SweepJob job;
         job.preset = static_cast<int>(p);
+        job.trial = setup.scenario;
         job.trial.direction = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
         job.trial.duration = T;
-        job.trial.faults = faults;
         jobs.push_back(job);
       }
     }
@@ -188,13 +205,10 @@ struct TableArgs {
 };
 
 int RunReportTable(const TableArgs& a) {
-  ValidateLimitOptions(a.limit.options);
-  const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.limit.robot);
-  const mujoco::Robot robot(config);
-  const std::vector<control::Preset> presets = ResolvePresets(config, a.presets);
-  std::vector<double> durations;
-  for (const std::string& d : a.durations) durations.push_back(ParseDuration(d));
-  const sim::Faults faults = ParseFaults(a.limit.faults);
+  const SweepSetup setup(a.limit, a.presets, a.durations);
+  const mujoco::Robot& robot = setup.robot;
+  const std::vector<control::Preset>& presets = setup.presets;
+  const std::vector<double>& durations = setup.durations;
   // the report's rows: force along x, force along y, torque about x
   struct Row {
     const char* label;
@@ -210,10 +224,10 @@ int RunReportTable(const TableArgs& a) {
       for (size_t p = 0; p < presets.size(); ++p) {
         sim::SweepJob job;
         job.preset = static_cast<int>(p);
+        job.trial = setup.scenario;
         job.trial.kind = row.kind;
         job.trial.direction = row.dir;
         job.trial.duration = T;
-        job.trial.faults = faults;
         jobs.push_back(job);
       }
     }
@@ -247,7 +261,7 @@ int RunReportTable(const TableArgs& a) {
       "(force) or on the base (torque) it recovers from. Each share is against the bound of "
       "that preset's own settled stance (the column shows the first preset's). {} "
       "simulations, {:.0f} s on {} workers.\n",
-      config.name, stats.simulations, stats.wall_s, stats.workers);
+      setup.config.name, stats.simulations, stats.wall_s, stats.workers);
   std::fputs(md.c_str(), stdout);
   if (!a.out.empty()) {
     WriteText(a.out, md);

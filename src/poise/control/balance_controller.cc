@@ -152,14 +152,16 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
       balancing_ = true;
     }
     cmd->phase = Phase::kBalance;
+    BalanceTargets targets = targets_;
+    targets.p_WCom += com_offset_;
     // step 1: desired COM wrench
-    cmd->wrench_desired = DesiredComWrench(info_, preset_, targets_, state);
+    cmd->wrench_desired = DesiredComWrench(info_, preset_, targets, state);
     cmd->push_estimate =
         push_observer_.Update(info_, preset_.push_observer_gain, state, last_ground_force_);
     if (preset_.dcm_gain > 0) {
       // horizontal force from capture-point feedback, CoP kept in the polygon
       cmd->wrench_desired.head<2>() = capture_point_.HorizontalForce(
-          info_, preset_, targets_, state, cmd->push_estimate, &cmd->cop_command);
+          info_, preset_, targets, state, cmd->push_estimate, &cmd->cop_command);
     }
     // step 2: contact map (eq. 9) from the COM-to-contact lever arms, then distribution
     for (size_t i = 0; i < state.contacts.size(); ++i) {

@@ -74,8 +74,19 @@ class BalanceController {
   // Switches the preset live (validated as in the constructor); keeps the targets.
   void SetPreset(const Preset& preset);
 
+  // A contact schedule's references (sim/stance_schedule.h): the COM target moves by
+  // com_offset (W, m) from the captured one; a foot goes to its captured pose plus its
+  // reference's offset (inverse-dynamics torque mapping only). Which feet carry load, and
+  // how much, the schedule says through ContactState::active and max_normal_force.
+  void SetComOffset(const Eigen::Vector3d& com_offset) { com_offset_ = com_offset; }
+  void SetFootReference(int contact, const FootReference& reference) {
+    inverse_dynamics_.SetFootReference(contact, reference);
+  }
+  const Eigen::Vector3d& com_offset() const { return com_offset_; }
+
   const RobotInfo& info() const { return info_; }
   const Preset& preset() const { return preset_; }
+  // as captured, without the schedule's COM offset
   const BalanceTargets& targets() const { return targets_; }
   bool balancing() const { return balancing_; }
 
@@ -91,6 +102,7 @@ class BalanceController {
   PushObserver push_observer_;
   Eigen::Vector3d last_ground_force_ = Eigen::Vector3d::Zero();  // planned at the last tick
   BalanceTargets targets_;
+  Eigen::Vector3d com_offset_ = Eigen::Vector3d::Zero();
   bool balancing_ = false;
   // workspace
   Matrix6Xd G_;

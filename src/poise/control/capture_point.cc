@@ -17,13 +17,19 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Pr
                                                  const RobotState& state,
                                                  const Eigen::Vector2d& external,
                                                  Eigen::Vector2d* cop) {
-  // support polygon: corners of the active soles (shrunk by the sole margin) in W
+  // support polygon: corners of the active soles (shrunk by the sole margin) in W; while a
+  // schedule limits some feet's load, only the feet that may carry the whole weight, if any
+  const double weight = info.mass * info.gravity;
+  bool any_unlimited = false;
+  for (const ContactState& c : state.contacts) {
+    any_unlimited = any_unlimited || (c.active && c.max_normal_force >= weight);
+  }
   corners_.clear();
   double ground_z = 0;
   int active = 0;
   for (size_t i = 0; i < state.contacts.size(); ++i) {
     const ContactState& c = state.contacts[i];
-    if (!c.active) continue;
+    if (!c.active || (any_unlimited && c.max_normal_force < weight)) continue;
     const double a = preset.sole_margin * info.contacts[i].sole.half_length;
     const double b = preset.sole_margin * info.contacts[i].sole.half_width;
     for (const auto& [sx, sy] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {

@@ -6,7 +6,8 @@
 // xi = x + x'/w diverges from the centre of pressure p as xi' = w (xi - p). Commanding
 //     p_cmd = xi_d + (1 + k / w) (xi - xi_d),     xi_d = the COM target (at rest)
 // makes xi converge to xi_d at rate k; p_cmd is clamped into the support polygon (the
-// active soles' corners, shrunk by the preset's sole margin), which is the best the feet can
+// active soles' corners, shrunk by the preset's sole margin; while a contact schedule limits
+// a foot's load below the weight, that foot's sole is left out), which is the best the feet can
 // do when it lies outside -- the ankle strategy of docs/push_bounds.md. The horizontal
 // ground force is then f_xy = m w^2 (x - p).
 

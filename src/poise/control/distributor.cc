@@ -76,7 +76,8 @@ class QpDistributor final : public WrenchDistributor {
  public:
   QpDistributor(const Preset& preset, const RobotInfo& info)
       : preset_(preset), m_(static_cast<int>(info.contacts.size())), nu_(info.nu) {
-    rows_ = preset.distribution == Distribution::kReportQp ? kReportRows : math::kSoleConeRows;
+    rows_ = (preset.distribution == Distribution::kReportQp ? kReportRows : math::kSoleConeRows) +
+            kLoadRows;
     for (const ContactInfo& c : info.contacts) {
       math::SoleLimits sole = c.sole;
       sole.mu = preset.mu > 0 ? preset.mu : c.sole.mu * preset.friction_margin;
@@ -220,6 +221,9 @@ class QpDistributor final : public WrenchDistributor {
   // This bounds the sum f_x + f_y, not each component, exactly as printed.
   static constexpr int kReportRows = 6;
   static constexpr double kReportBound = 1e7;
+  // after each foot's cone rows, its load limit  -n^T f >= -max_normal_force (a zero row
+  // when there is no limit)
+  static constexpr int kLoadRows = 1;
 
   // successive ticks solve nearly the same QP: start from the last active set
   static qp::SolverOptions WarmStart(int max_iterations) {
@@ -252,8 +256,10 @@ class QpDistributor final : public WrenchDistributor {
   };
 
   void FillRows(int contact, const ContactState& c, int slot, Workspace* w) const {
-    auto C = w->C.block(rows_ * slot, 6 * slot, rows_, 6);
-    auto d = w->d.segment(rows_ * slot, rows_);
+    const int cone = rows_ - kLoadRows;
+    auto C = w->C.block(rows_ * slot, 6 * slot, cone, 6);
+    auto d = w->d.segment(rows_ * slot, cone);
+    Eigen::Vector3d n = c.R_WC.col(2);
     if (preset_.distribution == Distribution::kReportQp) {
       const double mu = soles_[contact].mu;
       C.setZero();
@@ -264,9 +270,19 @@ class QpDistributor final : public WrenchDistributor {
       C.row(4) << 1, 1, mu, 0, 0, 0;
       C.row(5) << -1, -1, -mu, 0, 0, 0;
       d << 0, -kReportBound, -kReportBound, 0, 0, -kReportBound;
+      n = Eigen::Vector3d::UnitZ();  // the report's rows bound the world f_z
     } else {
       C = math::SoleConeRowsWorld(soles_[contact], c.R_WC);
       d.setZero();
+    }
+    // the load limit of a foot that is being unloaded or loaded
+    auto load = w->C.block<1, 6>(rows_ * slot + cone, 6 * slot);
+    load.setZero();
+    if (std::isfinite(c.max_normal_force)) {
+      load.head<3>() = -n.transpose();
+      w->d(rows_ * slot + cone) = -c.max_normal_force;
+    } else {
+      w->d(rows_ * slot + cone) = -1.0;  // 0 >= -1: always met
     }
   }
 

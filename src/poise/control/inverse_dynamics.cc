@@ -23,6 +23,7 @@ InverseDynamics::InverseDynamics(const RobotInfo& info) : nv_(info.nv), q_home_(
   const int nU = static_cast<int>(unactuated_.size());
   p_hold_.assign(m, Eigen::Vector3d::Zero());
   R_hold_.assign(m, Eigen::Matrix3d::Identity());
+  feet_.assign(m, FootReference{});
   J_previous_.assign(m, MatrixXdR::Zero(6, nv_));
   for (int k = 0; k <= m; ++k) work_.emplace_back(nU + 6 * k, nv_, nU);
   vdot_ref_.setZero(nv_);
@@ -44,11 +45,15 @@ void InverseDynamics::Capture(const RobotState& state) {
   have_previous_ = false;
 }
 
+void InverseDynamics::SetFootReference(int contact, const FootReference& reference) {
+  feet_[contact] = reference;
+}
+
 void InverseDynamics::Prepare(const Preset& preset, const RobotState& state) {
   const int m = static_cast<int>(state.contacts.size());
   const int nU = static_cast<int>(unactuated_.size());
   int k = 0;
-  for (const ContactState& c : state.contacts) k += c.active ? 1 : 0;
+  for (int c = 0; c < m; ++c) k += (state.contacts[c].active || feet_[c].swing) ? 1 : 0;
   Workspace& w = work_[k];
   const double dt = state.time - t_previous_;
   const bool difference = have_previous_ && dt > 0 && dt < kMaxDifferencingStep;
@@ -66,15 +71,16 @@ void InverseDynamics::Prepare(const Preset& preset, const RobotState& state) {
       }
     }
   }
-  // contact rows: J_i vdot = a_i - Jdot_i v, a_i from the pose hold
+  // foot rows: J_i vdot = a_i - Jdot_i v, a_i from the pose hold (or the swing reference)
   int row = nU;
   for (int c = 0; c < m; ++c) {
     const ContactState& cs = state.contacts[c];
-    if (cs.active) {
+    const FootReference& f = feet_[c];
+    if (cs.active || f.swing) {
       const Vector6d velocity = cs.J_WC * state.v;
       const Eigen::AngleAxisd rotation(R_hold_[c] * cs.R_WC.transpose());
-      a_.head<3>() = preset.foot_hold_kp * (p_hold_[c] - cs.p_WC) -
-                     preset.foot_hold_kd * velocity.head<3>();
+      a_.head<3>() = preset.foot_hold_kp * (p_hold_[c] + f.offset - cs.p_WC) +
+                     preset.foot_hold_kd * (f.velocity - velocity.head<3>());
       a_.tail<3>() = preset.foot_hold_kp * rotation.angle() * rotation.axis() -
                      preset.foot_hold_kd * velocity.tail<3>();
       if (difference) {

@@ -16,6 +16,10 @@
 // in least squares; then tau = M vdot + h - sum_i J_i^T F_i on the actuated rows. When a
 // robot with two 6-D feet has exactly 12 actuated joints the equations fix vdot, and the
 // posture term has no effect in double support; on one foot it moves the free leg.
+// A foot a contact schedule has lifted (inactive, with swing set) keeps its 6 rows, driven to
+// its captured pose plus the schedule's offset, with the offset's velocity fed forward:
+//     a_i = kp (pose + offset - p) + kd (offset velocity - frame velocity)
+// and carries no wrench. Any other inactive foot has no rows (the posture term moves it).
 // Jdot_i v comes from differencing J_i between ticks (zero on the first tick).
 // Only the unactuated rows' right-hand side depends on F, so vdot = vdot0 + P F and
 // tau = M vdot + h - J^T F = t0 + T F with P = A^T S^-1 E_U J_U^T, T = M P - J^T (formed
@@ -33,6 +37,13 @@
 
 namespace poise::control {
 
+// Where a contact schedule wants a foot, relative to the pose captured by Capture(), in W.
+struct FootReference {
+  bool swing = false;                                 // track it even while inactive
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();   // m, added to the captured position
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero(); // m/s, the offset's rate
+};
+
 // The joint torques are affine in the planned wrenches F: tau = t0 + T F. Prepare() builds
 // t0 and T for this tick (so the distribution can keep the torques inside the actuators'
 // limits), Torques() evaluates them for the wrenches it chose.
@@ -43,6 +54,10 @@ class InverseDynamics {
   // Captures every contact frame's pose as the pose its foot holds, and forgets the
   // Jacobian history.
   void Capture(const RobotState& state);
+
+  // Where foot `contact` goes (kept until changed; Capture() does not reset it).
+  void SetFootReference(int contact, const FootReference& reference);
+  const FootReference& foot_reference(int contact) const { return feet_[contact]; }
 
   // This tick's equations and the map tau = t0 + T F (nv; the preset's joint damping is
   // included in t0). Does not allocate.
@@ -65,7 +80,7 @@ class InverseDynamics {
   const Eigen::VectorXd& accelerations() const { return vdot_; }
 
  private:
-  // The equations of k active contacts: nU + 6k rows.
+  // The equations of k tracked feet (active, or swinging): nU + 6k rows.
   struct Workspace {
     Workspace(int rows, int nv, int nU)
         : A(Eigen::MatrixXd::Zero(rows, nv)),
@@ -94,6 +109,7 @@ class InverseDynamics {
   std::vector<int> joint_of_dof_;      // (nv) actuator index of each dof, or -1
   std::vector<Eigen::Vector3d> p_hold_;
   std::vector<Eigen::Matrix3d> R_hold_;
+  std::vector<FootReference> feet_;   // (m)
   std::vector<MatrixXdR> J_previous_;  // (m) contact Jacobians of the last tick
   double t_previous_ = 0;
   bool have_previous_ = false;

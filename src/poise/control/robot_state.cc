@@ -25,7 +25,8 @@ bool RobotState::IsValid() const {
             q_joint.allFinite() && v_joint.allFinite() && v.allFinite() && M.allFinite() &&
             h.allFinite();
   for (const ContactState& c : contacts) {
-    ok = ok && c.p_WC.allFinite() && c.R_WC.allFinite() && c.J_WC.allFinite();
+    ok = ok && c.p_WC.allFinite() && c.R_WC.allFinite() && c.J_WC.allFinite() &&
+         c.max_normal_force >= 0;  // false for NaN; +inf is no limit
   }
   // any non-zero quaternion is an orientation (it is normalized where used); a (near-)zero
   // one has none to track

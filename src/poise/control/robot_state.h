@@ -4,6 +4,7 @@
 // Frames: W world (z up, gravity along -z), B floating base, C_i contact frame i (origin at
 // the sole centre, z the sole normal). Wrenches are (force; moment), SI units.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ struct ContactState {
   Eigen::Matrix3d R_WC = Eigen::Matrix3d::Identity();
   MatrixXdR J_WC;                                  // (6 x nv) rows: linear (3), angular (3)
   bool active = true;                              // whether it may carry load this tick
+  // the most normal force it may carry this tick, N: a contact schedule ramps it down
+  // before a foot lifts and up after it lands, so the load moves without a jump
+  double max_normal_force = std::numeric_limits<double>::infinity();
 };
 
 // The robot's state at one tick, filled by an adapter (MuJoCo or hardware). Sized once by

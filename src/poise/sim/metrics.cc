@@ -49,6 +49,10 @@ void MetricsTracker::Add(const Tick& t) {
   s.max_tilt_deg = std::max(s.max_tilt_deg, t.tilt_from_target_deg);
   for (size_t i = 0; i < contact_start_.size(); ++i) {
     const Eigen::Vector3d d = (*t.contact_positions)[i] - contact_start_[i];
+    if (t.planted && !(*t.planted)[i]) {
+      s.max_lifted_rise = std::max(s.max_lifted_rise, d.z());
+      continue;
+    }
     s.max_foot_slip = std::max(s.max_foot_slip, d.head<2>().norm());
     s.max_foot_lift = std::max(s.max_foot_lift, d.z());
   }
@@ -111,6 +115,7 @@ std::string ToJson(const RunSummary& s) {
   j["max_tilt_deg"] = s.max_tilt_deg;
   j["max_foot_slip_m"] = s.max_foot_slip;
   j["max_foot_lift_m"] = s.max_foot_lift;
+  j["max_lifted_foot_rise_m"] = s.max_lifted_rise;
   j["solver_failures"] = s.solver_failures;
   j["invalid_states"] = s.invalid_states;
   j["saturated_ticks"] = s.saturated_ticks;
@@ -151,6 +156,9 @@ std::string ToText(const RunSummary& s) {
       "lift max {:.1f} mm\n",
       1e3 * s.max_com_error, 1e3 * s.final_com_error, s.max_tilt_deg, 1e3 * s.max_foot_slip,
       1e3 * s.max_foot_lift);
+  if (s.max_lifted_rise > 0) {
+    out += fmt::format("one foot: the lifted foot rose {:.1f} mm\n", 1e3 * s.max_lifted_rise);
+  }
   out += fmt::format(
       "control: {:.1f} us mean, {:.1f} us max per tick; solver failures {}; saturated ticks {}; "
       "largest sole-cone violation of a plan {:.2g}; MuJoCo warnings {}\n",

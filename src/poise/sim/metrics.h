@@ -37,7 +37,9 @@ struct RunSummary {
   bool recovered = false;         // see RecoveryCriteria (true with no pushes if it stands)
   double recovery_time = -1;      // s after the last push's end, or -1
   double max_foot_slip = 0;       // m, horizontal displacement of a contact frame since balancing began
-  double max_foot_lift = 0;       // m, rise of a contact frame since balancing began
+  double max_foot_lift = 0;       // m, rise of a contact frame since balancing began (feet
+                                  // on the ground only: a foot a schedule lifts is not counted)
+  double max_lifted_rise = 0;     // m, the highest rise of a foot a schedule lifted
   int solver_failures = 0;        // ticks whose distribution failed
   int invalid_states = 0;         // ticks with a non-finite state
   int saturated_ticks = 0;        // ticks with at least one actuator clamped
@@ -67,6 +69,9 @@ class MetricsTracker {
     double tilt_from_vertical_deg;         // for the fall test
     double base_height;                    // m
     const std::vector<Eigen::Vector3d>* contact_positions;  // (m) contact frame origins
+    // (m) feet meant to be on the ground (a lifted foot's rise and travel is no slip); null:
+    // every foot
+    const std::vector<bool>* planted = nullptr;
     bool solver_failed;
     bool invalid_state;
     int saturated;

@@ -29,17 +29,13 @@ double ParseNumber(const std::string& text, const std::string& what) {
   return v;
 }
 
-namespace {
-
-std::vector<std::string> Split(const std::string& s, char sep) {
+std::vector<std::string> SplitFields(const std::string& s, char sep) {
   std::vector<std::string> parts;
   std::string part;
   std::istringstream in(s);
   while (std::getline(in, part, sep)) parts.push_back(part);
   return parts;
 }
-
-}  // namespace
 
 Eigen::Vector3d ParseDirection(const std::string& text) {
   const std::string what = "direction '" + text + "'";
@@ -55,7 +51,7 @@ Eigen::Vector3d ParseDirection(const std::string& text) {
     if (!std::isfinite(a)) throw std::invalid_argument(what + ": angle must be finite");
     return Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
   }
-  const std::vector<std::string> parts = Split(text, ':');
+  const std::vector<std::string> parts = SplitFields(text, ':');
   if (parts.size() == 3) {
     Eigen::Vector3d v(ParseNumber(parts[0], what), ParseNumber(parts[1], what),
                       ParseNumber(parts[2], what));
@@ -84,7 +80,7 @@ void ValidatePush(const Push& p, const std::string& what) {
 
 Push ParsePush(const std::string& spec) {
   const std::string what = "push '" + spec + "'";
-  const std::vector<std::string> fields = Split(spec, ',');
+  const std::vector<std::string> fields = SplitFields(spec, ',');
   if (fields.empty()) throw std::invalid_argument(what + ": empty");
   Push p;
   try {

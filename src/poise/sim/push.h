@@ -2,6 +2,7 @@
 // External disturbances: force or torque pushes with a start time and a duration.
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -38,6 +39,9 @@ PushKind ParsePushKind(const std::string& text);
 // The whole text as a number ("inf" and "nan" included); throws std::invalid_argument
 // "<what>: '<text>' is not a number".
 double ParseNumber(const std::string& text, const std::string& what);
+
+// The text split at each `sep` ("a,b," -> "a", "b"), for the CLI's specs.
+std::vector<std::string> SplitFields(const std::string& text, char sep);
 
 // "x", "y", "-x", ..., "30deg" or "ax:ay:az" -> unit vector; throws std::invalid_argument.
 Eigen::Vector3d ParseDirection(const std::string& text);

@@ -88,8 +88,18 @@ TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& pre
   push.body = trial.body;
 
   RunOptions options;
+  if (!trial.one_foot.foot.empty()) {
+    // on one foot: push `quiet` s into the hold, which lasts to the end of the run
+    options.one_foot = trial.one_foot;
+    options.one_foot.return_to_double = false;
+    ResolveStart(robot.config().settle.duration, &options.one_foot);
+    push.start = options.one_foot.HoldStart() + c.quiet;
+  }
   options.pushes = {push};
   options.duration = push.end() + (sustained ? 0.0 : c.window);
+  if (!trial.one_foot.foot.empty()) {
+    options.one_foot.hold = options.duration - options.one_foot.HoldStart();
+  }
   options.recovery.com_error = c.com_error;
   options.recovery.tilt_deg = c.tilt_deg;
   options.faults = trial.faults;
@@ -122,7 +132,8 @@ TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& pre
 PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Preset& preset,
                                  const PushTrial& trial, const PushLimitOptions& options) {
   ValidateTrial(robot, trial);
-  return MeasurePushLimit(robot, preset, trial, options, MeasureSettledStance(robot, preset));
+  return MeasurePushLimit(robot, preset, trial, options,
+                          MeasureSettledStance(robot, preset, options.criteria.quiet, trial.one_foot));
 }
 
 PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Preset& preset,

@@ -13,6 +13,7 @@
 #include "poise/sim/faults.h"
 #include "poise/sim/push.h"
 #include "poise/sim/stance_geometry.h"
+#include "poise/sim/stance_schedule.h"
 
 namespace poise::sim {
 
@@ -57,6 +58,9 @@ struct PushTrial {
   double duration = 0.1;   // s, or math::kSustained
   std::string body;        // empty: whole-body COM (force) / base (torque)
   Faults faults;           // the scenario's faults (none by default)
+  // push while standing on this foot (its schedule's hold is stretched to cover the push
+  // and the recovery window, and it does not return to double support); none by default
+  OneFootStance one_foot;
 };
 
 struct TrialOutcome {
@@ -69,7 +73,8 @@ struct TrialOutcome {
   std::string failure;                // why it did not recover ("" if it did)
 };
 
-// Simulates settle, quiet stance, the push at `magnitude`, and the recovery window.
+// Simulates settle, quiet stance (on one foot: after the schedule has lifted the other
+// foot), the push at `magnitude`, and the recovery window.
 // A sustained push is held until the run ends; it is recovered if the robot stands with
 // feet in place and the base within tilt_deg (the COM may lean into the push).
 TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& preset,

@@ -19,9 +19,17 @@ std::vector<PushLimitResult> RunSweep(const mujoco::Robot& robot,
                                       const std::function<void(int, int)>& progress,
                                       SweepStats* stats) {
   const auto start = std::chrono::steady_clock::now();
-  // the settled stance of each preset, once
+  // the settled stance of each preset, once: every job stands the same way
+  const OneFootStance one_foot = jobs.empty() ? OneFootStance{} : jobs.front().trial.one_foot;
+  for (const SweepJob& job : jobs) {
+    if (job.trial.one_foot.foot != one_foot.foot) {
+      throw std::invalid_argument("a sweep's jobs must all stand on the same feet");
+    }
+  }
   std::vector<SettledStance> stances;
-  for (const control::Preset& p : presets) stances.push_back(MeasureSettledStance(robot, p));
+  for (const control::Preset& p : presets) {
+    stances.push_back(MeasureSettledStance(robot, p, options.criteria.quiet, one_foot));
+  }
 
   if (workers <= 0) workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   workers = std::min<int>(workers, static_cast<int>(jobs.size()));

@@ -26,7 +26,8 @@ struct SweepStats {
 
 // Measures every job with `jobs` worker threads (0 = all cores). progress(done, total) is
 // called from the workers (serialized) after each job. Results are in job order. The
-// settled stance is measured once per preset. Throws what MeasurePushLimit throws, for the
+// settled stance is measured once per preset (so every job must have the same one-foot
+// schedule, or none). Throws what MeasurePushLimit throws, for the
 // first failing job.
 std::vector<PushLimitResult> RunSweep(const mujoco::Robot& robot,
                                       const std::vector<control::Preset>& presets,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -41,6 +42,22 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
     }
     push_bodies_.push_back(body);
   }
+  const std::vector<control::ContactInfo>& contacts = robot_.info().contacts;
+  if (!options_.one_foot.foot.empty()) {
+    OneFootStance& o = options_.one_foot;
+    ValidateOneFootStance(o);
+    std::string known;
+    for (size_t i = 0; i < contacts.size(); ++i) {
+      if (contacts[i].name == o.foot) stance_contact_ = static_cast<int>(i);
+      known += (i ? ", " : "") + contacts[i].name;
+    }
+    if (stance_contact_ < 0) {
+      throw std::invalid_argument("one-foot stance: no contact named '" + o.foot + "' (known: " +
+                                  known + ")");
+    }
+    ResolveStart(robot_.config().settle.duration, &o);
+  }
+  planted_.assign(contacts.size(), true);
   state_.Resize(robot_.info());
   command_ = controller_.MakeCommand();
   const Eigen::Index m6 = 6 * static_cast<Eigen::Index>(robot_.info().contacts.size());
@@ -58,6 +75,12 @@ void Runner::Reset() {
   delay_filled_ = 0;
   targets_captured_ = false;
   controller_.Reset();
+  controller_.SetComOffset(Eigen::Vector3d::Zero());
+  for (size_t i = 0; i < planted_.size(); ++i) {
+    controller_.SetFootReference(static_cast<int>(i), control::FootReference{});
+    planted_[i] = true;
+  }
+  stance_captured_ = false;
   command_ = controller_.MakeCommand();
   measured_.setZero();
   push_force_.setZero();
@@ -131,6 +154,35 @@ void Runner::Estimate() {
   mj_fwdVelocity(m, e);
 }
 
+void Runner::ApplySchedule() {
+  if (stance_contact_ < 0) return;
+  const OneFootStance& o = options_.one_foot;
+  StanceSetpoint sp = Evaluate(o, state_.time);
+  if (sp.scheduled && !stance_captured_ && controller_.balancing()) {
+    // the COM target moves over the stance sole's centre
+    stance_shift_ = state_.contacts[stance_contact_].p_WC.head<2>() -
+                    controller_.targets().p_WCom.head<2>();
+    stance_captured_ = true;
+  }
+  if (!stance_captured_) sp = StanceSetpoint{};
+  const double weight = robot_.info().mass * robot_.info().gravity;
+  controller_.SetComOffset(Eigen::Vector3d(sp.com_share * stance_shift_.x(),
+                                           sp.com_share * stance_shift_.y(), 0.0));
+  control::FootReference foot;
+  foot.swing = sp.scheduled && stance_captured_;
+  foot.offset = Eigen::Vector3d(0, 0, sp.height);
+  foot.velocity = Eigen::Vector3d(0, 0, sp.height_rate);
+  for (size_t i = 0; i < state_.contacts.size(); ++i) {
+    if (static_cast<int>(i) == stance_contact_) continue;
+    control::ContactState& c = state_.contacts[i];
+    c.active = !sp.lifted;  // the MuJoCo adapter leaves the flag to the schedule
+    c.max_normal_force =
+        sp.load_share >= 1 ? std::numeric_limits<double>::infinity() : sp.load_share * weight;
+    controller_.SetFootReference(static_cast<int>(i), foot);
+    planted_[i] = !sp.lifted;
+  }
+}
+
 const Eigen::VectorXd& Runner::DelayedControl() {
   const int n = static_cast<int>(delay_line_.size());
   delay_line_[delay_next_] = command_.ctrl;
@@ -157,7 +209,10 @@ MetricsTracker::Tick Runner::TrueTick() {
   MetricsTracker::Tick t;
   t.time = d->time;
   t.balancing = balancing;
-  t.com_error = targets_captured_ ? Eigen::Vector3d(true_com_target_ - com) : Eigen::Vector3d::Zero();
+  // the schedule's COM offset moves the true target as it moves the controller's
+  t.com_error = targets_captured_
+                    ? Eigen::Vector3d(true_com_target_ + controller_.com_offset() - com)
+                    : Eigen::Vector3d::Zero();
   t.tilt_from_target_deg =
       targets_captured_ ? RadToDeg(q.normalized().angularDistance(true_base_target_.normalized())) : 0.0;
   t.tilt_from_vertical_deg = RadToDeg(math::TiltAngle(q));
@@ -166,6 +221,7 @@ MetricsTracker::Tick Runner::TrueTick() {
     contact_positions_[i] = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * robot_.contact_sites()[i]);
   }
   t.contact_positions = &contact_positions_;
+  t.planted = &planted_;
   return t;
 }
 
@@ -180,6 +236,7 @@ void Runner::Step() {
   } else {
     robot_.ExtractState(d, &state_);
   }
+  ApplySchedule();
   controller_.Compute(state_, &command_);
   if (options_.faults.control_delay > 0) {
     robot_.ApplyControls(DelayedControl(), d);

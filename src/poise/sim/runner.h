@@ -14,6 +14,7 @@
 #include "poise/sim/faults.h"
 #include "poise/sim/metrics.h"
 #include "poise/sim/push.h"
+#include "poise/sim/stance_schedule.h"
 
 namespace poise::sim {
 
@@ -24,6 +25,9 @@ struct RunOptions {
   RecoveryCriteria recovery;
   bool stop_on_fall = true;       // end the run at the tick the fall is detected
   Faults faults;                  // none by default
+  // stand on one foot and back (its start resolved by the runner); none when its foot is
+  // empty (the default)
+  OneFootStance one_foot;
 };
 
 class Runner {
@@ -70,12 +74,16 @@ class Runner {
   const Eigen::VectorXi& contact_points() const { return contact_points_; }
   const Eigen::Vector3d& push_force() const { return push_force_; }
   const Eigen::Vector3d& push_torque() const { return push_torque_; }
+  // The one-foot schedule's stance contact index, or -1.
+  int stance_contact() const { return stance_contact_; }
   const MetricsTracker& metrics() const { return metrics_; }
 
  private:
   void ApplyPushes();
   // The controller's view of data_: noisy sensors on the robot's own (nominal) model.
   void Estimate();
+  // The contact schedule's part of this tick: which feet carry load, and the references.
+  void ApplySchedule();
   // The control to apply this tick: the command's, or the one of control_delay ticks ago.
   const Eigen::VectorXd& DelayedControl();
   MetricsTracker::Tick TrueTick();
@@ -101,6 +109,10 @@ class Runner {
   Eigen::Vector3d push_torque_ = Eigen::Vector3d::Zero();
   std::vector<int> push_bodies_;  // body id per push (-1 = whole-body COM)
   std::vector<Eigen::Vector3d> contact_positions_;  // (m) for the metrics
+  std::vector<bool> planted_;     // (m) feet the schedule keeps on the ground
+  int stance_contact_ = -1;       // the one-foot schedule's stance foot, or -1
+  bool stance_captured_ = false;
+  Eigen::Vector2d stance_shift_ = Eigen::Vector2d::Zero();  // COM target to stance sole, W
   MetricsTracker metrics_;
 };
 

@@ -40,9 +40,16 @@ double SettledStance::TorqueBound(const Eigen::Vector3d& axis) const {
 }
 
 SettledStance MeasureSettledStance(const mujoco::Robot& robot, const control::Preset& preset,
-                                   double quiet) {
+                                   double quiet, const OneFootStance& one_foot) {
   RunOptions options;
   options.duration = robot.config().settle.duration + quiet;
+  if (!one_foot.foot.empty()) {
+    options.one_foot = one_foot;
+    options.one_foot.return_to_double = false;
+    ResolveStart(robot.config().settle.duration, &options.one_foot);
+    options.one_foot.hold = quiet;
+    options.duration = options.one_foot.HoldEnd();
+  }
   Runner runner(robot, preset, options);
   const RunSummary summary = runner.Run();
   if (summary.fell) {

@@ -10,6 +10,7 @@
 #include "poise/control/preset.h"
 #include "poise/math/push_bounds.h"
 #include "poise/mujoco/robot.h"
+#include "poise/sim/stance_schedule.h"
 
 namespace poise::sim {
 
@@ -31,9 +32,10 @@ struct SettledStance {
   double TorqueBound(const Eigen::Vector3d& axis) const;
 };
 
-// Settles the robot with the preset (its settle phase, then `quiet` s of balancing) and
-// measures the stance. Throws std::runtime_error if it does not stand or has no contact.
+// Settles the robot with the preset (its settle phase, then `quiet` s of balancing; with a
+// one-foot schedule, until `quiet` s into its hold) and measures the stance. Throws
+// std::runtime_error if it does not stand or has no contact.
 SettledStance MeasureSettledStance(const mujoco::Robot& robot, const control::Preset& preset,
-                                   double quiet = 0.5);
+                                   double quiet = 0.5, const OneFootStance& one_foot = {});
 
 }  // namespace poise::sim
