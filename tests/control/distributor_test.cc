@@ -275,6 +275,38 @@ TEST_F(DistributorTest, InactiveContactGetsZeroWrench) {
   }
 }
 
+// A contact schedule's load limit: the normal force of a foot being unloaded stays at or
+// below max_normal_force, and while the other foot can carry the rest the delivered
+// wrench is unchanged (the quiet-stance request is feasible on one sole under the COM).
+TEST_F(DistributorTest, LoadLimitCapsTheNormalForce) {
+  for (const Preset& p : BuiltinPresets()) {
+    if (p.distribution == Distribution::kPseudoInverse) continue;  // no limits: documented
+    SCOPED_TRACE(p.name);
+    auto distributor = MakeDistributor(p, info_);
+    DistributionResult r = MakeResult();
+    RobotState s = state_;
+    // the COM over the left sole's centre, asking for the weight only
+    s.p_WCom.head<2>() = s.contacts[0].p_WC.head<2>();
+    Vector6d F_d = Vector6d::Zero();
+    F_d(2) = Weight();
+    for (double share : {1.0, 0.5, 0.1, 0.0}) {
+      s.contacts[1].max_normal_force = share * Weight();
+      const Matrix6Xd G = testing::ContactMapOf(s);
+      distributor->Distribute(F_d, G, s, &r);
+      ASSERT_EQ(r.status, DistributionStatus::kOk) << share;
+      const Eigen::Vector3d n = s.contacts[1].R_WC.col(2);
+      const double fn = n.dot(r.wrenches.segment<3>(6));
+      const double tol = kSolverFeasTol + kConeRoundingRel * Weight();
+      EXPECT_LE(fn, share * Weight() + tol) << share;
+      if (p.distribution == Distribution::kSoleQp) {
+        // a feasible request is still met: the residual is alpha's shrinkage only
+        // (alpha / (alpha + Q) of the weight, 1e-5 for the qp preset)
+        EXPECT_LT(r.force_residual, 1e-4 * Weight()) << share;
+      }
+    }
+  }
+}
+
 TEST_F(DistributorTest, NoActiveContactGivesNoContactAndZeroWrenches) {
   for (const Preset& p : BuiltinPresets()) {
     SCOPED_TRACE(p.name);

@@ -118,6 +118,38 @@ TEST_F(InverseDynamicsTest, OneFootFollowsThePostureReferenceInTheNullSpace) {
   EXPECT_GT((N.transpose() * vdot).norm(), 0.1 * (N.transpose() * vdot_ref).norm());
 }
 
+// A lifted foot with a swing reference keeps its rows: it accelerates towards its captured
+// pose plus the offset, with the offset's velocity fed forward, and carries no wrench
+// (its columns of the torque map are zero).
+TEST_F(InverseDynamicsTest, SwingFootFollowsItsReferenceWithoutLoad) {
+  InverseDynamics id(info_);
+  id.Capture(state_);
+  state_.contacts[1].active = false;
+  wrenches_.segment<6>(6).setZero();
+  FootReference lift;
+  lift.swing = true;
+  lift.offset = Eigen::Vector3d(0, 0, 0.03);
+  lift.velocity = Eigen::Vector3d(0, 0, 0.1);
+  id.SetFootReference(1, lift);
+  Eigen::VectorXd tau(info_.nv);
+  id.Compute(preset_, state_, wrenches_, &tau);
+  const Vector6d v = state_.contacts[1].J_WC * state_.v;
+  const Vector6d a = state_.contacts[1].J_WC * id.accelerations();
+  Vector6d expected;
+  expected.head<3>() = preset_.foot_hold_kp * lift.offset +
+                       preset_.foot_hold_kd * (lift.velocity - v.head<3>());
+  expected.tail<3>() = -preset_.foot_hold_kd * v.tail<3>();
+  const double scale = state_.h.norm() + wrenches_.norm() + expected.norm();
+  EXPECT_LT((a - expected).norm(), kEquationRelTol * scale) << a.transpose();
+  EXPECT_EQ(id.T().middleCols<6>(6).norm(), 0.0);
+  EXPECT_LT(tau.head<6>().norm(), kEquationRelTol * scale);
+  // and without swing the same foot has no rows: the posture term decides (test above)
+  id.SetFootReference(1, FootReference{});
+  id.Compute(preset_, state_, wrenches_, &tau);
+  const Vector6d a_free = state_.contacts[1].J_WC * id.accelerations();
+  EXPECT_GT((a_free - expected).norm(), 0.1 * expected.norm());
+}
+
 // tau is affine in the wrenches: t0 + T F equals a fresh computation for any F, and the
 // preset's joint damping enters t0 as -d v on the actuated rows.
 TEST_F(InverseDynamicsTest, TorqueMapIsAffineInTheWrenchesWithDampingInT0) {
