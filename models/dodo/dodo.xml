@@ -13,7 +13,10 @@
 <mujoco model="dodo">
   <compiler angle="radian" autolimits="true" inertiafromgeom="true"/>
 
-  <option timestep="0.001" integrator="Euler" cone="pyramidal" solver="Newton"
+  <!-- Elliptic friction cones with impratio 10: friction ten times stiffer than the normal
+       contact, so a sole loaded on two corners (centre of pressure at a toe corner under a
+       sustained diagonal push) does not creep (2 mm/s with pyramidal cones). -->
+  <option timestep="0.001" integrator="Euler" cone="elliptic" impratio="10" solver="Newton"
           iterations="50" tolerance="1e-10"/>
 
   <size njmax="500" nconmax="100"/>
