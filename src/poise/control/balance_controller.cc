@@ -160,8 +160,10 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
         push_observer_.Update(info_, preset_.push_observer_gain, state, last_ground_force_);
     if (preset_.dcm_gain > 0) {
       // horizontal force from capture-point feedback, CoP kept in the polygon
+      Eigen::Vector2d hip_moment;
       cmd->wrench_desired.head<2>() = capture_point_.HorizontalForce(
-          info_, preset_, targets, state, cmd->push_estimate, &cmd->cop_command);
+          info_, preset_, targets, state, cmd->push_estimate, &cmd->cop_command, &hip_moment);
+      cmd->wrench_desired.segment<2>(3) += hip_moment;
     }
     // step 2: contact map (eq. 9) from the COM-to-contact lever arms, then distribution
     for (size_t i = 0; i < state.contacts.size(); ++i) {

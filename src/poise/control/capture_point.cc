@@ -16,7 +16,9 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Pr
                                                  const BalanceTargets& targets,
                                                  const RobotState& state,
                                                  const Eigen::Vector2d& external,
-                                                 Eigen::Vector2d* cop) {
+                                                 Eigen::Vector2d* cop,
+                                                 Eigen::Vector2d* hip_moment) {
+  if (hip_moment) hip_moment->setZero();
   // support polygon: corners of the active soles (shrunk by the sole margin) in W; while a
   // schedule limits some feet's load, only the feet that may carry the whole weight, if any
   const double weight = info.mass * info.gravity;
@@ -70,8 +72,22 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Pr
     }
   }
   *cop = p;
-  // f_xy = m w^2 (x - p)
-  return info.mass * w * w * (x - p);
+  // hip strategy: the pivot goes beyond p by at most the reach left by the base's rotation
+  Eigen::Vector2d cmp = p;
+  if (preset.hip_reach > 0 && hull_.size() >= 3) {
+    const double tilt = state.q_WB.normalized().angularDistance(targets.q_WB);
+    const double reach = preset.hip_reach * std::max(0.0, 1.0 - tilt / preset.hip_max_tilt);
+    const Eigen::Vector2d beyond = p_cmd - p;
+    const double n = beyond.norm();
+    if (n > 1e-12) cmp = p + std::min(n, reach) * beyond / n;
+    if (hip_moment) {
+      // (p - cmp, 0) x (f_x, f_y, m g): its x, y parts
+      const double mg = info.mass * info.gravity;
+      *hip_moment = mg * Eigen::Vector2d(-(cmp - p).y(), (cmp - p).x());
+    }
+  }
+  // f_xy = m w^2 (x - cmp), cmp = p without the hip strategy
+  return info.mass * w * w * (x - cmp);
 }
 
 }  // namespace poise::control

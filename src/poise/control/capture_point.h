@@ -30,9 +30,15 @@ class CapturePointLaw {
   // of pressure. external: an estimate of the other horizontal force on the robot (a push),
   // N, met by moving the centre of pressure by external / (m w^2) before the clamp. With no
   // active contact, returns zero. Allocates nothing.
+  // With the preset's hip strategy (hip_reach > 0), the force follows the centroidal moment
+  // pivot instead, up to hip_reach beyond the clamped centre of pressure p, and *hip_moment
+  // (when given) receives the moment about the COM this needs from the ground reaction at p,
+  //     m_xy = m g e_z x (cmp - p)  (the x, y parts of (p - cmp) x (f_xy, m g));
+  // zero otherwise.
   Eigen::Vector2d HorizontalForce(const RobotInfo& info, const Preset& preset,
                                   const BalanceTargets& targets, const RobotState& state,
-                                  const Eigen::Vector2d& external, Eigen::Vector2d* cop);
+                                  const Eigen::Vector2d& external, Eigen::Vector2d* cop,
+                                  Eigen::Vector2d* hip_moment = nullptr);
 
  private:
   // below this COM height (m) the pendulum model is meaningless; it bounds w

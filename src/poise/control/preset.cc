@@ -136,6 +136,11 @@ void ValidatePreset(const Preset& p) {
   CheckNonNegative(p.name, "joint_damping", p.joint_damping);
   CheckNonNegative(p.name, "dcm_gain", p.dcm_gain);
   CheckNonNegative(p.name, "push_observer_gain", p.push_observer_gain);
+  CheckNonNegative(p.name, "hip_reach", p.hip_reach);
+  CheckNonNegative(p.name, "hip_max_tilt", p.hip_max_tilt);
+  if (p.hip_reach > 0 && !(p.hip_max_tilt > 0)) {
+    throw std::invalid_argument("preset '" + p.name + "': hip_reach needs hip_max_tilt > 0");
+  }
   CheckNonNegative(p.name, "foot_hold_kp", p.foot_hold_kp);
   CheckNonNegative(p.name, "foot_hold_kd", p.foot_hold_kd);
   CheckNonNegative(p.name, "posture_kp", p.posture_kp);

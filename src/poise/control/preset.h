@@ -57,6 +57,13 @@ struct Preset {
   // capture-point feedback gain k, 1/s (0 = the report's PD of eq. 3 for the horizontal
   // force; > 0 = CapturePointLaw, which then replaces K_t and D_t along x and y)
   double dcm_gain = 0;
+  // hip strategy (with dcm_gain > 0): how far beyond the clamped centre of pressure the
+  // centroidal moment pivot may go, m (0 = off, the ankle strategy alone). The horizontal
+  // force then follows the unclamped pivot, and the moment that difference needs about the
+  // COM is asked of the whole body (it pitches or rolls into the push); the reach shrinks
+  // linearly to zero as the base turns hip_max_tilt (rad) away from its target
+  double hip_reach = 0;
+  double hip_max_tilt = 0.35;
   // bandwidth of the push observer (push_observer.h), 1/s: the capture-point law moves its
   // centre of pressure to meet the estimated external force (0 = no observer)
   double push_observer_gain = 0;

@@ -129,7 +129,8 @@ void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::st
               {"K_t", "D_t", "K_r", "D_r", "Q", "alpha", "mu", "friction_margin",
                "sole_margin", "dcm_gain", "joint_damping", "torque_mapping", "foot_hold_kp",
                "foot_hold_kd", "posture_kp", "posture_kd", "qp_max_iterations",
-               "push_observer_gain", "torque_limits", "tangential_weight"});
+               "push_observer_gain", "torque_limits", "tangential_weight", "hip_reach",
+               "hip_max_tilt"});
   if (node["torque_limits"]) p->torque_limits = r.Bool(node["torque_limits"], where + ".torque_limits");
   if (node["K_t"]) p->K_t = r.Gains(node["K_t"], where + ".K_t", 3);
   if (node["D_t"]) p->D_t = r.Gains(node["D_t"], where + ".D_t", 3);
@@ -169,7 +170,8 @@ void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::st
        {std::pair{"foot_hold_kp", &p->foot_hold_kp}, {"foot_hold_kd", &p->foot_hold_kd},
         {"posture_kp", &p->posture_kp}, {"posture_kd", &p->posture_kd},
         {"push_observer_gain", &p->push_observer_gain},
-        {"tangential_weight", &p->tangential_weight}}) {
+        {"tangential_weight", &p->tangential_weight}, {"hip_reach", &p->hip_reach},
+        {"hip_max_tilt", &p->hip_max_tilt}}) {
     if (node[name]) *field = r.NonNegative(node[name], where + "." + name);
   }
   try {
