@@ -88,7 +88,7 @@ void AddRunCommand(CLI::App& app, std::function<int()>* action) {
   run->add_option("--robot,-r", args->robot, "robot config (YAML)")
       ->default_str(DefaultRobotConfig());
   run->add_option("--preset,-p", args->preset,
-                  "controller preset: qp (default), report-pinv, report-qp; see `poise presets`");
+                  "controller preset: qp (default), qp-hip, report-pinv, report-qp; see `poise presets`");
   run->add_option("--duration,-t", args->duration, "simulated time, s (> 0)")
       ->default_val(5.0);
   run->add_option(
@@ -152,6 +152,10 @@ void AddPresetsCommand(CLI::App& app, std::function<int()>* action) {
         }
         std::string extras;
         if (p.dcm_gain > 0) extras += fmt::format("  capture-point gain {} 1/s", p.dcm_gain);
+        if (p.hip_reach > 0) {
+          extras += fmt::format("  hip strategy: pivot up to {} m beyond the CoP (none at {} rad)",
+                                p.hip_reach, p.hip_max_tilt);
+        }
         if (p.push_observer_gain > 0) {
           extras += fmt::format("  push observer {} 1/s", p.push_observer_gain);
         }

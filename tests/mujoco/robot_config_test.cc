@@ -67,6 +67,24 @@ TEST(RobotConfig, DodoLoadsAndResolves) {
   EXPECT_DOUBLE_EQ(info.ctrl_max(4), 9.0);
 }
 
+// qp-hip is built on qp: a robot's qp overrides reach it, and its own come after them
+// whatever their order in the file.
+TEST(RobotConfig, OverridesOfTheBasePresetReachThePresetsBuiltOnIt) {
+  const RobotConfig dodo = LoadRobotConfig(testing::DodoConfig());
+  const control::Preset qp = FindPreset(dodo, "qp");
+  const control::Preset hip = FindPreset(dodo, "qp-hip");
+  EXPECT_EQ(hip.K_r, qp.K_r);      // Dodo's qp override (20), not the built-in 60
+  EXPECT_EQ(hip.dcm_gain, qp.dcm_gain);
+  EXPECT_GT(hip.hip_reach, 0.0);
+  EXPECT_EQ(qp.hip_reach, 0.0);
+  // its own override first in the file, qp's after: its own still wins
+  const std::string path = DodoVariant("hip_first", "presets:\n", "presets:\n  qp-hip: {K_r: 7}\n");
+  const RobotConfig c = LoadRobotConfig(path);
+  EXPECT_EQ(FindPreset(c, "qp-hip").K_r, Eigen::Vector3d::Constant(7.0));
+  EXPECT_EQ(FindPreset(c, "qp-hip").dcm_gain, qp.dcm_gain);
+  EXPECT_EQ(FindPreset(c, "qp").K_r, qp.K_r);
+}
+
 TEST(RobotConfig, MissingFiles) {
   ExpectRefused("/nonexistent/robot.yaml", {"/nonexistent/robot.yaml", "does not exist"});
   ExpectRefused(DodoVariant("missing_model", "models/dodo/dodo.xml", "models/dodo/nope.xml"),

@@ -86,6 +86,17 @@ std::vector<Preset> BuiltinPresets() {
   qp.posture_kd = 20.0;
   presets.push_back(qp);
 
+  // qp with the hip strategy: the whole body may supply a moment about the COM when the
+  // centre of pressure is at the polygon's edge (the pivot up to 2 cm beyond it)
+  Preset hip = qp;
+  hip.name = "qp-hip";
+  hip.base = "qp";
+  hip.description = "qp with the hip strategy: beyond the ankle strategy's reach the "
+                    "centroidal moment pivot leaves the support polygon (hip_reach) and the "
+                    "body pitches or rolls into the push";
+  hip.hip_reach = 0.02;
+  presets.push_back(hip);
+
   return presets;
 }
 

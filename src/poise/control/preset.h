@@ -28,6 +28,9 @@ const char* ToString(TorqueMapping t);
 struct Preset {
   std::string name;
   std::string description;
+  // a preset built on another (qp-hip on qp): a robot config's overrides of the base apply
+  // to it too, before its own ("" = none)
+  std::string base;
   Distribution distribution = Distribution::kSoleQp;
   // step 1 gains, diagonal, on world axes (report eq. 3-5)
   Eigen::Vector3d K_t = Eigen::Vector3d::Zero();  // N/m
@@ -80,7 +83,7 @@ struct Preset {
 };
 
 // The presets poise ships: report-pinv, report-qp (both the report's values as printed),
-// and qp (the default).
+// qp (the default), and qp-hip (qp with the hip strategy).
 std::vector<Preset> BuiltinPresets();
 // The built-in preset of that name; throws std::invalid_argument listing the known names.
 Preset FindBuiltinPreset(const std::string& name);

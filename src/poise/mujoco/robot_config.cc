@@ -279,15 +279,20 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
   c.presets = control::BuiltinPresets();
   if (const YAML::Node ps = root["presets"]) {
     if (!ps.IsMap()) r.Fail("presets", "expected a mapping of preset name to overrides");
-    for (const auto& kv : ps) {
-      if (!kv.first.IsScalar()) r.Fail("presets", "a preset name is not a plain name");
-      const std::string name = kv.first.as<std::string>();
-      control::Preset* target = nullptr;
-      for (control::Preset& p : c.presets) {
-        if (p.name == name) target = &p;
+    // a base preset's overrides first reach the presets built on it, then each preset
+    // takes its own, whatever their order in the file
+    for (const bool derived : {true, false}) {
+      for (const auto& kv : ps) {
+        if (!kv.first.IsScalar()) r.Fail("presets", "a preset name is not a plain name");
+        const std::string name = kv.first.as<std::string>();
+        control::Preset* target = nullptr;
+        for (control::Preset& p : c.presets) {
+          if (p.name == name) target = &p;
+          if (derived && p.base == name) ApplyPresetOverrides(r, kv.second, "presets." + name, &p);
+        }
+        if (!target) r.Fail("presets." + name, "no built-in preset of that name");
+        if (!derived) ApplyPresetOverrides(r, kv.second, "presets." + name, target);
       }
-      if (!target) r.Fail("presets." + name, "no built-in preset of that name");
-      ApplyPresetOverrides(r, kv.second, "presets." + name, target);
     }
   }
   if (root["default_preset"]) {
