@@ -47,8 +47,8 @@ TEST(Cli, RunPrintsASummary) {
 TEST(Cli, HelpDocumentsEveryRunOption) {
   const Outcome o = RunPoise("run --help");
   EXPECT_EQ(o.code, 0);
-  for (const char* opt : {"--robot", "--preset", "--duration", "--push", "--log", "--log-every",
-                          "--summary", "--quiet"}) {
+  for (const char* opt : {"--robot", "--preset", "--duration", "--push", "--one-foot", "--log",
+                          "--log-every", "--summary", "--quiet"}) {
     EXPECT_NE(o.output.find(opt), std::string::npos) << opt;
   }
 }
@@ -64,6 +64,19 @@ TEST(Cli, RefusesBadInput) {
                  "no body named 'wing'");
   ExpectBadInput("run" + robot + " --log /no/such/dir/log.csv -t 1", "/no/such/dir/log.csv");
   ExpectBadInput("fly", "fly");
+  ExpectBadInput("run" + robot + " --one-foot middle -t 1", "no contact named 'middle'");
+  ExpectBadInput("run" + robot + " --one-foot left,hold=-2 -t 1", "hold");
+  ExpectBadInput("run" + robot + " --one-foot left,start=0.1 -t 1", "settle phase");
+  ExpectBadInput("push-limit" + robot + " --one-foot left,lift=3", "lift");
+}
+
+// The single-support demo: on one foot and back, summarised with the lifted foot's rise.
+TEST(Cli, RunOnOneFoot) {
+  const std::string robot = poise::testing::DodoConfig();
+  const Outcome o = RunPoise("run -r " + robot + " --one-foot right,hold=1 -t 6");
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("result: stood"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("the lifted foot rose 30."), std::string::npos) << o.output;
 }
 
 }  // namespace
