@@ -82,7 +82,7 @@ int RunPlot(const PlotArgs& a) {
   {
     const std::string png = prefix + "_com_error.png";
     std::string s = Header(png, 1000, 500);
-    s += fmt::format("set title {}\nset ylabel 'COM error, target - actual (mm)'\nplot ",
+    s += fmt::format("set title {} noenhanced\nset ylabel 'COM error, target - actual (mm)'\nplot ",
                      GnuplotQuote(title + ": COM position error"));
     for (int k = 0; k < 3; ++k) {
       s += fmt::format(
@@ -97,7 +97,7 @@ int RunPlot(const PlotArgs& a) {
   {
     const std::string png = prefix + "_com_wrench.png";
     std::string s = Header(png, 1000, 800);
-    s += fmt::format("set multiplot layout 2,1 title {}\n",
+    s += fmt::format("set multiplot layout 2,1 title {} noenhanced\n",
                      GnuplotQuote(title + ": desired COM wrench (ground on robot)"));
     s += "set ylabel 'force (N)'\nplot ";
     for (int k = 0; k < 3; ++k) {
@@ -117,7 +117,7 @@ int RunPlot(const PlotArgs& a) {
   if (!contacts.empty()) {
     const std::string png = prefix + "_contact_forces.png";
     std::string s = Header(png, 1000, 380 * static_cast<int>(contacts.size()) + 60);
-    s += fmt::format("set multiplot layout {},1 title {}\n", contacts.size(),
+    s += fmt::format("set multiplot layout {},1 title {} noenhanced\n", contacts.size(),
                      GnuplotQuote(title + ": contact forces, planned (solid) and measured "
                                           "by MuJoCo (dashed)"));
     for (const std::string& c : contacts) {
