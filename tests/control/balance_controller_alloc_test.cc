@@ -111,7 +111,8 @@ TEST_P(ComputeAllocationTest, SettleTickDoesNotAllocate) {
 }
 
 // A foot lifting or landing changes the number of active contacts; the distributors keep a
-// workspace for each, sized at construction, so this must not allocate either.
+// workspace for each, sized at construction, so this must not allocate either, nor do a
+// contact schedule's load limits, COM offset and swing references.
 TEST_P(ComputeAllocationTest, ChangingActiveContactsDoesNotAllocate) {
   if (!kCounting) GTEST_SKIP() << kNotCounted;
   BalanceController controller(info_, GetParam(), settle_);
@@ -123,12 +124,22 @@ TEST_P(ComputeAllocationTest, ChangingActiveContactsDoesNotAllocate) {
     RobotState s = Perturbed(first, rng_);
     s.contacts[0].active = (pattern & 1) != 0;
     s.contacts[1].active = (pattern & 2) != 0;
+    // a one-foot schedule's load limit on a foot that is still active
+    s.contacts[1].max_normal_force = pattern == 3 ? 5.0 : s.contacts[1].max_normal_force;
     ticks.push_back(s);
   }
+  FootReference swing;
+  swing.swing = true;
+  swing.offset = Eigen::Vector3d(0, 0, 0.02);
   long count = 0;
   {
     AllocationCounter counter;
-    for (const RobotState& s : ticks) controller.Compute(s, &cmd);
+    for (const RobotState& s : ticks) {
+      // and its references: the COM target moved, the lifted foot swinging
+      controller.SetComOffset(Eigen::Vector3d(0.01, 0.02, 0));
+      controller.SetFootReference(1, s.contacts[1].active ? FootReference{} : swing);
+      controller.Compute(s, &cmd);
+    }
     count = counter.Stop();
   }
   EXPECT_EQ(count, 0) << "heap allocations over contact changes, preset " << GetParam().name;
