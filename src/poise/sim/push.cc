@@ -29,6 +29,14 @@ double ParseNumber(const std::string& text, const std::string& what) {
   return v;
 }
 
+std::pair<std::string, std::string> SplitKeyValue(const std::string& field, const std::string& what) {
+  const size_t eq = field.find('=');
+  if (eq == std::string::npos) {
+    throw std::invalid_argument(what + ": field '" + field + "' is not key=value");
+  }
+  return {field.substr(0, eq), field.substr(eq + 1)};
+}
+
 std::vector<std::string> SplitFields(const std::string& s, char sep) {
   std::vector<std::string> parts;
   std::string part;
@@ -90,12 +98,7 @@ Push ParsePush(const std::string& spec) {
   }
   bool has_mag = false, has_start = false, has_dur = false, has_dir = false;
   for (size_t i = 1; i < fields.size(); ++i) {
-    const size_t eq = fields[i].find('=');
-    if (eq == std::string::npos) {
-      throw std::invalid_argument(what + ": field '" + fields[i] + "' is not key=value");
-    }
-    const std::string key = fields[i].substr(0, eq);
-    const std::string value = fields[i].substr(eq + 1);
+    const auto [key, value] = SplitKeyValue(fields[i], what);
     const std::string field = what + ": " + key;
     if (key == "dir") {
       try {

@@ -2,6 +2,7 @@
 // External disturbances: force or torque pushes with a start time and a duration.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,6 +43,9 @@ double ParseNumber(const std::string& text, const std::string& what);
 
 // The text split at each `sep` ("a,b," -> "a", "b"), for the CLI's specs.
 std::vector<std::string> SplitFields(const std::string& text, char sep);
+// "key=value" -> (key, value); throws std::invalid_argument "<what>: field '<text>' is not
+// key=value".
+std::pair<std::string, std::string> SplitKeyValue(const std::string& field, const std::string& what);
 
 // "x", "y", "-x", ..., "30deg" or "ax:ay:az" -> unit vector; throws std::invalid_argument.
 Eigen::Vector3d ParseDirection(const std::string& text);

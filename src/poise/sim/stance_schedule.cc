@@ -99,12 +99,7 @@ OneFootStance ParseOneFootStance(const std::string& spec) {
   OneFootStance s;
   s.foot = fields[0];
   for (size_t i = 1; i < fields.size(); ++i) {
-    const size_t eq = fields[i].find('=');
-    if (eq == std::string::npos) {
-      throw std::invalid_argument(what + ": field '" + fields[i] + "' is not key=value");
-    }
-    const std::string key = fields[i].substr(0, eq);
-    const std::string value = fields[i].substr(eq + 1);
+    const auto [key, value] = SplitKeyValue(fields[i], what);
     const std::string field = what + ": " + key;
     if (key == "start") {
       s.start = ParseNumber(value, field);
