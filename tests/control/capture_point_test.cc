@@ -102,6 +102,41 @@ TEST_F(CapturePointTest, OutsideThePolygonTheCopIsClamped) {
   }
 }
 
+// The hip strategy: with the CoP clamped, the pivot goes up to hip_reach further along the
+// base's heading, the force is the pivot's, and the moment about the COM is that of the
+// pivot's force acting at the CoP; sideways, and with the base turned past hip_max_tilt,
+// there is none.
+TEST_F(CapturePointTest, HipStrategyMovesThePivotAlongTheHeadingOnly) {
+  preset_.hip_reach = 0.02;
+  preset_.hip_max_tilt = 0.35;
+  const double w = Omega();
+  const double mg = info_.mass * info_.gravity;
+  const Eigen::Vector3d x_B = state_.q_WB.normalized() * Eigen::Vector3d::UnitX();
+  const Eigen::Vector2d h = Eigen::Vector2d(x_B.x(), x_B.y()).normalized();
+  // fast forward: far outside along the heading
+  state_.v_WCom.head<2>() = 2.0 * h;
+  Eigen::Vector2d cop, moment;
+  Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop, &moment);
+  const Eigen::Vector2d cmp = state_.p_WCom.head<2>() - f / (info_.mass * w * w);
+  EXPECT_NEAR((cmp - cop).dot(h), preset_.hip_reach, 1e-9);
+  EXPECT_NEAR((cmp - cop).dot(Eigen::Vector2d(-h.y(), h.x())), 0.0, 1e-9);
+  // (p - cmp, 0) x (f, m g), x and y parts
+  const Eigen::Vector3d expected =
+      Eigen::Vector3d((cop - cmp).x(), (cop - cmp).y(), 0).cross(Eigen::Vector3d(f.x(), f.y(), mg));
+  EXPECT_LT((moment - expected.head<2>()).norm(), kForceTol);
+  // sideways: the ankle strategy alone
+  state_.v_WCom.head<2>() = 2.0 * Eigen::Vector2d(-h.y(), h.x());
+  f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop, &moment);
+  EXPECT_LT((f - info_.mass * w * w * (state_.p_WCom.head<2>() - cop)).norm(), kForceTol);
+  EXPECT_EQ(moment, Eigen::Vector2d::Zero());
+  // forward again, the base already turned by hip_max_tilt: no reach left
+  state_.v_WCom.head<2>() = 2.0 * h;
+  targets_.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitY())) * state_.q_WB.normalized();
+  f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop, &moment);
+  EXPECT_LT((f - info_.mass * w * w * (state_.p_WCom.head<2>() - cop)).norm(), kForceTol);
+  EXPECT_LT(moment.norm(), kForceTol);
+}
+
 TEST_F(CapturePointTest, NoActiveContactGivesNoForce) {
   for (ContactState& c : state_.contacts) c.active = false;
   state_.v_WCom = Eigen::Vector3d(1, 0, 0);

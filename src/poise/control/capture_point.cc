@@ -77,7 +77,12 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Pr
   if (preset.hip_reach > 0 && hull_.size() >= 3) {
     const double tilt = state.q_WB.normalized().angularDistance(targets.q_WB);
     const double reach = preset.hip_reach * std::max(0.0, 1.0 - tilt / preset.hip_max_tilt);
-    const Eigen::Vector2d beyond = p_cmd - p;
+    // in the sagittal plane only (the base's heading): rolling the whole body sideways
+    // in double support unloads a foot, and costs more than it gains
+    const Eigen::Vector3d x_B = state.q_WB.normalized() * Eigen::Vector3d::UnitX();
+    Eigen::Vector2d heading(x_B.x(), x_B.y());
+    if (heading.norm() > 1e-9) heading.normalize();
+    const Eigen::Vector2d beyond = (p_cmd - p).dot(heading) * heading;
     const double n = beyond.norm();
     if (n > 1e-12) cmp = p + std::min(n, reach) * beyond / n;
     if (hip_moment) {

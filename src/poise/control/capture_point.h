@@ -31,7 +31,8 @@ class CapturePointLaw {
   // N, met by moving the centre of pressure by external / (m w^2) before the clamp. With no
   // active contact, returns zero. Allocates nothing.
   // With the preset's hip strategy (hip_reach > 0), the force follows the centroidal moment
-  // pivot instead, up to hip_reach beyond the clamped centre of pressure p, and *hip_moment
+  // pivot instead, up to hip_reach beyond the clamped centre of pressure p along the base's
+  // heading (the sagittal plane), and *hip_moment
   // (when given) receives the moment about the COM this needs from the ground reaction at p,
   //     m_xy = m g e_z x (cmp - p)  (the x, y parts of (p - cmp) x (f_xy, m g));
   // zero otherwise.

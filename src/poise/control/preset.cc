@@ -93,7 +93,7 @@ std::vector<Preset> BuiltinPresets() {
   hip.base = "qp";
   hip.description = "qp with the hip strategy: beyond the ankle strategy's reach the "
                     "centroidal moment pivot leaves the support polygon (hip_reach) and the "
-                    "body pitches or rolls into the push";
+                    "body pitches into the push (sagittal plane)";
   hip.hip_reach = 0.02;
   presets.push_back(hip);
 

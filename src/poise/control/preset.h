@@ -61,9 +61,10 @@ struct Preset {
   // force; > 0 = CapturePointLaw, which then replaces K_t and D_t along x and y)
   double dcm_gain = 0;
   // hip strategy (with dcm_gain > 0): how far beyond the clamped centre of pressure the
-  // centroidal moment pivot may go, m (0 = off, the ankle strategy alone). The horizontal
+  // centroidal moment pivot may go along the base's heading, m (0 = off, the ankle strategy
+  // alone). The horizontal
   // force then follows the unclamped pivot, and the moment that difference needs about the
-  // COM is asked of the whole body (it pitches or rolls into the push); the reach shrinks
+  // COM is asked of the whole body (it pitches into the push); the reach shrinks
   // linearly to zero as the base turns hip_max_tilt (rad) away from its target
   double hip_reach = 0;
   double hip_max_tilt = 0.35;
