@@ -29,18 +29,10 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
   data_ = mujoco::MakeData(model());
   if (f.ChangesEstimate()) estimate_ = mujoco::MakeData(robot_.model());
   delay_line_.assign(f.control_delay + 1, Eigen::VectorXd::Zero(robot_.info().nu));
-  const mjModel* m = robot_.model();
   for (size_t i = 0; i < options_.pushes.size(); ++i) {
-    const Push& p = options_.pushes[i];
-    const std::string what = "push " + std::to_string(i + 1);
-    ValidatePush(p, what);
-    int body = -1;
-    if (!p.body.empty()) {
-      body = mj_name2id(m, mjOBJ_BODY, p.body.c_str());
-      if (body <= 0) throw std::invalid_argument(what + ": no body named '" + p.body + "'");
-    }
-    push_bodies_.push_back(body);
+    push_bodies_.push_back(PushBody(options_.pushes[i], "push " + std::to_string(i + 1)));
   }
+  scenario_pushes_ = options_.pushes.size();
   state_.Resize(robot_.info());
   command_ = controller_.MakeCommand();
   const Eigen::Index m6 = 6 * static_cast<Eigen::Index>(robot_.info().contacts.size());
@@ -50,7 +42,34 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
   Reset();
 }
 
+int Runner::PushBody(const Push& p, const std::string& what) const {
+  ValidatePush(p, what);
+  if (p.body.empty()) return -1;
+  const int body = mj_name2id(robot_.model(), mjOBJ_BODY, p.body.c_str());
+  if (body <= 0) throw std::invalid_argument(what + ": no body named '" + p.body + "'");
+  return body;
+}
+
+void Runner::AddPush(const Push& push) {
+  const int body = PushBody(push, "push " + std::to_string(options_.pushes.size() + 1));
+  options_.pushes.push_back(push);
+  push_bodies_.push_back(body);
+}
+
+void Runner::SetPerturbation(int body, const Eigen::Vector3d& force_W,
+                             const Eigen::Vector3d& torque_W) {
+  if (body < 0 || body >= model()->nbody) {
+    throw std::invalid_argument("perturbation: no body with id " + std::to_string(body));
+  }
+  perturbation_body_ = body;
+  perturbation_ << force_W, torque_W;
+}
+
 void Runner::Reset() {
+  options_.pushes.resize(scenario_pushes_);
+  push_bodies_.resize(scenario_pushes_);
+  perturbation_body_ = 0;
+  perturbation_.setZero();
   robot_.ResetToKeyframe(data_.get(), model());
   PlaceOnFloor(robot_, options_.faults, model(), data_.get());
   rng_.seed(options_.faults.seed);
@@ -98,6 +117,10 @@ void Runner::ApplyPushes() {
       for (int k = 0; k < 3; ++k) frc[3 + k] += v(k);
       push_torque_ += v;
     }
+  }
+  // the viewer's perturbation, on top of the pushes
+  if (perturbation_body_ > 0) {
+    for (int k = 0; k < 6; ++k) d->xfrc_applied[6 * perturbation_body_ + k] += perturbation_(k);
   }
 }
 

@@ -32,7 +32,8 @@ class Runner {
   // std::invalid_argument naming the bad input. The robot must outlive the runner.
   Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOptions options);
 
-  // Back to the keyframe at t = 0, controller in its settle phase.
+  // Back to the keyframe at t = 0, controller in its settle phase; drops the pushes added
+  // by AddPush and the perturbation.
   void Reset();
   // One control tick and one physics step.
   void Step();
@@ -52,6 +53,15 @@ class Runner {
 
   bool Finished() const;
   RunSummary Summary() const;
+
+  // An extra wrench on a body (W; force at the body's COM), added to the pushes' every
+  // step until changed: how an interactive viewer's mouse drag reaches the simulation.
+  // body 0 (the world) or a zero wrench clears it. Throws std::invalid_argument for a
+  // body id out of range. Not a push: the metrics do not know of it.
+  void SetPerturbation(int body, const Eigen::Vector3d& force_W, const Eigen::Vector3d& torque_W);
+  // Adds a push to the scenario while it runs (validated as in the constructor; throws
+  // std::invalid_argument). The metrics judge recovery by the pushes given at construction.
+  void AddPush(const Push& push);
 
   const mujoco::Robot& robot() const { return robot_; }
   // The simulated model: the robot's, or its faulty copy.
@@ -74,6 +84,8 @@ class Runner {
 
  private:
   void ApplyPushes();
+  // The body id a push acts on (-1 = the whole-body COM); throws naming `what`.
+  int PushBody(const Push& push, const std::string& what) const;
   // The controller's view of data_: noisy sensors on the robot's own (nominal) model.
   void Estimate();
   // The control to apply this tick: the command's, or the one of control_delay ticks ago.
@@ -100,6 +112,9 @@ class Runner {
   Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d push_torque_ = Eigen::Vector3d::Zero();
   std::vector<int> push_bodies_;  // body id per push (-1 = whole-body COM)
+  size_t scenario_pushes_ = 0;    // pushes given at construction (AddPush adds after them)
+  int perturbation_body_ = 0;     // SetPerturbation's body (0: none)
+  Eigen::Matrix<double, 6, 1> perturbation_ = Eigen::Matrix<double, 6, 1>::Zero();
   std::vector<Eigen::Vector3d> contact_positions_;  // (m) for the metrics
   MetricsTracker metrics_;
 };
