@@ -1,4 +1,5 @@
 poise_test(sim_unit_test SOURCES push_test.cc DEPS poise::sim)
+poise_test(balance_picture_test SOURCES balance_picture_test.cc DEPS poise::sim LABELS sim)
 poise_test(sim_test SOURCES stance_test.cc DEPS poise::sim LABELS sim)
 poise_test(push_limit_test SOURCES push_limit_test.cc DEPS poise::sim LABELS sim)
 poise_test(cli_test SOURCES cli_test.cc DEPS poise::sim LABELS sim)
