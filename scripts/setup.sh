@@ -22,6 +22,12 @@ packages=(
   coinor-libipopt-dev             # reference QP solver (Ipopt), tests only
   gnuplot-nox                     # plots (PNG) drawn by poise push-sweep and poise plot
   clang                           # libFuzzer and the sanitizer build (scripts/fuzz.sh, sanitize.sh)
+  libglfw3-dev                    # poise view: the window (GLFW)
+  libegl-dev libgl-dev            # OpenGL and EGL (headless rendering for poise record)
+  libgl1-mesa-dri                 # Mesa's drivers, llvmpipe included (rendering without a GPU)
+  libpng-dev                      # screenshots and PNG frames
+  ffmpeg                          # poise record's MP4 (and ffprobe, used by the tests)
+  xvfb xauth                      # a virtual X server: the viewer's tests (xvfb-run)
 )
 
 missing=()

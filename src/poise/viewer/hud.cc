@@ -1,0 +1,83 @@
+#include "poise/viewer/hud.h"
+
+#include <fmt/format.h>
+
+#include "poise/qp/dense_qp.h"
+
+namespace poise::viewer {
+
+TextBlock StatusText(const sim::Runner& runner, const sim::BalancePicture& pic,
+                     const SessionStatus& session) {
+  const control::Command& cmd = runner.command();
+  const control::Preset& preset = runner.controller().preset();
+  TextBlock t;
+  auto row = [&t](const std::string& title, const std::string& value) {
+    t.titles += title + "\n";
+    t.values += value + "\n";
+  };
+  row("preset", preset.name);
+  std::string time = fmt::format("{:.2f} s", runner.data()->time);
+  if (session.paused) time += "  (paused)";
+  row("time", time);
+  if (session.interactive) {
+    row("speed", fmt::format("{:.2f}x real time (slow motion {:g}x)", session.real_time_factor,
+                             session.slow_motion));
+  }
+  row("phase", control::ToString(cmd.phase));
+  row("COM error", fmt::format("{:.1f} mm", 1e3 * pic.com_error.norm()));
+  const std::string solver =
+      preset.distribution == control::Distribution::kPseudoInverse
+          ? std::string("pinv")
+          : fmt::format("{}, {} it", qp::ToString(cmd.distribution.qp_status),
+                        cmd.distribution.qp_iterations);
+  row("solver", fmt::format("{} ({}), {:.1f} us", control::ToString(cmd.status), solver,
+                            cmd.compute_us));
+  row("saturated", fmt::format("{} of {} actuators", cmd.saturated, runner.robot().info().nu));
+  if (session.perturbation_force > 0) {
+    row("mouse force", fmt::format("{:.1f} N", session.perturbation_force));
+  }
+  if (t.titles.size()) t.titles.pop_back();
+  if (t.values.size()) t.values.pop_back();
+  return t;
+}
+
+const std::vector<KeyHelp>& KeyList() {
+  static const std::vector<KeyHelp> keys = {
+      {"F1 or H", "show / hide this help"},
+      {"Space", "pause / run"},
+      {"N", "one step (paused)"},
+      {"Backspace", "reset to the start"},
+      {"- / =", "slower / faster (slow motion)"},
+      {"Arrows", "push at the COM along -x/+x (left/right), +y/-y (up/down)"},
+      {"1 .. 9", "switch to the robot's n-th preset"},
+      {"P", "next preset"},
+      {"C", "COM and its ground projection"},
+      {"S", "support polygon"},
+      {"F", "contact forces (blue planned, orange measured)"},
+      {"O", "centres of pressure"},
+      {"X", "capture point and commanded CoP"},
+      {"G", "live figures"},
+      {"T", "status text"},
+      {"V", "camera: track the robot / free"},
+      {"Left drag", "orbit"},
+      {"Right drag", "pan (Shift: horizontal)"},
+      {"Scroll / middle drag", "zoom"},
+      {"Ctrl + right drag", "pull the body under the mouse (Shift: horizontal)"},
+      {"Ctrl + left drag", "twist the body under the mouse"},
+      {"Q or Esc", "quit"},
+  };
+  return keys;
+}
+
+TextBlock HelpText() {
+  TextBlock t;
+  for (const KeyHelp& k : KeyList()) {
+    t.titles += std::string(k.key) + "\n";
+    t.values += std::string(k.action) + "\n";
+  }
+  t.titles.pop_back();
+  t.values.pop_back();
+  return t;
+}
+
+}  // namespace poise::viewer

@@ -1,0 +1,109 @@
+#include "poise/viewer/overlays.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Core>
+
+namespace poise::viewer {
+
+namespace {
+
+// a fresh decor geom at the end of the scene, or null when the buffer is full
+mjvGeom* NewGeom(mjvScene* scn, const float rgba[4]) {
+  if (scn->ngeom >= scn->maxgeom) return nullptr;
+  mjvGeom* g = scn->geoms + scn->ngeom++;
+  mjv_initGeom(g, mjGEOM_SPHERE, nullptr, nullptr, nullptr, rgba);
+  g->category = mjCAT_DECOR;
+  g->emission = 0.3f;  // readable in the shade
+  return g;
+}
+
+void Sphere(mjvScene* scn, const Eigen::Vector3d& p, double radius, const float rgba[4]) {
+  mjvGeom* g = NewGeom(scn, rgba);
+  if (!g) return;
+  const mjtNum size[3] = {radius, radius, radius};
+  const mjtNum pos[3] = {p.x(), p.y(), p.z()};
+  mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, rgba);
+  g->category = mjCAT_DECOR;
+  g->emission = 0.3f;
+}
+
+// a flat disc lying on the ground plane
+void Disc(mjvScene* scn, const Eigen::Vector3d& p, double radius, const float rgba[4]) {
+  mjvGeom* g = NewGeom(scn, rgba);
+  if (!g) return;
+  const mjtNum size[3] = {radius, radius, 0.001};
+  const mjtNum pos[3] = {p.x(), p.y(), p.z()};
+  mjv_initGeom(g, mjGEOM_CYLINDER, size, pos, nullptr, rgba);
+  g->category = mjCAT_DECOR;
+  g->emission = 0.3f;
+}
+
+void Connector(mjvScene* scn, int type, double width, const Eigen::Vector3d& a,
+               const Eigen::Vector3d& b, const float rgba[4]) {
+  if ((b - a).norm() < 1e-6) return;  // a connector of no length has no direction
+  mjvGeom* g = NewGeom(scn, rgba);
+  if (!g) return;
+  mjv_makeConnector(g, type, width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+}
+
+}  // namespace
+
+void HideOverlays(const std::string& list, OverlayFlags* flags) {
+  std::stringstream in(list);
+  for (std::string name; std::getline(in, name, ',');) {
+    if (name == "com") flags->com = false;
+    else if (name == "polygon") flags->support_polygon = false;
+    else if (name == "forces") flags->forces = false;
+    else if (name == "cop") flags->cop = false;
+    else if (name == "capture") flags->capture_point = false;
+    else if (name == "text") flags->text = false;
+    else if (name == "figures") flags->figures = false;
+    else {
+      throw std::invalid_argument("--hide '" + name +
+                                  "': not one of com, polygon, forces, cop, capture, text, figures");
+    }
+  }
+}
+
+void AddBalanceOverlays(const sim::BalancePicture& pic, const OverlayFlags& flags,
+                        mjvScene* scn) {
+  // lifted off the floor so the floor does not hide them
+  const Eigen::Vector3d lift(0, 0, 0.002);
+  if (flags.com) {
+    Sphere(scn, pic.p_WCom, 0.018, kComRgba);
+    Disc(scn, pic.p_WComGround + lift, 0.014, kComRgba);
+    Connector(scn, mjGEOM_CAPSULE, 0.002, pic.p_WComGround + lift, pic.p_WCom, kComRgba);
+  }
+  if (flags.support_polygon) {
+    const size_t n = pic.support_polygon.size();
+    for (size_t i = 0; i < n && n >= 2; ++i) {
+      const Eigen::Vector2d& a = pic.support_polygon[i];
+      const Eigen::Vector2d& b = pic.support_polygon[(i + 1) % n];
+      Connector(scn, mjGEOM_CAPSULE, 0.0025, Eigen::Vector3d(a.x(), a.y(), pic.ground_z) + lift,
+                Eigen::Vector3d(b.x(), b.y(), pic.ground_z) + lift, kPolygonRgba);
+    }
+  }
+  for (const sim::FootPicture& foot : pic.feet) {
+    // measured force from the centre of pressure, planned from the sole centre: where the
+    // plan and MuJoCo agree the thin orange arrow runs inside the wide blue one
+    const Eigen::Vector3d origin = foot.has_cop ? foot.p_WCop : foot.p_WC;
+    if (flags.forces) {
+      Connector(scn, mjGEOM_ARROW, 0.012, foot.p_WC + lift,
+                foot.p_WC + lift + kForceScale * foot.f_planned_W, kPlannedRgba);
+      if (foot.in_contact) {
+        Connector(scn, mjGEOM_ARROW, 0.006, origin + lift,
+                  origin + lift + kForceScale * foot.f_measured_W, kMeasuredRgba);
+      }
+    }
+    if (flags.cop && foot.has_cop) Disc(scn, foot.p_WCop + 2 * lift, 0.008, kCopRgba);
+  }
+  if (flags.capture_point && pic.has_capture_point) {
+    Sphere(scn, pic.p_WCapture + Eigen::Vector3d(0, 0, 0.01), 0.01, kCaptureRgba);
+    const float command_rgba[4] = {kCaptureRgba[0], kCaptureRgba[1], kCaptureRgba[2], 0.5f};
+    Disc(scn, pic.p_WCopCommand + lift, 0.011, command_rgba);
+  }
+}
+
+}  // namespace poise::viewer

@@ -1,0 +1,92 @@
+#include "poise/viewer/recorder.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <system_error>
+#include <vector>
+
+#include "poise/sim/balance_picture.h"
+#include "poise/viewer/offscreen.h"
+#include "poise/viewer/png_writer.h"
+#include "poise/viewer/render_error.h"
+#include "poise/viewer/scene_renderer.h"
+#include "poise/viewer/video_writer.h"
+
+namespace poise::viewer {
+
+namespace {
+
+// larger frames than this are refused rather than left to fail inside the GL driver
+constexpr int kMaxSide = 8192;
+
+}  // namespace
+
+void ValidateRecordOptions(const RecordOptions& o) {
+  if (o.video.empty() && o.frames_dir.empty()) {
+    throw std::invalid_argument("nothing to write: give -o FILE.mp4 and/or --frames-dir DIR");
+  }
+  if (o.width < 16 || o.height < 16 || o.width > kMaxSide || o.height > kMaxSide) {
+    throw std::invalid_argument("--width/--height " + std::to_string(o.width) + "x" +
+                                std::to_string(o.height) + ": each must be in 16..8192");
+  }
+  if (!o.video.empty() && (o.width % 2 || o.height % 2)) {
+    throw std::invalid_argument("--width/--height " + std::to_string(o.width) + "x" +
+                                std::to_string(o.height) + ": an MP4 needs even sizes");
+  }
+  if (o.fps < 1 || o.fps > 240) {
+    throw std::invalid_argument("--fps " + std::to_string(o.fps) + ": must be in 1..240");
+  }
+}
+
+RecordResult Record(sim::Runner& runner, const RecordOptions& o) {
+  ValidateRecordOptions(o);
+  const CameraChoice camera = ParseCamera(o.camera, runner.model());
+  if (!o.frames_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.frames_dir, ec);
+    if (ec || !std::filesystem::is_directory(o.frames_dir)) {
+      throw std::invalid_argument("--frames-dir '" + o.frames_dir + "': cannot create it");
+    }
+  }
+  // ffmpeg before the GL context: the cheaper failure first
+  std::unique_ptr<VideoWriter> video;
+  if (!o.video.empty()) video = std::make_unique<VideoWriter>(o.video, o.width, o.height, o.fps);
+  OffscreenGl gl;
+  SceneRenderer renderer(runner, o.width, o.height, FontScaleFor(o.height));
+  renderer.UseOffscreen();
+  InitCamera(camera, runner, renderer.camera());
+
+  const mjrRect viewport = {0, 0, o.width, o.height};
+  std::vector<unsigned char> rgb(static_cast<size_t>(o.width) * o.height * 3);
+  const double dt = runner.model()->opt.timestep;
+  const int frames = static_cast<int>(std::lround(runner.options().duration * o.fps));
+  SessionStatus session;
+  RecordResult result;
+  for (int k = 0; k < frames; ++k) {
+    // physics up to this frame's time, t = k / fps
+    const double t = static_cast<double>(k) / o.fps;
+    while (runner.data()->time < t - 0.5 * dt) runner.Step();
+    const sim::BalancePicture pic = sim::DescribeBalance(runner);
+    renderer.Draw(runner, pic, o.overlays, session, nullptr, viewport);
+    renderer.ReadPixels(viewport, rgb.data());
+    if (video) video->Write(rgb.data());
+    if (!o.frames_dir.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame_%05d.png", k);
+      WritePng((std::filesystem::path(o.frames_dir) / name).string(), rgb.data(), o.width,
+               o.height);
+    }
+    result.frames = k + 1;
+    result.sim_time = runner.data()->time;
+  }
+  if (video) video->Finish();
+  // the rest of the run (the last frame is 1 / fps before its end)
+  while (!runner.Finished()) runner.Step();
+  result.summary = runner.Summary();
+  return result;
+}
+
+}  // namespace poise::viewer

@@ -1,0 +1,36 @@
+#pragma once
+// An MP4 (H.264) writer: frames go as raw RGB through a pipe into Debian's ffmpeg.
+
+#include <cstdio>
+#include <string>
+
+namespace poise::viewer {
+
+// The full path of an executable named `name` on PATH, or "" when there is none.
+std::string FindOnPath(const std::string& name);
+
+class VideoWriter {
+ public:
+  // Starts ffmpeg writing `path` at width x height (even numbers, for yuv420p) and fps.
+  // Throws RenderError when ffmpeg is not on PATH, std::invalid_argument for odd sizes.
+  VideoWriter(const std::string& path, int width, int height, int fps);
+  // Closes the pipe (without checking ffmpeg's exit; call Finish() for that).
+  ~VideoWriter();
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  // rgb: width * height * 3 bytes, rows bottom-up as OpenGL reads them. Throws
+  // RenderError when ffmpeg stopped taking frames.
+  void Write(const unsigned char* rgb);
+  // Waits for ffmpeg; throws RenderError naming the file if it failed.
+  void Finish();
+  int frames() const { return frames_; }
+
+ private:
+  std::string path_;
+  int width_, height_;
+  FILE* pipe_ = nullptr;
+  int frames_ = 0;
+};
+
+}  // namespace poise::viewer
