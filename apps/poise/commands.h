@@ -4,16 +4,24 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <memory>
 #include <string>
+#include <vector>
+
+#include "poise/control/preset.h"
+#include "poise/mujoco/robot.h"
 
 #include "poise/sim/push.h"
 #include "poise/sim/push_limit.h"
+#include "poise/sim/runner.h"
 
 namespace poise::app {
 
-// Exit codes: 0 done, 1 the run itself reports a failure, 2 bad input.
+// Exit codes: 0 done, 1 the run itself reports a failure, 2 bad input, 4 the machine
+// cannot render (no display, no OpenGL, no ffmpeg).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitNoRendering = 4;
 
 // The robot config used when --robot is not given.
 std::string DefaultRobotConfig();
@@ -25,6 +33,29 @@ void AddPushLimitCommand(CLI::App& app, std::function<int()>* action);
 void AddPushSweepCommand(CLI::App& app, std::function<int()>* action);
 void AddPlotCommand(CLI::App& app, std::function<int()>* action);
 void AddFaultMatrixCommand(CLI::App& app, std::function<int()>* action);
+void AddViewCommand(CLI::App& app, std::function<int()>* action);
+void AddRecordCommand(CLI::App& app, std::function<int()>* action);
+
+// The scenario options shared by run, view and record: --robot, --preset, --duration,
+// --push (repeatable), --fault (repeatable).
+struct ScenarioArgs {
+  std::string robot;
+  std::string preset;
+  double duration = 5.0;
+  std::vector<std::string> pushes;
+  std::vector<std::string> faults;
+};
+void AddScenarioOptions(CLI::App* cmd, ScenarioArgs* args);
+// A loaded scenario: the robot (on the heap, so runners may keep a reference), the preset
+// and the run options.
+struct Scenario {
+  std::unique_ptr<mujoco::Robot> robot;
+  control::Preset preset;
+  sim::RunOptions options;
+};
+// Loads the robot config (the default one when --robot is empty), the preset and parses
+// the pushes and faults; throws naming the bad input.
+Scenario LoadScenario(const ScenarioArgs& args);
 // A progress bar on stderr: [####....] done/total.
 void PrintProgress(int done, int total);
 

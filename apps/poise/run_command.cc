@@ -33,11 +33,7 @@ void WriteTextFile(const std::string& path, const std::string& text) {
 namespace {
 
 struct RunArgs {
-  std::string robot;
-  std::string preset;
-  double duration = 5.0;
-  std::vector<std::string> pushes;
-  std::vector<std::string> faults;
+  ScenarioArgs scenario;
   std::string log;
   int log_every = 1;
   bool log_no_timing = false;
@@ -46,15 +42,9 @@ struct RunArgs {
 };
 
 int Run(const RunArgs& a) {
-  const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.robot);
-  const mujoco::Robot robot(config);
-  const control::Preset preset =
-      mujoco::FindPreset(config, a.preset.empty() ? config.default_preset : a.preset);
-  sim::RunOptions options;
-  options.duration = a.duration;
-  for (const std::string& spec : a.pushes) options.pushes.push_back(sim::ParsePush(spec));
-  options.faults = ParseFaults(a.faults);
-  sim::Runner runner(robot, preset, options);
+  const Scenario scenario = LoadScenario(a.scenario);
+  const sim::RunOptions& options = scenario.options;
+  sim::Runner runner(*scenario.robot, scenario.preset, options);
 
   std::unique_ptr<sim::CsvLog> log;
   if (!a.log.empty()) log = std::make_unique<sim::CsvLog>(a.log, runner, a.log_every, !a.log_no_timing);
@@ -74,6 +64,35 @@ int Run(const RunArgs& a) {
 
 }  // namespace
 
+void AddScenarioOptions(CLI::App* cmd, ScenarioArgs* args) {
+  cmd->add_option("--robot,-r", args->robot, "robot config (YAML)")
+      ->default_str(DefaultRobotConfig());
+  cmd->add_option("--preset,-p", args->preset,
+                  "controller preset: qp (default), report-pinv, report-qp; see `poise presets`");
+  cmd->add_option("--duration,-t", args->duration, "simulated time, s (> 0)")
+      ->default_val(args->duration);
+  cmd->add_option(
+      "--push", args->pushes,
+      "a push, repeatable: KIND,dir=D,mag=M,start=S,dur=T[,body=B]. KIND force (N) or "
+      "torque (N m); D one of x, -x, y, -y, z, -z, an angle in the horizontal plane "
+      "(30deg) or a vector ax:ay:az; S start time, s; T duration, s; B a body name "
+      "(default: the whole-body COM for a force, the base for a torque). "
+      "Example: --push force,dir=y,mag=40,start=1,dur=0.1");
+  AddFaultOption(cmd, &args->faults);
+}
+
+Scenario LoadScenario(const ScenarioArgs& a) {
+  const mujoco::RobotConfig config =
+      mujoco::LoadRobotConfig(a.robot.empty() ? DefaultRobotConfig() : a.robot);
+  Scenario s;
+  s.robot = std::make_unique<mujoco::Robot>(config);
+  s.preset = mujoco::FindPreset(config, a.preset.empty() ? config.default_preset : a.preset);
+  s.options.duration = a.duration;
+  for (const std::string& spec : a.pushes) s.options.pushes.push_back(sim::ParsePush(spec));
+  s.options.faults = ParseFaults(a.faults);
+  return s;
+}
+
 void AddRunCommand(CLI::App& app, std::function<int()>* action) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* run = app.add_subcommand(
@@ -83,20 +102,7 @@ void AddRunCommand(CLI::App& app, std::function<int()>* action) {
       "log and a JSON summary. A fall is the base below 60% of its standing height or "
       "tilted past 45 degrees; recovered means the COM back within 2 cm of its target and "
       "the base within 5 degrees, from some time after the last push to the end.");
-  run->add_option("--robot,-r", args->robot, "robot config (YAML)")
-      ->default_str(DefaultRobotConfig());
-  run->add_option("--preset,-p", args->preset,
-                  "controller preset: qp (default), report-pinv, report-qp; see `poise presets`");
-  run->add_option("--duration,-t", args->duration, "simulated time, s (> 0)")
-      ->default_val(5.0);
-  run->add_option(
-      "--push", args->pushes,
-      "a push, repeatable: KIND,dir=D,mag=M,start=S,dur=T[,body=B]. KIND force (N) or "
-      "torque (N m); D one of x, -x, y, -y, z, -z, an angle in the horizontal plane "
-      "(30deg) or a vector ax:ay:az; S start time, s; T duration, s; B a body name "
-      "(default: the whole-body COM for a force, the base for a torque). "
-      "Example: --push force,dir=y,mag=40,start=1,dur=0.1");
-  AddFaultOption(run, &args->faults);
+  AddScenarioOptions(run, &args->scenario);
   run->add_option("--log", args->log, "write a per-tick CSV log to this file");
   run->add_option("--log-every", args->log_every, "log one tick in N (>= 1)")
       ->default_val(1)
@@ -106,7 +112,6 @@ void AddRunCommand(CLI::App& app, std::function<int()>* action) {
   run->add_option("--summary", args->summary, "write the JSON summary to this file");
   run->add_flag("--quiet,-q", args->quiet, "print nothing on success");
   run->callback([args, action]() {
-    if (args->robot.empty()) args->robot = DefaultRobotConfig();
     *action = [args]() { return Run(*args); };
   });
 }

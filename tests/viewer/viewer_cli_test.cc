@@ -1,0 +1,238 @@
+// `poise view` under a virtual X server (xvfb-run) and `poise record` headless: they open,
+// render, take scripted input, write what was asked (checked by its pixels and by ffprobe)
+// and fail clearly when the machine cannot render.
+
+#include <gtest/gtest.h>
+
+#include <png.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "support/paths.h"
+
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome Shell(const std::string& cmd) {
+  Outcome o;
+  FILE* pipe = popen((cmd + " 2>&1 </dev/null").c_str(), "r");
+  if (!pipe) return o;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) o.output.append(buf, n);
+  const int status = pclose(pipe);
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+std::string Poise() { return std::string(POISE_BINARY) + " "; }
+std::string Robot() { return " -r " + poise::testing::DodoConfig(); }
+
+std::filesystem::path TempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "poise-tests" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// An RGB image read with libpng, rows top-down.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+  const unsigned char* at(int x, int y) const { return &rgb[3 * (static_cast<size_t>(y) * width + x)]; }
+};
+
+Image ReadPng(const std::string& path) {
+  Image img;
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) return img;
+  png.format = PNG_FORMAT_RGB;
+  img.rgb.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, img.rgb.data(), 0, nullptr)) return Image{};
+  img.width = static_cast<int>(png.width);
+  img.height = static_cast<int>(png.height);
+  return img;
+}
+
+// Pixels of the robot's light-grey links (0.78 0.80 0.83 in dodo.xml, lit): bright and
+// neutral. The floor's checker is dark blue-grey (below 0.35), the sky blue (b - r of 0.3);
+// the white status text would count, so the tests hide it before counting.
+int LinkPixels(const Image& img) {
+  int n = 0;
+  for (int y = img.height / 6; y < img.height * 5 / 6; ++y) {
+    for (int x = img.width * 3 / 10; x < img.width * 13 / 20; ++x) {
+      const unsigned char* p = img.at(x, y);
+      const int lo = std::min({p[0], p[1], p[2]}), hi = std::max({p[0], p[1], p[2]});
+      if (lo > 140 && hi - lo < 25) ++n;
+    }
+  }
+  return n;
+}
+
+double Number(const std::string& text, const std::string& pattern) {
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(pattern))) return NAN;
+  return std::stod(m[1]);
+}
+
+// xvfb-run's default screen is 8-bit; MuJoCo needs a 24-bit visual
+const std::string kXvfb = "xvfb-run -a -s '-screen 0 1024x768x24' ";
+
+TEST(ViewerCli, ScriptedSessionUnderXvfb) {
+  const auto dir = TempDir("view");
+  const std::string shot = (dir / "shot.png").string();
+  const std::string script = (dir / "script.txt").string();
+  // 0.5 s to settle (Dodo's settle phase is 0.2 s), an arrow-key push, a drag of the
+  // torso, a preset switch (key 1: the config's first preset, report-pinv), the help
+  // shown and hidden again, the text and figures hidden (so that only the scene is in the
+  // screenshot's pixels), then a screenshot. The window is small and the script short:
+  // software rendering costs about 0.1 s a frame here
+  std::ofstream(script) << "wait 30\n"
+                           "key right\n"
+                           "wait 10\n"
+                           "drag body=torso dx=-0.03 dy=0 frames=15 horizontal\n"
+                           "wait 10\n"
+                           "key 1\n"
+                           "key f1\n"
+                           "wait 2\n"
+                           "key f1\n"
+                           "wait 3\n"
+                           "key t\n"
+                           "key g\n"
+                           "screenshot " << shot << "\n"
+                           "quit\n";
+  const Outcome o = Shell(kXvfb + Poise() + "view" + Robot() + " --width 480 --height 360 --script " + script);
+  ASSERT_EQ(o.code, 0) << o.output;
+  // 30 + 10 + 15 + 10 + 2 + 3 frames, each 1/60 s of simulation: 70 frames, 1.167 s
+  EXPECT_NE(o.output.find("view: 70 frames, sim time 1.167 s, presets qp, report-pinv"),
+            std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("1 key pushes"), std::string::npos) << o.output;
+  // the drag pulled: MuJoCo's perturbation spring is stiffness (100 1/s^2) x subtree mass
+  // (4 kg) x the pull; 0.03 window heights of a 1.2 m view is ~2 cm: ~8 N at its peak.
+  // More than 2 N says it acted, less than 50 N that it is the spring of a small pull.
+  const double force = Number(o.output, "largest mouse force ([0-9.]+) N");
+  EXPECT_GT(force, 2.0) << o.output;
+  EXPECT_LT(force, 50.0) << o.output;
+  // the push and the pull moved the COM: more than the 0.5 mm of quiet stance
+  const double com_mm = Number(o.output, "largest COM error ([0-9.]+) mm");
+  EXPECT_GT(com_mm, 1.0) << o.output;
+  EXPECT_NE(o.output.find("did not fall"), std::string::npos) << o.output;
+
+  const Image img = ReadPng(shot);
+  ASSERT_EQ(img.width, 480) << shot;
+  ASSERT_EQ(img.height, 360);
+  // the robot stands in the middle (the camera tracks it): 1209 link-grey pixels on the
+  // reference screenshot at this size, about 0.7% of the frame; a floor and sky without
+  // the robot give none by the colour rule. More than a quarter of that says the robot is
+  // in view; fewer than 8000 (a fifth of the counted box) that the rule does not count
+  // the floor or the sky
+  const int links = LinkPixels(img);
+  EXPECT_GT(links, 300) << shot;
+  EXPECT_LT(links, 8000) << shot;
+}
+
+TEST(ViewerCli, NoDisplayIsAClearError) {
+  const Outcome o = Shell("env -u DISPLAY -u WAYLAND_DISPLAY " + Poise() + "view" + Robot() + " --frames 3");
+  EXPECT_EQ(o.code, 4) << o.output;
+  EXPECT_NE(o.output.find("cannot open a window"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("xvfb-run"), std::string::npos) << o.output;
+}
+
+TEST(ViewerCli, ViewRefusesBadInput) {
+  const auto dir = TempDir("view-bad");
+  const std::string script = (dir / "bad.txt").string();
+  std::ofstream(script) << "wait 5\nfly away\n";
+  for (const auto& [args, needle] : std::vector<std::pair<std::string, std::string>>{
+           {" --slow-motion 0", "--slow-motion"},
+           {" --script /no/such/script.txt", "/no/such/script.txt"},
+           {" --script " + script, script + ":2: unknown event 'fly'"},
+           {" --camera drone", "--camera 'drone'"},
+           {" -p wobble", "unknown preset 'wobble'"}}) {
+    const Outcome o = Shell(Poise() + "view" + Robot() + args);
+    EXPECT_EQ(o.code, 2) << args << "\n" << o.output;
+    EXPECT_NE(o.output.find(needle), std::string::npos) << args << "\n" << o.output;
+  }
+}
+
+std::string Probe(const std::string& video, const std::string& entry) {
+  const Outcome o = Shell("ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=" +
+                          entry + " -of default=noprint_wrappers=1:nokey=1 " + video);
+  std::string s = o.output;
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  return s;
+}
+
+TEST(RecordCli, WritesTheVideoAsked) {
+  const auto dir = TempDir("record");
+  const std::string video = (dir / "clip.mp4").string();
+  const std::string frames = (dir / "frames").string();
+  // 1 s at 20 fps, 320x240, a sideways push at 0.5 s; without the text, so that the
+  // pixels compared below are the scene's
+  const Outcome o = Shell(Poise() + "record" + Robot() +
+                          " -t 1 --fps 20 --width 320 --height 240 --push force,dir=y,mag=20,start=0.5,dur=0.1"
+                          " --hide text -o " + video + " --frames-dir " + frames);
+  ASSERT_EQ(o.code, 0) << o.output;
+  // exactly round(1 s x 20) frames, each 1/20 s: ffprobe counts the decoded frames
+  EXPECT_EQ(Probe(video, "nb_read_frames"), "20");
+  EXPECT_EQ(Probe(video, "width"), "320");
+  EXPECT_EQ(Probe(video, "height"), "240");
+  EXPECT_EQ(Probe(video, "duration"), "1.000000");
+  // and the PNG frames of the same run
+  EXPECT_TRUE(std::filesystem::exists(frames + "/frame_00019.png"));
+  EXPECT_FALSE(std::filesystem::exists(frames + "/frame_00020.png"));
+  const Image first = ReadPng(frames + "/frame_00000.png");
+  const Image last = ReadPng(frames + "/frame_00019.png");
+  ASSERT_EQ(first.width, 320);
+  ASSERT_EQ(last.width, 320);
+  // the frames differ over time: at t = 0 the robot stands in its keyframe, at 0.95 s it has
+  // settled and been pushed 20 N sideways (no figures: the frame is too narrow for them). The same state renders
+  // the same pixels (PNG is lossless, the software renderer deterministic), so a still
+  // picture gives 0; the reference run gives 5.8 grey levels of mean absolute difference
+  // per channel. 1 is a sixth of that
+  double diff = 0;
+  for (size_t i = 0; i < first.rgb.size(); ++i) diff += std::abs(first.rgb[i] - last.rgb[i]);
+  diff /= static_cast<double>(first.rgb.size());
+  EXPECT_GT(diff, 1.0);
+  // and the robot is in both (about 500 link-grey pixels at this size on the reference run)
+  EXPECT_GT(LinkPixels(first), 100) << "robot not in view at t = 0";
+  EXPECT_GT(LinkPixels(last), 100) << "robot not in view at the end";
+}
+
+TEST(RecordCli, NoFfmpegIsAClearError) {
+  const auto dir = TempDir("record-noffmpeg");
+  const std::string video = (dir / "clip.mp4").string();
+  const Outcome o = Shell("PATH=/nonexistent " + Poise() + "record" + Robot() + " -t 0.1 -o " + video);
+  EXPECT_EQ(o.code, 4) << o.output;
+  EXPECT_NE(o.output.find("ffmpeg is not on PATH"), std::string::npos) << o.output;
+  EXPECT_FALSE(std::filesystem::exists(video));
+}
+
+TEST(RecordCli, RefusesBadInput) {
+  for (const auto& [args, needle] : std::vector<std::pair<std::string, std::string>>{
+           {" -t 1", "nothing to write"},
+           {" -o /tmp/x.mp4 --width 321", "even"},
+           {" -o /tmp/x.mp4 --fps 0", "--fps 0"},
+           {" -o /tmp/x.mp4 --camera drone", "--camera 'drone'"},
+           {" -o /tmp/x.mp4 --hide text,fog", "--hide 'fog'"},
+           {" -o /tmp/x.mp4 -t -1", "duration"},
+           {" -o /tmp/x.mp4 --push force,dir=x,mag=-3,start=1,dur=0.1", "magnitude"}}) {
+    const Outcome o = Shell(Poise() + "record" + Robot() + args);
+    EXPECT_EQ(o.code, 2) << args << "\n" << o.output;
+    EXPECT_NE(o.output.find(needle), std::string::npos) << args << "\n" << o.output;
+  }
+}
+
+}  // namespace
