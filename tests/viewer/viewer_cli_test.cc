@@ -227,6 +227,7 @@ TEST(RecordCli, RefusesBadInput) {
            {" -o /tmp/x.mp4 --fps 0", "--fps 0"},
            {" -o /tmp/x.mp4 --camera drone", "--camera 'drone'"},
            {" -o /tmp/x.mp4 --hide text,fog", "--hide 'fog'"},
+           {" -o /no/such/dir/x.mp4", "/no/such/dir/x.mp4"},
            {" -o /tmp/x.mp4 -t -1", "duration"},
            {" -o /tmp/x.mp4 --push force,dir=x,mag=-3,start=1,dur=0.1", "magnitude"}}) {
     const Outcome o = Shell(Poise() + "record" + Robot() + args);

@@ -36,6 +36,12 @@ void ValidateRecordOptions(const RecordOptions& o) {
     throw std::invalid_argument("--width/--height " + std::to_string(o.width) + "x" +
                                 std::to_string(o.height) + ": an MP4 needs even sizes");
   }
+  if (!o.video.empty()) {
+    const std::filesystem::path dir = std::filesystem::absolute(o.video).parent_path();
+    if (!std::filesystem::is_directory(dir)) {
+      throw std::invalid_argument("cannot write '" + o.video + "': no folder '" + dir.string() + "'");
+    }
+  }
   if (o.fps < 1 || o.fps > 240) {
     throw std::invalid_argument("--fps " + std::to_string(o.fps) + ": must be in 1..240");
   }
