@@ -95,34 +95,35 @@ TEST(ViewerCli, ScriptedSessionUnderXvfb) {
   const auto dir = TempDir("view");
   const std::string shot = (dir / "shot.png").string();
   const std::string script = (dir / "script.txt").string();
-  // 0.5 s to settle (Dodo's settle phase is 0.2 s), an arrow-key push, a drag of the
+  // 0.25 s to settle (Dodo's settle phase is 0.2 s), an arrow-key push, a drag of the
   // torso, a preset switch (key 1: the config's first preset, report-pinv), the help
   // shown and hidden again, the text and figures hidden (so that only the scene is in the
   // screenshot's pixels), then a screenshot. The window is small and the script short:
-  // software rendering costs about 0.1 s a frame here
-  std::ofstream(script) << "wait 30\n"
+  // software rendering costs 0.1-0.4 s a frame here, depending on the machine's load
+  std::ofstream(script) << "wait 15\n"
                            "key right\n"
-                           "wait 10\n"
-                           "drag body=torso dx=-0.03 dy=0 frames=15 horizontal\n"
-                           "wait 10\n"
+                           "wait 5\n"
+                           "drag body=torso dx=-0.03 dy=0 frames=10 horizontal\n"
+                           "wait 5\n"
                            "key 1\n"
                            "key f1\n"
-                           "wait 2\n"
+                           "wait 1\n"
                            "key f1\n"
-                           "wait 3\n"
+                           "wait 1\n"
                            "key t\n"
                            "key g\n"
                            "screenshot " << shot << "\n"
                            "quit\n";
   const Outcome o = Shell(kXvfb + Poise() + "view" + Robot() + " --width 480 --height 360 --script " + script);
   ASSERT_EQ(o.code, 0) << o.output;
-  // 30 + 10 + 15 + 10 + 2 + 3 frames, each 1/60 s of simulation: 70 frames, 1.167 s
-  EXPECT_NE(o.output.find("view: 70 frames, sim time 1.167 s, presets qp, report-pinv"),
+  // 15 + 5 + 10 + 5 + 1 + 1 frames, each 1/60 s of simulation: 37 frames, 0.617 s
+  EXPECT_NE(o.output.find("view: 37 frames, sim time 0.617 s, presets qp, report-pinv"),
             std::string::npos) << o.output;
   EXPECT_NE(o.output.find("1 key pushes"), std::string::npos) << o.output;
   // the drag pulled: MuJoCo's perturbation spring is stiffness (100 1/s^2) x subtree mass
-  // (4 kg) x the pull; 0.03 window heights of a 1.2 m view is ~2 cm: ~8 N at its peak.
-  // More than 2 N says it acted, less than 50 N that it is the spring of a small pull.
+  // (4 kg) x the pull, a few centimetres for 0.03 window heights of a view 1.2 m tall,
+  // less as the body follows (8-9 N measured). More than 2 N says it acted, less than
+  // 50 N that it is the spring of a small pull.
   const double force = Number(o.output, "largest mouse force ([0-9.]+) N");
   EXPECT_GT(force, 2.0) << o.output;
   EXPECT_LT(force, 50.0) << o.output;
@@ -134,7 +135,7 @@ TEST(ViewerCli, ScriptedSessionUnderXvfb) {
   const Image img = ReadPng(shot);
   ASSERT_EQ(img.width, 480) << shot;
   ASSERT_EQ(img.height, 360);
-  // the robot stands in the middle (the camera tracks it): 1209 link-grey pixels on the
+  // the robot stands in the middle (the camera tracks it): 1209-1212 link-grey pixels on the
   // reference screenshot at this size, about 0.7% of the frame; a floor and sky without
   // the robot give none by the colour rule. More than a quarter of that says the robot is
   // in view; fewer than 8000 (a fifth of the counted box) that the rule does not count
@@ -179,34 +180,34 @@ TEST(RecordCli, WritesTheVideoAsked) {
   const auto dir = TempDir("record");
   const std::string video = (dir / "clip.mp4").string();
   const std::string frames = (dir / "frames").string();
-  // 1 s at 20 fps, 320x240, a sideways push at 0.5 s; without the text, so that the
+  // 1 s at 10 fps, 320x240, a sideways push at 0.5 s; without the text, so that the
   // pixels compared below are the scene's
   const Outcome o = Shell(Poise() + "record" + Robot() +
-                          " -t 1 --fps 20 --width 320 --height 240 --push force,dir=y,mag=20,start=0.5,dur=0.1"
+                          " -t 1 --fps 10 --width 320 --height 240 --push force,dir=y,mag=20,start=0.5,dur=0.1"
                           " --hide text -o " + video + " --frames-dir " + frames);
   ASSERT_EQ(o.code, 0) << o.output;
-  // exactly round(1 s x 20) frames, each 1/20 s: ffprobe counts the decoded frames
-  EXPECT_EQ(Probe(video, "nb_read_frames"), "20");
+  // exactly round(1 s x 10) frames, each 1/10 s: ffprobe counts the decoded frames
+  EXPECT_EQ(Probe(video, "nb_read_frames"), "10");
   EXPECT_EQ(Probe(video, "width"), "320");
   EXPECT_EQ(Probe(video, "height"), "240");
   EXPECT_EQ(Probe(video, "duration"), "1.000000");
   // and the PNG frames of the same run
-  EXPECT_TRUE(std::filesystem::exists(frames + "/frame_00019.png"));
-  EXPECT_FALSE(std::filesystem::exists(frames + "/frame_00020.png"));
+  EXPECT_TRUE(std::filesystem::exists(frames + "/frame_00009.png"));
+  EXPECT_FALSE(std::filesystem::exists(frames + "/frame_00010.png"));
   const Image first = ReadPng(frames + "/frame_00000.png");
-  const Image last = ReadPng(frames + "/frame_00019.png");
+  const Image last = ReadPng(frames + "/frame_00009.png");
   ASSERT_EQ(first.width, 320);
   ASSERT_EQ(last.width, 320);
-  // the frames differ over time: at t = 0 the robot stands in its keyframe, at 0.95 s it has
+  // the frames differ over time: at t = 0 the robot stands in its keyframe, at 0.9 s it has
   // settled and been pushed 20 N sideways (no figures: the frame is too narrow for them). The same state renders
   // the same pixels (PNG is lossless, the software renderer deterministic), so a still
-  // picture gives 0; the reference run gives 5.8 grey levels of mean absolute difference
-  // per channel. 1 is a sixth of that
+  // picture gives 0; the reference run gives 4.7 grey levels of mean absolute difference
+  // per channel. 1 is a fifth of that
   double diff = 0;
   for (size_t i = 0; i < first.rgb.size(); ++i) diff += std::abs(first.rgb[i] - last.rgb[i]);
   diff /= static_cast<double>(first.rgb.size());
   EXPECT_GT(diff, 1.0);
-  // and the robot is in both (about 500 link-grey pixels at this size on the reference run)
+  // and the robot is in both (480-560 link-grey pixels at this size on the reference run)
   EXPECT_GT(LinkPixels(first), 100) << "robot not in view at t = 0";
   EXPECT_GT(LinkPixels(last), 100) << "robot not in view at the end";
 }
