@@ -221,6 +221,19 @@ TEST(RecordCli, NoFfmpegIsAClearError) {
   EXPECT_FALSE(std::filesystem::exists(video));
 }
 
+// No OpenGL: GLVND finds no EGL vendor, or Mesa finds no driver
+TEST(RecordCli, NoGlIsAClearError) {
+  const auto dir = TempDir("record-nogl");
+  for (const std::string env : {"__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json",
+                                "LIBGL_DRIVERS_PATH=/nonexistent"}) {
+    const Outcome o =
+        Shell(env + " " + Poise() + "record" + Robot() + " -t 0.1 --frames-dir " + dir.string());
+    EXPECT_EQ(o.code, 4) << env << "\n" << o.output;
+    EXPECT_NE(o.output.find("cannot render offscreen"), std::string::npos) << env << "\n" << o.output;
+    EXPECT_NE(o.output.find("Mesa's EGL"), std::string::npos) << env << "\n" << o.output;
+  }
+}
+
 TEST(RecordCli, RefusesBadInput) {
   for (const auto& [args, needle] : std::vector<std::pair<std::string, std::string>>{
            {" -t 1", "nothing to write"},
