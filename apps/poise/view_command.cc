@@ -41,8 +41,9 @@ int View(ViewArgs& a) {
   std::string presets;
   for (const std::string& p : s.presets_used) presets += (presets.empty() ? "" : ", ") + p;
   fmt::print("view: {} frames, sim time {:.3f} s, presets {}\n", s.frames, s.sim_time, presets);
-  fmt::print("view: largest mouse force {:.2f} N, {} key pushes, largest COM error {:.2f} mm, {}\n",
-             s.max_perturbation, s.pushes, 1e3 * s.max_com_error, s.fell ? "fell" : "did not fall");
+  fmt::print("view: largest mouse force {:.2f} N{}, {} key pushes, largest COM error {:.2f} mm, {}\n",
+             s.max_perturbation, s.pulled_body.empty() ? "" : " (on " + s.pulled_body + ")",
+             s.pushes, 1e3 * s.max_com_error, s.fell ? "fell" : "did not fall");
   if (!a.view.screenshot.empty()) fmt::print("screenshot: {}\n", a.view.screenshot);
   return kExitOk;
 }

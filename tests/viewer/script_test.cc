@@ -33,10 +33,11 @@ TEST(Script, ParsesEveryEvent) {
       "key 2\n"
       "drag body=torso dx=0.05 dy=-0.01 frames=20 horizontal\n"
       "drag body=torso dx=0.1 frames=5 twist\n"
+      "drag at=0.5:0.25 dy=0.02 frames=3\n"
       "screenshot /tmp/x.png\n"
       "quit\n",
       "s.txt");
-  ASSERT_EQ(e.size(), 7u);
+  ASSERT_EQ(e.size(), 8u);
   EXPECT_EQ(e[0].kind, ScriptEvent::Kind::kWait);
   EXPECT_EQ(e[0].frames, 30);
   EXPECT_EQ(e[0].line, 2);
@@ -52,10 +53,14 @@ TEST(Script, ParsesEveryEvent) {
   EXPECT_FALSE(e[3].twist);
   EXPECT_TRUE(e[4].twist);
   EXPECT_NEAR(e[4].dy, 0.0, kParse);
-  EXPECT_EQ(e[5].kind, ScriptEvent::Kind::kScreenshot);
-  EXPECT_EQ(e[5].path, "/tmp/x.png");
-  EXPECT_EQ(e[6].kind, ScriptEvent::Kind::kQuit);
-  EXPECT_EQ(e[6].line, 9);
+  EXPECT_TRUE(e[5].body.empty());
+  EXPECT_NEAR(e[5].at_x, 0.5, kParse);
+  EXPECT_NEAR(e[5].at_y, 0.25, kParse);
+  EXPECT_NEAR(e[5].dy, 0.02, kParse);
+  EXPECT_EQ(e[6].kind, ScriptEvent::Kind::kScreenshot);
+  EXPECT_EQ(e[6].path, "/tmp/x.png");
+  EXPECT_EQ(e[7].kind, ScriptEvent::Kind::kQuit);
+  EXPECT_EQ(e[7].line, 10);
 }
 
 void ExpectRefused(const std::string& text, const std::string& needle) {
@@ -76,7 +81,10 @@ TEST(Script, RefusesNonsenseNamingTheLine) {
   ExpectRefused("wait 0\n", "wait: '0'");
   ExpectRefused("wait 2.5\n", "wait: '2.5'");
   ExpectRefused("wait x\n", "not a number");
-  ExpectRefused("drag dx=0.1\n", "body=NAME");
+  ExpectRefused("drag dx=0.1\n", "body=NAME or at=RX:RY");
+  ExpectRefused("drag body=torso at=0.5:0.5 dx=0.1\n", "one of them");
+  ExpectRefused("drag at=0.5 dx=0.1\n", "at=RX:RY");
+  ExpectRefused("drag at=1.5:0.5 dx=0.1\n", "0..1");
   ExpectRefused("drag body=torso\n", "dx=");
   ExpectRefused("drag body=torso dx=nan\n", "finite");
   ExpectRefused("drag body=torso dx=0.1 speed=3\n", "unknown field 'speed'");

@@ -95,15 +95,17 @@ TEST(ViewerCli, ScriptedSessionUnderXvfb) {
   const auto dir = TempDir("view");
   const std::string shot = (dir / "shot.png").string();
   const std::string script = (dir / "script.txt").string();
-  // 0.25 s to settle (Dodo's settle phase is 0.2 s), an arrow-key push, a drag of the
-  // torso, a preset switch (key 1: the config's first preset, report-pinv), the help
+  // 0.25 s to settle (Dodo's settle phase is 0.2 s), an arrow-key push, a drag of what
+  // is under the window point (0.5, 0.4), picked as a mouse click picks it (the tracking
+  // camera centres the COM; the torso spans 0.33-0.47 of the height above it), a preset
+  // switch (key 1: the config's first preset, report-pinv), the help
   // shown and hidden again, the text and figures hidden (so that only the scene is in the
   // screenshot's pixels), then a screenshot. The window is small and the script short:
   // software rendering costs 0.1-0.4 s a frame here, depending on the machine's load
   std::ofstream(script) << "wait 15\n"
                            "key right\n"
                            "wait 5\n"
-                           "drag body=torso dx=-0.03 dy=0 frames=10 horizontal\n"
+                           "drag at=0.5:0.4 dx=-0.03 dy=0 frames=10 horizontal\n"
                            "wait 5\n"
                            "key 1\n"
                            "key f1\n"
@@ -124,6 +126,7 @@ TEST(ViewerCli, ScriptedSessionUnderXvfb) {
   // (4 kg) x the pull, a few centimetres for 0.03 window heights of a view 1.2 m tall,
   // less as the body follows (8-9 N measured). More than 2 N says it acted, less than
   // 50 N that it is the spring of a small pull.
+  EXPECT_NE(o.output.find("N (on torso)"), std::string::npos) << o.output;
   const double force = Number(o.output, "largest mouse force ([0-9.]+) N");
   EXPECT_GT(force, 2.0) << o.output;
   EXPECT_LT(force, 50.0) << o.output;

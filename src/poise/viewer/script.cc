@@ -72,7 +72,7 @@ ScriptEvent ParseLine(const std::string& line) {
     e.kind = ScriptEvent::Kind::kQuit;
   } else if (verb == "drag") {
     e.kind = ScriptEvent::Kind::kDrag;
-    bool dx = false, dy = false;
+    bool dx = false, dy = false, at = false;
     for (const std::string& a : args) {
       if (a == "horizontal") {
         e.horizontal = true;
@@ -87,6 +87,15 @@ ScriptEvent ParseLine(const std::string& line) {
       const std::string key = a.substr(0, eq), value = a.substr(eq + 1);
       if (key == "body") {
         e.body = value;
+      } else if (key == "at") {
+        const size_t colon = value.find(':');
+        if (colon == std::string::npos) throw std::invalid_argument("drag at=RX:RY, not '" + value + "'");
+        e.at_x = sim::ParseNumber(value.substr(0, colon), "drag at");
+        e.at_y = sim::ParseNumber(value.substr(colon + 1), "drag at");
+        if (!(e.at_x >= 0 && e.at_x <= 1 && e.at_y >= 0 && e.at_y <= 1)) {
+          throw std::invalid_argument("drag at=" + value + ": each must be in 0..1");
+        }
+        at = true;
       } else if (key == "dx") {
         e.dx = sim::ParseNumber(value, "drag dx");
         dx = true;
@@ -99,7 +108,7 @@ ScriptEvent ParseLine(const std::string& line) {
         throw std::invalid_argument("drag: unknown field '" + key + "'");
       }
     }
-    if (e.body.empty()) throw std::invalid_argument("drag needs body=NAME");
+    if (e.body.empty() == !at) throw std::invalid_argument("drag needs body=NAME or at=RX:RY (one of them)");
     if (!dx && !dy) throw std::invalid_argument("drag needs dx= and/or dy=");
     if (!std::isfinite(e.dx) || !std::isfinite(e.dy) || std::abs(e.dx) > 10 || std::abs(e.dy) > 10) {
       throw std::invalid_argument("drag: dx and dy must be finite, within +-10 window heights");

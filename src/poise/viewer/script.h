@@ -7,6 +7,10 @@
 //   drag body=B dx=X dy=Y frames=N [horizontal] [twist]
 //                            grab body B at its COM, as Ctrl + right drag does, and move
 //                            the mouse by (X, Y) window heights over N frames, then let go
+//   drag at=RX:RY dx=X dy=Y frames=N [horizontal] [twist]
+//                            the same for the body under the window point (RX, RY),
+//                            fractions of its width and height from the top left, picked
+//                            as a mouse click picks it
 //   wait N                   N frames
 //   screenshot FILE          a PNG of the window
 //   quit                     close the viewer (the script's end does too)
@@ -20,7 +24,8 @@ namespace poise::viewer {
 struct ScriptEvent {
   enum class Kind { kKey, kDrag, kWait, kScreenshot, kQuit } kind = Kind::kWait;
   int key = 0;              // GLFW key code (kKey)
-  std::string body;         // kDrag
+  std::string body;         // kDrag: by name, or empty for at_x, at_y
+  double at_x = 0, at_y = 0;  // kDrag without body: window point, fractions from top left
   double dx = 0, dy = 0;    // kDrag: mouse motion, in window heights
   bool horizontal = false;  // kDrag: in the horizontal plane (Shift)
   bool twist = false;       // kDrag: rotate rather than pull (Ctrl + left drag)

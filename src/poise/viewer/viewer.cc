@@ -88,23 +88,32 @@ class Session {
     }
     if (!(mods & GLFW_MOD_CONTROL)) return;
     if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) return;
-    // the body under the cursor, and the grabbed point in its frame
+    int width, height;
+    glfwGetWindowSize(window_.get(), &width, &height);
+    GrabAt(x / std::max(width, 1), y / std::max(height, 1),
+           button == GLFW_MOUSE_BUTTON_RIGHT ? mjPERT_TRANSLATE : mjPERT_ROTATE);
+  }
+
+  // Grabs the body under a point of the window (fractions of its width and height from the
+  // top left), as a Ctrl + click does; false when there is none (floor, sky, decor).
+  bool GrabAt(double relx, double rely, int active) {
     int width, height;
     glfwGetWindowSize(window_.get(), &width, &height);
     mjtNum point[3];
     int geom = -1, skin = -1;
     const mjtNum aspect = static_cast<mjtNum>(width) / std::max(height, 1);
+    // mjv_select measures from the bottom left
     const int body = mjv_select(runner_.model(), runner_.data(), &renderer_.option(), aspect,
-                                x / width, (height - y) / height, &renderer_.scene(), point,
-                                &geom, &skin);
-    if (body <= 0) return;
+                                relx, 1.0 - rely, &renderer_.scene(), point, &geom, &skin);
+    if (body <= 0) return false;
+    // the grabbed point in the body's frame
     const mjData* d = runner_.data();
     mjtNum offset[3];
     mju_sub3(offset, point, d->xpos + 3 * body);
     mjtNum local[3];
     mju_mulMatTVec(local, d->xmat + 9 * body, offset, 3, 3);
-    BeginPerturbation(body, local, button == GLFW_MOUSE_BUTTON_RIGHT ? mjPERT_TRANSLATE
-                                                                      : mjPERT_ROTATE);
+    BeginPerturbation(body, local, active);
+    return true;
   }
 
   void OnMove(double x, double y) {
@@ -138,6 +147,7 @@ class Session {
   }
 
   void BeginPerturbation(int body, const mjtNum local[3], int active) {
+    summary_.pulled_body = mj_id2name(runner_.model(), mjOBJ_BODY, body);
     pert_.select = body;
     pert_.skinselect = -1;
     mju_copy3(pert_.localpos, local);
@@ -323,7 +333,8 @@ ViewSummary RunViewer(sim::Runner& runner, const ViewOptions& o) {
   if (o.frames < 0) throw std::invalid_argument("--frames must be >= 0");
   ParseCamera(o.camera, runner.model());  // bad names before a window opens
   for (const ScriptEvent& e : o.script) {
-    if (e.kind == ScriptEvent::Kind::kDrag && mj_name2id(runner.model(), mjOBJ_BODY, e.body.c_str()) <= 0) {
+    if (e.kind == ScriptEvent::Kind::kDrag && !e.body.empty() &&
+        mj_name2id(runner.model(), mjOBJ_BODY, e.body.c_str()) <= 0) {
       throw std::invalid_argument("script line " + std::to_string(e.line) + ": no body named '" +
                                   e.body + "'");
     }
@@ -359,9 +370,19 @@ ViewSummary RunViewer(sim::Runner& runner, const ViewOptions& o) {
           break;
         case ScriptEvent::Kind::kQuit: glfwSetWindowShouldClose(window.get(), GLFW_TRUE); break;
         case ScriptEvent::Kind::kDrag: {
-          const mjtNum local[3] = {0, 0, 0};
-          session.BeginPerturbation(session.Body(e.body), local,
-                                    e.twist ? mjPERT_ROTATE : mjPERT_TRANSLATE);
+          const int active = e.twist ? mjPERT_ROTATE : mjPERT_TRANSLATE;
+          if (e.body.empty()) {
+            // where a mouse would click: the scene must be drawn to select in it
+            session.Draw();
+            if (!session.GrabAt(e.at_x, e.at_y, active)) {
+              throw std::invalid_argument("script line " + std::to_string(e.line) +
+                                          ": no body under at=" + std::to_string(e.at_x) + ":" +
+                                          std::to_string(e.at_y));
+            }
+          } else {
+            const mjtNum local[3] = {0, 0, 0};
+            session.BeginPerturbation(session.Body(e.body), local, active);
+          }
           drag.frames_left = e.frames;
           drag.action = e.twist ? (e.horizontal ? mjMOUSE_ROTATE_H : mjMOUSE_ROTATE_V)
                                 : (e.horizontal ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V);

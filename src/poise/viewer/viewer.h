@@ -44,6 +44,7 @@ struct ViewSummary {
   int frames = 0;
   double sim_time = 0;            // s
   double max_perturbation = 0;    // N, the largest mouse (or scripted drag) force applied
+  std::string pulled_body;        // the last body grabbed, or empty
   double max_com_error = 0;       // m, the largest COM error seen while balancing
   int pushes = 0;                 // arrow-key pushes
   std::vector<std::string> presets_used;
