@@ -12,4 +12,11 @@ POISE_BUILD_DIR="$build_dir" \
 # halt on the first report of either sanitizer; MuJoCo's own library is not instrumented
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc 2>/dev/null || echo 2)" "$@"
+jobs="$(nproc 2>/dev/null || echo 2)"
+ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" -LE viewer "$@"
+# the viewer's tests render through Mesa's llvmpipe driver, which leaves 112 bytes
+# allocated at exit from code it has already unloaded (LeakSanitizer shows "<unknown
+# module>", which no suppression can name); they run with every other check, leaks off
+echo "sanitize: the viewer tests run without LeakSanitizer (Mesa's driver leaks at exit)"
+ASAN_OPTIONS="detect_leaks=0:abort_on_error=0:halt_on_error=1" \
+  ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" -L viewer "$@"
