@@ -161,9 +161,16 @@ TEST(Help, DocsListEveryKey) {
     EXPECT_NE(text.str().find(std::string("| ") + k.key + " |"), std::string::npos)
         << "docs/viewer.md lacks the key row '| " << k.key << " |'";
   }
-  const TextBlock help = HelpText();
-  EXPECT_EQ(std::count(help.titles.begin(), help.titles.end(), '\n') + 1,
-            static_cast<long>(KeyList().size()));
+  // the help blocks hold every key, each column within what mjr_overlay draws
+  long rows = 0;
+  for (const TextBlock& b : HelpText()) {
+    rows += std::count(b.titles.begin(), b.titles.end(), '\n') + 1;
+    EXPECT_EQ(std::count(b.titles.begin(), b.titles.end(), '\n'),
+              std::count(b.values.begin(), b.values.end(), '\n'));
+    EXPECT_LT(b.titles.size(), static_cast<size_t>(mjMAXOVERLAY));
+    EXPECT_LT(b.values.size(), static_cast<size_t>(mjMAXOVERLAY));
+  }
+  EXPECT_EQ(rows, static_cast<long>(KeyList().size()));
 }
 
 }  // namespace

@@ -42,6 +42,7 @@ TextBlock StatusText(const sim::Runner& runner, const sim::BalancePicture& pic,
 }
 
 const std::vector<KeyHelp>& KeyList() {
+  // few enough rows to fit a 720-pixel frame at the 150% font (33 pixels a row)
   static const std::vector<KeyHelp> keys = {
       {"F1 or H", "show / hide this help"},
       {"Space", "pause / run"},
@@ -49,18 +50,13 @@ const std::vector<KeyHelp>& KeyList() {
       {"Backspace", "reset to the start"},
       {"- / =", "slower / faster (slow motion)"},
       {"Arrows", "push at the COM along -x/+x (left/right), +y/-y (up/down)"},
-      {"1 .. 9", "switch to the robot's n-th preset"},
-      {"P", "next preset"},
-      {"C", "COM and its ground projection"},
-      {"S", "support polygon"},
-      {"F", "contact forces (blue planned, orange measured)"},
-      {"O", "centres of pressure"},
+      {"1 .. 9 / P", "the robot's n-th preset / the next preset"},
+      {"C / S", "COM and its ground projection / support polygon"},
+      {"F / O", "contact forces (blue planned, orange measured) / CoPs"},
       {"X", "capture point and commanded CoP"},
-      {"G", "live figures"},
-      {"T", "status text"},
+      {"G / T", "live figures / status text"},
       {"V", "camera: track the robot / free"},
-      {"Left drag", "orbit"},
-      {"Right drag", "pan (Shift: horizontal)"},
+      {"Left / right drag", "orbit / pan (Shift: horizontal)"},
       {"Scroll / middle drag", "zoom"},
       {"Ctrl + right drag", "pull the body under the mouse (Shift: horizontal)"},
       {"Ctrl + left drag", "twist the body under the mouse"},
@@ -69,15 +65,21 @@ const std::vector<KeyHelp>& KeyList() {
   return keys;
 }
 
-TextBlock HelpText() {
-  TextBlock t;
-  for (const KeyHelp& k : KeyList()) {
-    t.titles += std::string(k.key) + "\n";
-    t.values += std::string(k.action) + "\n";
+std::vector<TextBlock> HelpText() {
+  // half the keys in each block keeps both columns of both under mjMAXOVERLAY
+  const std::vector<KeyHelp>& keys = KeyList();
+  const size_t half = (keys.size() + 1) / 2;
+  std::vector<TextBlock> blocks(2);
+  for (size_t i = 0; i < keys.size(); ++i) {
+    TextBlock& t = blocks[i < half ? 0 : 1];
+    t.titles += std::string(keys[i].key) + "\n";
+    t.values += std::string(keys[i].action) + "\n";
   }
-  t.titles.pop_back();
-  t.values.pop_back();
-  return t;
+  for (TextBlock& t : blocks) {
+    if (!t.titles.empty()) t.titles.pop_back();
+    if (!t.values.empty()) t.values.pop_back();
+  }
+  return blocks;
 }
 
 }  // namespace poise::viewer

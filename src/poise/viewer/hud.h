@@ -34,6 +34,9 @@ struct KeyHelp {
   const char* action;
 };
 const std::vector<KeyHelp>& KeyList();
-TextBlock HelpText();
+// The key list as text blocks in order, each column of each under mjMAXOVERLAY (500)
+// characters, the most mjr_overlay draws of one column: the first goes top left, the
+// second bottom left.
+std::vector<TextBlock> HelpText();
 
 }  // namespace poise::viewer

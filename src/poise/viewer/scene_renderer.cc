@@ -76,9 +76,12 @@ void SceneRenderer::Draw(sim::Runner& runner, const sim::BalancePicture& pic,
   last_sample_time_ = t;
   // the help, when shown, takes the place of the status text and the figures
   if (flags.help) {
-    const TextBlock h = HelpText();
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, h.titles.c_str(), h.values.c_str(),
-                &context_);
+    const std::vector<TextBlock> help = HelpText();
+    const int corners[2] = {mjGRID_TOPLEFT, mjGRID_BOTTOMLEFT};
+    for (size_t i = 0; i < help.size() && i < 2; ++i) {
+      mjr_overlay(mjFONT_NORMAL, corners[i], viewport, help[i].titles.c_str(),
+                  help[i].values.c_str(), &context_);
+    }
     return;
   }
   if (flags.figures && viewport.width >= kMinFigureFrameWidth) {
