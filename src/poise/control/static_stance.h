@@ -1,0 +1,30 @@
+#pragma once
+// Static feasibility of standing: the joint torques and ground wrenches that hold a robot
+// at rest in its current posture with every active contact on the ground,
+//     h(q, 0) = S^T tau + sum_i J_i^T F_i,
+// chosen to keep the torques smallest relative to their limits. Used by `poise robot
+// check` to tell whether the motors can hold the standing keyframe.
+
+#include <Eigen/Core>
+
+#include "poise/control/robot_state.h"
+
+namespace poise::control {
+
+struct StaticStance {
+  Eigen::VectorXd tau;       // (nu) joint torques, N m (or N)
+  Eigen::VectorXd wrenches;  // (6m) ground reactions in W about each contact frame origin
+  Eigen::VectorXd share;     // (nu) |tau| / torque limit (0 for an unlimited actuator)
+  int worst = -1;            // actuator with the largest share
+  double worst_share = 0;
+  double residual = 0;       // |unactuated rows' equilibrium error|, N: > 0 when the contacts
+                             // cannot hold the base and the passive joints at all
+};
+
+// state.h must hold the static generalized forces (gravity less passive forces, velocity
+// zero). Minimises sum_k (tau_k / limit_k)^2 + eps |F|^2 subject to the unactuated rows
+// (floating base, passive joints) balanced exactly; an unlimited actuator is weighted as
+// if its limit were kUnlimitedScale times the largest finite one.
+StaticStance SolveStaticStance(const RobotInfo& info, const RobotState& state);
+
+}  // namespace poise::control

@@ -1,0 +1,86 @@
+// Static stance: hand-built robots whose holding torques have closed forms.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "poise/control/static_stance.h"
+
+namespace poise::control {
+namespace {
+
+// The solve is a dense linear system of size < 20 with unit-scale entries: rounding only.
+constexpr double kTolerance = 1e-9;
+
+// A floating base (6 dofs) with one actuated joint of limit 10 N m, and two contacts
+// whose frames sit at the base origin +-0.1 m along y (base rows of J: the rigid-body
+// map of a point fixed on the base). The joint rotates the right contact about x; the
+// joint's static load is h_joint.
+struct TwoFootRobot {
+  RobotInfo info;
+  RobotState state;
+  TwoFootRobot(double mass, double h_joint) {
+    info.nv = 7;
+    info.nu = 1;
+    info.mass = mass;
+    info.actuator_names = {"j"};
+    info.actuated_dof = {6};
+    info.gear = Eigen::VectorXd::Ones(1);
+    info.ctrl_min = Eigen::VectorXd::Constant(1, -10);
+    info.ctrl_max = Eigen::VectorXd::Constant(1, 10);
+    info.q_home = Eigen::VectorXd::Zero(1);
+    info.contacts.resize(2);
+    state.Resize(info);
+    for (int i = 0; i < 2; ++i) {
+      const double y = i == 0 ? 0.1 : -0.1;
+      MatrixXdR& J = state.contacts[i].J_WC;
+      J.setZero(6, 7);
+      // v_C = v_B + w_B x r, r = (0, y, 0): rows of the linear velocity
+      J.block<3, 3>(0, 0).setIdentity();
+      J(0, 5) = -y;  // v_x += -w_z y
+      J(2, 3) = y;   // v_z += w_x y
+      J.block<3, 3>(3, 3).setIdentity();
+    }
+    // the right foot's frame turns with the joint about x
+    state.contacts[1].J_WC(3, 6) = 1.0;
+    state.h.setZero();
+    state.h(2) = mass * 9.81;
+    state.h(6) = h_joint;
+  }
+};
+
+TEST(StaticStance, HoldsTheWeightAndMinimisesTheJointTorque) {
+  const TwoFootRobot r(10.0, 0.0);
+  const StaticStance s = SolveStaticStance(r.info, r.state);
+  // the feet carry the weight; the joint needs no torque (the right foot's roll moment,
+  // which it would carry, is chosen zero)
+  EXPECT_NEAR(s.wrenches(2) + s.wrenches(8), 10.0 * 9.81, kTolerance);
+  EXPECT_NEAR(s.tau(0), 0.0, kTolerance);
+  EXPECT_NEAR(s.residual, 0.0, kTolerance);
+  EXPECT_EQ(s.worst, 0);
+}
+
+TEST(StaticStance, ALoadedJointRedistributesTheMomentToTheFoot) {
+  // tau = h_j - (J^T F)_j = h_j - M_x,right: the foot can take the joint's load only by a
+  // roll moment, which must be balanced by the left foot's; the cheapest torque is 0
+  const TwoFootRobot r(10.0, 4.0);
+  const StaticStance s = SolveStaticStance(r.info, r.state);
+  EXPECT_NEAR(s.tau(0), 0.0, 1e-6);  // the wrench regulariser leaves a residue ~ eps
+  EXPECT_NEAR(s.wrenches(9), 4.0, 1e-6);
+  EXPECT_NEAR(s.residual, 0.0, kTolerance);
+}
+
+TEST(StaticStance, NoContactCannotHoldTheBase) {
+  TwoFootRobot r(10.0, 1.0);
+  r.state.contacts[0].active = false;
+  r.state.contacts[1].active = false;
+  const StaticStance s = SolveStaticStance(r.info, r.state);
+  // nothing holds the weight: the base rows stay unbalanced by m g
+  EXPECT_NEAR(s.residual, 10.0 * 9.81, kTolerance);
+  // and the joint holds its own load, 1 of 10 N m
+  EXPECT_NEAR(s.tau(0), 1.0, kTolerance);
+  EXPECT_NEAR(s.worst_share, 0.1, kTolerance);
+}
+
+}  // namespace
+}  // namespace poise::control
