@@ -127,6 +127,12 @@ TEST(RobotConfig, EveryBadEditIsRefusedNamingTheKey) {
       {"negative_settle", "kp: 50", "kp: -5", {"settle.kp", ">= 0"}},
       {"bad_mapping", "    dcm_gain: 40", "    torque_mapping: magic", {"presets.qp.torque_mapping", "magic"}},
       {"unset_env", "model: /", "model: ${POISE_NO_SUCH_VARIABLE}/", {"model", "POISE_NO_SUCH_VARIABLE"}},
+      {"empty_env_name", "model: /", "model: ${:-x}/", {"model", "empty variable name"}},
+      // contacts by body
+      {"site_and_body", "site: l_sole,", "site: l_sole, body: l_foot,", {"contacts[0]", "either site or body"}},
+      {"neither_site_nor_body", "site: l_sole,", "", {"contacts[0]", "expected a site or a body"}},
+      {"unknown_contact_body", "site: l_sole,", "body: l_toe,", {"contacts[0].body", "l_toe"}},
+      {"contact_body_is_base", "site: l_sole,", "body: torso,", {"contacts[0].body", "not on a limb"}},
   };
   for (const BadEdit& e : edits) {
     SCOPED_TRACE(e.name);
@@ -176,6 +182,85 @@ TEST(RobotConfig, PositionServosAreRefused) {
                         "\nkeyframe: stand\nbase: base\ncontacts:\n"
                         "  - {name: foot, site: sole, sole: [0.1, 0.1]}\n");
   ExpectRefused(yaml, {"servo", "not a torque motor"});
+}
+
+// The position of Dodo's left sole site in the foot frame, m (models/dodo/dodo.xml).
+const Eigen::Vector3d kDodoSoleSite(0.01, 0, -0.035);
+// Positions derived from geom sizes and offsets (a few additions of short decimals):
+// rounding only.
+constexpr double kGeometryTolerance = 1e-12;
+
+TEST(RobotConfig, ContactsByBodyDeriveFrameAndSoleFromTheGeoms) {
+  // the left foot by body, sole left out: derived from the sole box l_sole_geom
+  // (half sizes 0.075 x 0.0375, bottom face at z = -0.035 in the foot frame)
+  const Robot robot(LoadRobotConfig(
+      DodoVariant("by_body", "site: l_sole, sole: [0.150, 0.075]", "body: l_foot")));
+  const math::SoleLimits& sole = robot.info().contacts[0].sole;
+  EXPECT_NEAR(sole.half_length, 0.075, kGeometryTolerance);
+  EXPECT_NEAR(sole.half_width, 0.0375, kGeometryTolerance);
+  EXPECT_EQ(robot.contact_sites()[0], -1);
+  // the derived frame is the site Dodo's config names: the sole's centre, z up
+  EXPECT_LT((robot.p_FootContact()[0] - kDodoSoleSite).norm(), kGeometryTolerance);
+  EXPECT_LT((robot.R_FootContact()[0] - Eigen::Matrix3d::Identity()).norm(), kGeometryTolerance);
+  // and it moves with the foot as the site does
+  DataPtr d = MakeData(robot.model());
+  robot.ResetToKeyframe(d.get());
+  const int site = mj_name2id(robot.model(), mjOBJ_SITE, "l_sole");
+  const Eigen::Vector3d p_site(d->site_xpos + 3 * site);
+  EXPECT_LT((robot.ContactPosition(d.get(), 0) - p_site).norm(), kGeometryTolerance);
+}
+
+TEST(RobotConfig, SoleLeftOutAroundASiteIsDerived) {
+  const Robot robot(LoadRobotConfig(
+      DodoVariant("site_no_sole", "site: l_sole, sole: [0.150, 0.075]", "site: l_sole")));
+  EXPECT_NEAR(robot.info().contacts[0].sole.half_length, 0.075, kGeometryTolerance);
+  EXPECT_NEAR(robot.info().contacts[0].sole.half_width, 0.0375, kGeometryTolerance);
+}
+
+TEST(RobotConfig, KeyframeAndBaseDefaultToTheModels) {
+  // Dodo's first key is stand and its free joint is the torso's
+  std::string text = ReadFile(DodoVariant("defaults", "keyframe: stand", ""));
+  text.replace(text.find("base: torso"), 11, "");
+  const Robot robot(LoadRobotConfig(testing::WriteTempFile("defaults2.yaml", text)));
+  EXPECT_EQ(robot.config().base_body, "torso");
+  EXPECT_EQ(robot.keyframe(), mj_name2id(robot.model(), mjOBJ_KEY, "stand"));
+}
+
+TEST(RobotConfig, EnvironmentDefaultsExpand) {
+  const std::string dir = testing::SourcePath("models/dodo");
+  const Robot robot(LoadRobotConfig(DodoVariant(
+      "env_default", "model: " + dir, "model: ${POISE_NO_SUCH_VARIABLE:-" + dir + "}")));
+  EXPECT_EQ(robot.config().model_path, dir + "/dodo.xml");
+}
+
+TEST(RobotConfig, DerivedGainsKeepDodosTunedOnes) {
+  // Dodo's config sets most qp gains; derived from the model they come out the same, so a
+  // config without the presets section gives Dodo's tuned preset exactly
+  const Robot tuned(LoadRobotConfig(testing::DodoConfig()));
+  std::string text = ReadFile(DodoVariant("no_presets", "", ""));
+  text = text.substr(0, text.find("presets:"));
+  const Robot derived(LoadRobotConfig(testing::WriteTempFile("no_presets2.yaml", text)));
+  const control::Preset a = FindPreset(tuned.config(), "qp");
+  const control::Preset b = FindPreset(derived.config(), "qp");
+  EXPECT_EQ(a.K_t, b.K_t);
+  EXPECT_EQ(a.D_t, b.D_t);
+  EXPECT_EQ(a.K_r, b.K_r);
+  EXPECT_EQ(a.D_r, b.D_r);
+  EXPECT_EQ(a.dcm_gain, b.dcm_gain);
+  EXPECT_EQ(a.push_observer_gain, b.push_observer_gain);
+  EXPECT_EQ(a.joint_damping, b.joint_damping);
+  EXPECT_EQ(a.foot_hold_kp, b.foot_hold_kp);
+  EXPECT_EQ(a.posture_kd, b.posture_kd);
+  // the only difference is the sole margin, which is not a derived gain
+  EXPECT_EQ(a.sole_margin, 0.95);
+  EXPECT_EQ(b.sole_margin, control::FindBuiltinPreset("qp").sole_margin);
+  // what was derived and what was set
+  EXPECT_EQ(derived.derived_fields().size(), control::DerivedGainFields().size());
+  EXPECT_EQ(tuned.derived_fields(),
+            (std::vector<std::string>{"foot_hold_kp", "foot_hold_kd", "posture_kp", "posture_kd"}));
+  // Dodo's scale is the derivation's reference (to its 6 printed digits)
+  EXPECT_NEAR(tuned.scale().mass, control::DodoScale().mass, 1e-6 * control::DodoScale().mass);
+  EXPECT_NEAR(tuned.scale().com_height, control::DodoScale().com_height, 1e-5 * 0.378);
 }
 
 }  // namespace

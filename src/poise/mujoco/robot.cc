@@ -1,7 +1,10 @@
 #include "poise/mujoco/robot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "poise/mujoco/foot_geometry.h"
 
 namespace poise::mujoco {
 
@@ -29,7 +32,13 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
   model_ = LoadModel(config_.model_path);
   const mjModel* m = model_.get();
 
-  // floating base: a body with a free joint
+  // floating base: a body with a free joint (default: the body of the model's first joint)
+  if (config_.base_body.empty()) {
+    if (m->njnt < 1 || m->jnt_type[0] != mjJNT_FREE) {
+      Fail(config_, "base", "not given, and the model's first joint is not a free joint");
+    }
+    config_.base_body = Name(m, mjOBJ_BODY, m->jnt_bodyid[0]);
+  }
   base_body_ = mj_name2id(m, mjOBJ_BODY, config_.base_body.c_str());
   if (base_body_ < 0) Fail(config_, "base", "no body named '" + config_.base_body + "' in the model");
   const int jnt = m->body_jntadr[base_body_];
@@ -40,8 +49,23 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
     Fail(config_, "base", "the free joint of '" + config_.base_body + "' must be the model's first joint");
   }
 
-  key_ = mj_name2id(m, mjOBJ_KEY, config_.keyframe.c_str());
-  if (key_ < 0) Fail(config_, "keyframe", "no keyframe named '" + config_.keyframe + "' in the model");
+  // standing keyframe (default: the first key, or qpos0 set on the floor)
+  if (config_.keyframe.empty()) {
+    key_ = m->nkey > 0 ? 0 : -1;
+  } else {
+    key_ = mj_name2id(m, mjOBJ_KEY, config_.keyframe.c_str());
+    if (key_ < 0) Fail(config_, "keyframe", "no keyframe named '" + config_.keyframe + "' in the model");
+  }
+  standing_qpos_ = key_ >= 0 ? Eigen::Map<const Eigen::VectorXd>(m->key_qpos + key_ * m->nq, m->nq)
+                             : Eigen::Map<const Eigen::VectorXd>(m->qpos0, m->nq);
+  DataPtr data = MakeData(m);
+  if (key_ < 0) {
+    mj_resetData(m, data.get());
+    mj_forward(m, data.get());
+    // the lowest collision point on the floor at z = 0
+    standing_qpos_(2) -= LowestCollisionPoint(m, data.get());
+  }
+  ResetToKeyframe(data.get());
 
   // gravity must point down the world z axis
   const Eigen::Vector3d g(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
@@ -70,7 +94,7 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
   info_.ctrl_min.resize(info_.nu);
   info_.ctrl_max.resize(info_.nu);
   info_.q_home.resize(info_.nu);
-  const mjtNum* key_qpos = m->key_qpos + key_ * m->nq;
+  const mjtNum* key_qpos = standing_qpos_.data();
   for (int k = 0; k < info_.nu; ++k) {
     const int a = ids[k];
     const std::string name = Name(m, mjOBJ_ACTUATOR, a);
@@ -82,6 +106,12 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
       Fail(config_, "actuators", "actuator '" + name + "' drives a joint that is not a hinge or slide");
     }
     // a torque motor: ctrl * gain, no bias, no activation dynamics
+    if (m->actuator_biastype[a] == mjBIAS_AFFINE && m->actuator_biasprm[a * mjNBIAS + 1] < 0) {
+      Fail(config_, "actuators",
+           "actuator '" + name + "' is not a torque motor but a position servo (kp = " +
+               std::to_string(-m->actuator_biasprm[a * mjNBIAS + 1]) +
+               "); poise drives joint torques: use a model with <motor> actuators");
+    }
     if (m->actuator_dyntype[a] != mjDYN_NONE || m->actuator_gaintype[a] != mjGAIN_FIXED ||
         m->actuator_biastype[a] != mjBIAS_NONE || m->actuator_gainprm[a * mjNGAIN] != 1.0) {
       Fail(config_, "actuators",
@@ -105,25 +135,35 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
   }
   actuator_ids_ = ids;
 
-  // contacts: sites on feet with collision geometry
+  // contacts: sites or bodies on feet with collision geometry
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_WB(data->xmat + 9 * base_body_);
   foot_of_body_.assign(m->nbody, -1);
   for (size_t i = 0; i < config_.contacts.size(); ++i) {
     const ContactConfig& cc = config_.contacts[i];
-    const std::string key = "contacts[" + std::to_string(i) + "].site";
-    const int site = mj_name2id(m, mjOBJ_SITE, cc.site.c_str());
-    if (site < 0) Fail(config_, key, "no site named '" + cc.site + "' in the model");
-    const int foot = m->site_bodyid[site];
+    const bool by_site = !cc.site.empty();
+    const std::string key = "contacts[" + std::to_string(i) + (by_site ? "].site" : "].body");
+    int site = -1;
+    int foot = -1;
+    if (by_site) {
+      site = mj_name2id(m, mjOBJ_SITE, cc.site.c_str());
+      if (site < 0) Fail(config_, key, "no site named '" + cc.site + "' in the model");
+      foot = m->site_bodyid[site];
+    } else {
+      foot = mj_name2id(m, mjOBJ_BODY, cc.body.c_str());
+      if (foot < 0) Fail(config_, key, "no body named '" + cc.body + "' in the model");
+    }
+    const std::string element = by_site ? "site '" + cc.site + "'" : "body '" + cc.body + "'";
     if (!InSubtree(m, foot, base_body_) || foot == base_body_) {
-      Fail(config_, key, "site '" + cc.site + "' is not on a limb of base '" + config_.base_body + "'");
+      Fail(config_, key, element + " is not on a limb of base '" + config_.base_body + "'");
     }
     double mu = 0;
     for (int gid = 0; gid < m->ngeom; ++gid) {
       if (!InSubtree(m, m->geom_bodyid[gid], foot)) continue;
-      if (m->geom_contype[gid] == 0 && m->geom_conaffinity[gid] == 0) continue;
-      mu = std::max(mu, m->geom_friction[3 * gid]);
+      if (!IsCollisionGeom(m, gid)) continue;
+      mu = std::max(mu, GeomFriction(m, gid));
     }
     if (mu <= 0) {
-      Fail(config_, key, "site '" + cc.site + "' is on body '" + Name(m, mjOBJ_BODY, foot) +
+      Fail(config_, key, element + " is on body '" + Name(m, mjOBJ_BODY, foot) +
                              "', which has no collision geometry with friction");
     }
     for (int b = 0; b < m->nbody; ++b) {
@@ -134,23 +174,129 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
       }
       foot_of_body_[b] = static_cast<int>(i);
     }
+    // the contact frame in the foot frame, and the sole: given or derived from the geoms
+    double length = cc.length, width = cc.width;
+    if (by_site) {
+      p_FC_.emplace_back(Eigen::Map<const Eigen::Vector3d>(m->site_pos + 3 * site));
+      const mjtNum* q = m->site_quat + 4 * site;
+      R_FC_.push_back(Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix());
+      if (length <= 0) {
+        const Eigen::Vector3d p_WC(data->site_xpos + 3 * site);
+        const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_WC(data->site_xmat + 9 * site);
+        const SoleGeometry sole = SoleAroundFrame(m, data.get(), foot, p_WC, R_WC);
+        length = sole.length;
+        width = sole.width;
+      }
+    } else {
+      const SoleGeometry sole = DeriveSole(m, data.get(), foot, R_WB.col(0));
+      p_FC_.push_back(sole.p_FC);
+      R_FC_.push_back(sole.R_FC);
+      if (length <= 0) {
+        length = sole.length;
+        width = sole.width;
+      }
+    }
+    if (length <= 0 || width <= 0) {
+      Fail(config_, key.substr(0, key.rfind('.')) + ".sole",
+           "the sole derived from the collision geoms of " + element + " is " +
+               std::to_string(length) + " x " + std::to_string(width) +
+               " m: not an area (a point or line foot); give sole: [length, width]");
+    }
     contact_sites_.push_back(site);
     foot_bodies_.push_back(foot);
     control::ContactInfo ci;
     ci.name = cc.name;
     ci.sole.mu = mu;
-    ci.sole.half_length = 0.5 * cc.length;
-    ci.sole.half_width = 0.5 * cc.width;
+    ci.sole.half_length = 0.5 * length;
+    ci.sole.half_width = 0.5 * width;
     info_.contacts.push_back(ci);
   }
 
   info_.mass = m->body_subtreemass[base_body_];
   info_.gravity = g.norm();
+
+  // the qp preset's default gains from the model's size, where the config sets none
+  scale_ = MeasureScale(data.get());
+  for (control::Preset& p : config_.presets) {
+    if (p.name != control::kDefaultPreset) continue;
+    const std::set<std::string>& set_by_config = config_.overrides[p.name];
+    for (const std::string& f : control::DerivedGainFields()) {
+      if (!set_by_config.count(f)) derived_fields_.push_back(f);
+    }
+    try {
+      control::CopyGainFields(control::DeriveGains(scale_, p), derived_fields_, &p);
+      control::ValidatePreset(p);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(config_.config_path + ": presets." + p.name + ": " + e.what());
+    }
+  }
+}
+
+control::ModelScale Robot::MeasureScale(mjData* d) const {
+  const mjModel* m = model_.get();
+  control::ModelScale s;
+  s.mass = m->body_subtreemass[base_body_];
+  s.gravity = info_.gravity;
+  const Eigen::Vector3d com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * base_body_);
+  // COM height above the mean contact frame origin
+  double ground = 0;
+  for (size_t i = 0; i < p_FC_.size(); ++i) ground += ContactPosition(d, static_cast<int>(i)).z();
+  ground /= static_cast<double>(std::max<size_t>(1, p_FC_.size()));
+  s.com_height = com.z() - ground;
+  // rotational inertia about the COM: sum of each body's inertia and its parallel-axis term
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+  for (int b = 1; b < m->nbody; ++b) {
+    if (!InSubtree(m, b, base_body_)) continue;
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R(d->ximat + 9 * b);
+    const Eigen::Vector3d diag(m->body_inertia + 3 * b);
+    const Eigen::Vector3d r = Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * b) - com;
+    I += R * diag.asDiagonal() * R.transpose() +
+         m->body_mass[b] * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+  }
+  s.rotational_inertia = 0.5 * (I(0, 0) + I(1, 1));
+  // leg inertia: mean M_ii of the actuated joints between the base and a foot
+  Eigen::MatrixXd M(m->nv, m->nv);
+  mj_fullM(m, M.data(), d->qM);
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; k < info_.nu; ++k) {
+    const int dof = info_.actuated_dof[k];
+    const int body = m->dof_bodyid[dof];
+    bool on_leg = false;
+    for (const int foot : foot_bodies_) on_leg = on_leg || InSubtree(m, foot, body);
+    if (!on_leg) continue;
+    sum += M(dof, dof);
+    ++n;
+  }
+  s.leg_inertia = n > 0 ? sum / n : 0;
+  return s;
+}
+
+Eigen::Vector3d Robot::ContactPosition(const mjData* d, int i) const {
+  if (contact_sites_.size() > static_cast<size_t>(i) && contact_sites_[i] >= 0) {
+    return Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * contact_sites_[i]);
+  }
+  const int b = foot_bodies_[i];
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_WF(d->xmat + 9 * b);
+  return Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * b) + R_WF * p_FC_[i];
+}
+
+Eigen::Matrix3d Robot::ContactRotation(const mjData* d, int i) const {
+  if (contact_sites_.size() > static_cast<size_t>(i) && contact_sites_[i] >= 0) {
+    return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * contact_sites_[i]);
+  }
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_WF(d->xmat + 9 * foot_bodies_[i]);
+  return R_WF * R_FC_[i];
 }
 
 void Robot::ResetToKeyframe(mjData* d, const mjModel* m) const {
   if (m == nullptr) m = model_.get();
-  mj_resetDataKeyframe(m, d, key_);
+  if (key_ >= 0) {
+    mj_resetDataKeyframe(m, d, key_);
+  } else {
+    mj_resetData(m, d);
+    for (int i = 0; i < m->nq; ++i) d->qpos[i] = standing_qpos_(i);
+  }
   mj_forward(m, d);
 }
 
@@ -183,9 +329,19 @@ void Robot::ExtractState(mjData* d, control::RobotState* s) const {
   for (size_t i = 0; i < contact_sites_.size(); ++i) {
     const int site = contact_sites_[i];
     control::ContactState& c = s->contacts[i];
-    c.p_WC = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
-    c.R_WC = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
-    mj_jacSite(m, d, c.J_WC.data(), c.J_WC.data() + 3 * nv, site);
+    if (site >= 0) {
+      c.p_WC = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
+      c.R_WC = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
+      mj_jacSite(m, d, c.J_WC.data(), c.J_WC.data() + 3 * nv, site);
+    } else {
+      // a derived frame: a point fixed on the foot body
+      const int b = foot_bodies_[i];
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WF(d->xmat + 9 * b);
+      c.p_WC.noalias() = R_WF * p_FC_[i];
+      c.p_WC += Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * b);
+      c.R_WC.noalias() = R_WF * R_FC_[i];
+      mj_jac(m, d, c.J_WC.data(), c.J_WC.data() + 3 * nv, c.p_WC.data(), b);
+    }
   }
 }
 
@@ -221,7 +377,7 @@ void Robot::MeasureContactWrenches(const mjData* d, Eigen::VectorXd* wrenches,
       tq = -tq;
     }
     const Eigen::Vector3d p(con.pos[0], con.pos[1], con.pos[2]);
-    const Eigen::Vector3d o = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * contact_sites_[foot]);
+    const Eigen::Vector3d o = ContactPosition(d, foot);
     wrenches->segment<3>(6 * foot) += f;
     wrenches->segment<3>(6 * foot + 3) += (p - o).cross(f) + tq;
     if (contact_points) ++(*contact_points)(foot);

@@ -2,6 +2,7 @@
 // The MuJoCo adapter: a loaded model with its robot config resolved to ids, and the
 // translation between mjData and the controller's RobotState / Command.
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include <mujoco/mujoco.h>
 
 #include "poise/control/balance_controller.h"
+#include "poise/control/model_gains.h"
 #include "poise/control/robot_state.h"
 #include "poise/mujoco/model.h"
 #include "poise/mujoco/robot_config.h"
@@ -26,9 +28,25 @@ class Robot {
   const RobotConfig& config() const { return config_; }
   const control::RobotInfo& info() const { return info_; }
   int base_body() const { return base_body_; }
+  // Site id of each contact, or -1 for a contact whose frame was derived from its foot's
+  // geoms (contacts given by body).
   const std::vector<int>& contact_sites() const { return contact_sites_; }
-  // Body ids of each contact's foot (the site's body).
+  // Body ids of each contact's foot (the site's body, or the contact's body).
   const std::vector<int>& foot_bodies() const { return foot_bodies_; }
+  // Each contact frame's pose in its foot body's frame: origin (m) and rotation.
+  const std::vector<Eigen::Vector3d>& p_FootContact() const { return p_FC_; }
+  const std::vector<Eigen::Matrix3d>& R_FootContact() const { return R_FC_; }
+  // Contact frame i's origin and rotation in W from d's kinematics.
+  Eigen::Vector3d ContactPosition(const mjData* d, int i) const;
+  Eigen::Matrix3d ContactRotation(const mjData* d, int i) const;
+  // The keyframe the robot stands in: its id, or -1 when the model has none and qpos0
+  // set on the floor is used; and its qpos (nq).
+  int keyframe() const { return key_; }
+  const Eigen::VectorXd& standing_qpos() const { return standing_qpos_; }
+  // The quantities the qp preset's default gains are derived from (model_gains.h), and the
+  // fields of the qp preset that were derived (not set by the config).
+  const control::ModelScale& scale() const { return scale_; }
+  const std::vector<std::string>& derived_fields() const { return derived_fields_; }
   // Index of the contact whose foot (the site's body and its subtree) holds the body, or -1.
   int FootOfBody(int body) const { return foot_of_body_[body]; }
   // Actuator id (in the model) of each controlled actuator, (nu).
@@ -55,6 +73,9 @@ class Robot {
                               Eigen::VectorXi* contact_points = nullptr) const;
 
  private:
+  // The model's size at the keyframe (d) for the derived gains.
+  control::ModelScale MeasureScale(mjData* d) const;
+
   RobotConfig config_;
   ModelPtr model_;
   control::RobotInfo info_;
@@ -64,6 +85,11 @@ class Robot {
   std::vector<int> foot_bodies_;
   std::vector<int> actuator_ids_;
   std::vector<int> foot_of_body_;  // (nbody) contact index whose foot subtree holds the body
+  std::vector<Eigen::Vector3d> p_FC_;
+  std::vector<Eigen::Matrix3d> R_FC_;
+  Eigen::VectorXd standing_qpos_;
+  control::ModelScale scale_;
+  std::vector<std::string> derived_fields_;
 };
 
 }  // namespace poise::mujoco

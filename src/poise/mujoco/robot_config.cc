@@ -104,17 +104,28 @@ class Reader {
   std::string file_;
 };
 
-// Replaces ${VAR} by the environment variable VAR; an unset variable is an error.
+// Replaces ${VAR} by the environment variable VAR, and ${VAR:-default} by VAR or, when
+// VAR is unset or empty, by default; an unset variable without a default is an error.
 std::string ExpandEnv(const Reader& r, const std::string& key, const std::string& s) {
   std::string out;
   for (size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '$' && i + 1 < s.size() && s[i + 1] == '{') {
       const size_t end = s.find('}', i);
       if (end == std::string::npos) r.Fail(key, "unterminated ${ in '" + s + "'");
-      const std::string var = s.substr(i + 2, end - i - 2);
+      std::string var = s.substr(i + 2, end - i - 2);
+      const size_t dash = var.find(":-");
+      const bool has_default = dash != std::string::npos;
+      const std::string fallback = has_default ? var.substr(dash + 2) : "";
+      if (has_default) var = var.substr(0, dash);
+      if (var.empty()) r.Fail(key, "empty variable name in '" + s + "'");
       const char* value = std::getenv(var.c_str());
-      if (!value) r.Fail(key, "environment variable " + var + " is not set");
-      out += value;
+      if (value && *value) {
+        out += value;
+      } else if (has_default) {
+        out += fallback;
+      } else {
+        r.Fail(key, "environment variable " + var + " is not set");
+      }
       i = end;
     } else {
       out += s[i];
@@ -124,12 +135,13 @@ std::string ExpandEnv(const Reader& r, const std::string& key, const std::string
 }
 
 void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::string& where,
-                          control::Preset* p) {
+                          control::Preset* p, std::set<std::string>* set_fields) {
   r.CheckKeys(node, where,
               {"K_t", "D_t", "K_r", "D_r", "Q", "alpha", "mu", "friction_margin",
                "sole_margin", "dcm_gain", "joint_damping", "torque_mapping", "foot_hold_kp",
                "foot_hold_kd", "posture_kp", "posture_kd", "qp_max_iterations",
                "push_observer_gain", "torque_limits", "tangential_weight"});
+  for (const auto& kv : node) set_fields->insert(kv.first.as<std::string>());
   if (node["torque_limits"]) p->torque_limits = r.Bool(node["torque_limits"], where + ".torque_limits");
   if (node["K_t"]) p->K_t = r.Gains(node["K_t"], where + ".K_t", 3);
   if (node["D_t"]) p->D_t = r.Gains(node["D_t"], where + ".D_t", 3);
@@ -231,8 +243,8 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
                                   ? fs::path(model)
                                   : fs::path(path).parent_path() / model;
   c.model_path = model_path.lexically_normal().string();
-  c.keyframe = r.String(root["keyframe"], "keyframe");
-  c.base_body = r.String(root["base"], "base");
+  if (root["keyframe"]) c.keyframe = r.String(root["keyframe"], "keyframe");
+  if (root["base"]) c.base_body = r.String(root["base"], "base");
 
   if (const YAML::Node acts = root["actuators"]) {
     if (!acts.IsSequence()) r.Fail("actuators", "expected a list of actuator names");
@@ -248,18 +260,23 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
   for (size_t i = 0; i < contacts.size(); ++i) {
     const std::string where = "contacts[" + std::to_string(i) + "]";
     const YAML::Node n = contacts[i];
-    r.CheckKeys(n, where, {"name", "site", "sole"});
+    r.CheckKeys(n, where, {"name", "site", "body", "sole"});
     ContactConfig cc;
     cc.name = r.String(n["name"], where + ".name");
-    cc.site = r.String(n["site"], where + ".site");
-    const YAML::Node sole = n["sole"];
-    if (!sole || !sole.IsSequence() || sole.size() != 2) {
-      r.Fail(where + ".sole", "expected [length, width] in metres");
-    }
-    cc.length = r.Positive(sole[0], where + ".sole[0] (length)");
-    cc.width = r.Positive(sole[1], where + ".sole[1] (width)");
-    if (cc.length > kLargestSole || cc.width > kLargestSole) {
-      r.Fail(where + ".sole", "a sole side above 2 m (sizes are in metres)");
+    if (n["site"] && n["body"]) r.Fail(where, "give either site or body, not both");
+    if (!n["site"] && !n["body"]) r.Fail(where, "expected a site or a body");
+    if (n["site"]) cc.site = r.String(n["site"], where + ".site");
+    if (n["body"]) cc.body = r.String(n["body"], where + ".body");
+    // the sole is optional: without it, it is derived from the foot's collision geoms
+    if (const YAML::Node sole = n["sole"]) {
+      if (!sole.IsSequence() || sole.size() != 2) {
+        r.Fail(where + ".sole", "expected [length, width] in metres");
+      }
+      cc.length = r.Positive(sole[0], where + ".sole[0] (length)");
+      cc.width = r.Positive(sole[1], where + ".sole[1] (width)");
+      if (cc.length > kLargestSole || cc.width > kLargestSole) {
+        r.Fail(where + ".sole", "a sole side above 2 m (sizes are in metres)");
+      }
     }
     for (const ContactConfig& other : c.contacts) {
       if (other.name == cc.name) r.Fail(where + ".name", "duplicate contact '" + cc.name + "'");
@@ -267,6 +284,8 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
     c.contacts.push_back(cc);
   }
 
+  // without a settle section, balancing starts at the keyframe (no joint PD phase)
+  if (!root["settle"]) c.settle.duration = 0;
   if (const YAML::Node s = root["settle"]) {
     r.CheckKeys(s, "settle", {"duration", "kp", "kd"});
     if (s["duration"]) c.settle.duration = r.NonNegative(s["duration"], "settle.duration");
@@ -285,7 +304,7 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
         if (p.name == name) target = &p;
       }
       if (!target) r.Fail("presets." + name, "no built-in preset of that name");
-      ApplyPresetOverrides(r, kv.second, "presets." + name, target);
+      ApplyPresetOverrides(r, kv.second, "presets." + name, target, &c.overrides[name]);
     }
   }
   if (root["default_preset"]) {

@@ -3,6 +3,8 @@
 // floating base, which sites are the foot contacts, the sole sizes, the actuators and the
 // gains. Nothing about a particular robot is compiled into poise.
 
+#include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,23 +20,29 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One foot contact: a site (its frame is the contact frame), or a body whose contact frame
+// poise derives from the body's collision geoms at the standing keyframe (foot_geometry.h).
 struct ContactConfig {
   std::string name;     // contact name, e.g. "left"
-  std::string site;     // MJCF site at the sole centre, z axis along the sole normal
-  double length = 0;    // sole size along the site's x axis, m
-  double width = 0;     // sole size along the site's y axis, m
+  std::string site;     // MJCF site at the sole centre, z axis along the sole normal, or
+  std::string body;     // the foot body (exactly one of site and body is set)
+  double length = 0;    // sole size along the frame's x axis, m (0 = derived from the geoms)
+  double width = 0;     // sole size along the frame's y axis, m (0 = derived from the geoms)
 };
 
 struct RobotConfig {
   std::string config_path;                 // the YAML file
   std::string name;                        // robot name (default: the file's stem)
   std::string model_path;                  // resolved model file
-  std::string keyframe;                    // standing keyframe name
-  std::string base_body;                   // floating base body (has the free joint)
+  std::string keyframe;                    // standing keyframe name (empty = the first key,
+                                           // or qpos0 set on the floor if there is none)
+  std::string base_body;                   // floating base body (empty = the free joint's)
   std::vector<std::string> actuators;      // torque actuators to drive; empty = all
   std::vector<ContactConfig> contacts;     // foot contacts
-  control::SettleConfig settle;
+  control::SettleConfig settle;            // without a settle section: duration 0
   std::vector<control::Preset> presets;    // the built-in presets with this robot's overrides
+  // per preset name, the fields the config sets (they win over model-derived defaults)
+  std::map<std::string, std::set<std::string>> overrides;
   std::string default_preset = control::kDefaultPreset;
 };
 

@@ -15,8 +15,8 @@ namespace {
 // The point between the contact frames at the keyframe (where the feet touch the floor).
 Eigen::Vector3d FeetCentre(const mujoco::Robot& robot, const mjData* d) {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const int site : robot.contact_sites()) {
-    c += Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
+  for (size_t i = 0; i < robot.contact_sites().size(); ++i) {
+    c += robot.ContactPosition(d, static_cast<int>(i));
   }
   return c / static_cast<double>(robot.contact_sites().size());
 }

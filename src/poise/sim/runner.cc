@@ -163,7 +163,7 @@ MetricsTracker::Tick Runner::TrueTick() {
   t.tilt_from_vertical_deg = RadToDeg(math::TiltAngle(q));
   t.base_height = d->xpos[3 * base + 2];
   for (size_t i = 0; i < robot_.contact_sites().size(); ++i) {
-    contact_positions_[i] = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * robot_.contact_sites()[i]);
+    contact_positions_[i] = robot_.ContactPosition(d, static_cast<int>(i));
   }
   t.contact_positions = &contact_positions_;
   return t;

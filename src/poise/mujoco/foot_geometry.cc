@@ -1,0 +1,217 @@
+#include "poise/mujoco/foot_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace poise::mujoco {
+
+namespace {
+
+// Support points within this height of the lowest one belong to the sole, m: the spread of
+// a flat sole's points is rounding; a rounded heel or a toe clearly above it is excluded.
+constexpr double kSoleTolerance = 0.002;
+// Rim points sampled per cylinder end.
+constexpr int kRimPoints = 16;
+
+using RowMajor3d = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+
+bool InSubtree(const mjModel* m, int body, int root) {
+  for (int b = body; b > 0; b = m->body_parentid[b]) {
+    if (b == root) return true;
+  }
+  return root == 0;
+}
+
+bool Collides(const mjModel* m, int g) { return IsCollisionGeom(m, g); }
+
+// Points of geom g (in W) that bound it from below; appended to *out.
+void SupportPoints(const mjModel* m, const mjData* d, int g, std::vector<Eigen::Vector3d>* out) {
+  const Eigen::Vector3d c = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
+  const Eigen::Matrix3d R = Eigen::Map<const RowMajor3d>(d->geom_xmat + 9 * g);
+  const double* size = m->geom_size + 3 * g;
+  const Eigen::Vector3d down(0, 0, -1);
+  switch (m->geom_type[g]) {
+    case mjGEOM_BOX:
+      for (int i = 0; i < 8; ++i) {
+        const Eigen::Vector3d corner((i & 1 ? 1 : -1) * size[0], (i & 2 ? 1 : -1) * size[1],
+                                     (i & 4 ? 1 : -1) * size[2]);
+        out->push_back(c + R * corner);
+      }
+      break;
+    case mjGEOM_SPHERE:
+      out->push_back(c + size[0] * down);
+      break;
+    case mjGEOM_ELLIPSOID:
+      // the lowest point of the bounding sphere of its largest semi-axis
+      out->push_back(c + std::max({size[0], size[1], size[2]}) * down);
+      break;
+    case mjGEOM_CAPSULE:
+      for (int s : {-1, 1}) out->push_back(c + s * size[1] * R.col(2) + size[0] * down);
+      break;
+    case mjGEOM_CYLINDER:
+      for (int s : {-1, 1}) {
+        for (int k = 0; k < kRimPoints; ++k) {
+          const double a = 2 * M_PI * k / kRimPoints;
+          out->push_back(c + s * size[1] * R.col(2) +
+                         size[0] * (std::cos(a) * R.col(0) + std::sin(a) * R.col(1)));
+        }
+      }
+      break;
+    case mjGEOM_MESH: {
+      const int mesh = m->geom_dataid[g];
+      const float* v = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
+      for (int k = 0; k < m->mesh_vertnum[mesh]; ++k) {
+        out->push_back(c + R * Eigen::Vector3d(v[3 * k], v[3 * k + 1], v[3 * k + 2]));
+      }
+      break;
+    }
+    default:
+      break;  // planes and height fields are not foot geometry
+  }
+}
+
+struct FootPoints {
+  std::vector<Eigen::Vector3d> points;
+  int lowest_geom = -1;
+};
+
+FootPoints CollectPoints(const mjModel* m, const mjData* d, int foot_body) {
+  FootPoints f;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!Collides(m, g) || !InSubtree(m, m->geom_bodyid[g], foot_body)) continue;
+    const size_t first = f.points.size();
+    SupportPoints(m, d, g, &f.points);
+    for (size_t k = first; k < f.points.size(); ++k) {
+      if (f.points[k].z() < lowest) {
+        lowest = f.points[k].z();
+        f.lowest_geom = g;
+      }
+    }
+  }
+  return f;
+}
+
+// The column of R nearest to v (largest |dot|), and the sign that points it along v.
+int NearestAxis(const Eigen::Matrix3d& R, const Eigen::Vector3d& v, int skip, double* sign) {
+  int best = -1;
+  double best_dot = -1;
+  for (int i = 0; i < 3; ++i) {
+    if (i == skip) continue;
+    const double dot = R.col(i).dot(v);
+    if (std::abs(dot) > best_dot) {
+      best_dot = std::abs(dot);
+      best = i;
+      *sign = dot >= 0 ? 1.0 : -1.0;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+SoleGeometry DeriveSole(const mjModel* m, const mjData* d, int foot_body,
+                        const Eigen::Vector3d& heading) {
+  SoleGeometry s;
+  const FootPoints f = CollectPoints(m, d, foot_body);
+  if (f.points.empty()) return s;
+  // reference frame: the lowest geom's if a box, else the foot body's
+  const Eigen::Matrix3d R_WF = Eigen::Map<const RowMajor3d>(d->xmat + 9 * foot_body);
+  const Eigen::Vector3d x_WF = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * foot_body);
+  const Eigen::Matrix3d R_ref =
+      m->geom_type[f.lowest_geom] == mjGEOM_BOX
+          ? Eigen::Matrix3d(Eigen::Map<const RowMajor3d>(d->geom_xmat + 9 * f.lowest_geom))
+          : R_WF;
+  // z: the reference axis nearest to W's z; x: the remaining one nearest to the heading
+  double sz = 1, sx = 1;
+  const int iz = NearestAxis(R_ref, Eigen::Vector3d::UnitZ(), -1, &sz);
+  const int ix = NearestAxis(R_ref, heading, iz, &sx);
+  Eigen::Matrix3d R_WC;
+  R_WC.col(2) = sz * R_ref.col(iz);
+  R_WC.col(0) = sx * R_ref.col(ix);
+  R_WC.col(1) = R_WC.col(2).cross(R_WC.col(0));
+  // the lowest points along the normal, and their bounding rectangle
+  double h_min = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : f.points) h_min = std::min(h_min, R_WC.col(2).dot(p));
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  double z_min = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : f.points) {
+    if (R_WC.col(2).dot(p) > h_min + kSoleTolerance) continue;
+    const Eigen::Vector2d xy(R_WC.col(0).dot(p), R_WC.col(1).dot(p));
+    lo = lo.cwiseMin(xy);
+    hi = hi.cwiseMax(xy);
+    z_min = std::min(z_min, p.z());
+    ++s.points;
+  }
+  const Eigen::Vector2d mid = 0.5 * (lo + hi);
+  const Eigen::Vector3d p_WC = mid.x() * R_WC.col(0) + mid.y() * R_WC.col(1) + h_min * R_WC.col(2);
+  s.p_FC = R_WF.transpose() * (p_WC - x_WF);
+  s.R_FC = R_WF.transpose() * R_WC;
+  s.length = hi.x() - lo.x();
+  s.width = hi.y() - lo.y();
+  s.lowest_z = z_min;
+  s.tilt_deg = std::acos(std::clamp(R_WC(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
+  return s;
+}
+
+SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
+                             const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC) {
+  SoleGeometry s;
+  const FootPoints f = CollectPoints(m, d, foot_body);
+  if (f.points.empty()) return s;
+  const Eigen::Matrix3d R_WF = Eigen::Map<const RowMajor3d>(d->xmat + 9 * foot_body);
+  const Eigen::Vector3d x_WF = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * foot_body);
+  double h_min = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : f.points) h_min = std::min(h_min, R_WC.col(2).dot(p - p_WC));
+  Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Zero();
+  double z_min = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : f.points) {
+    if (R_WC.col(2).dot(p - p_WC) > h_min + kSoleTolerance) continue;
+    const Eigen::Vector2d xy(R_WC.col(0).dot(p - p_WC), R_WC.col(1).dot(p - p_WC));
+    lo = lo.cwiseMin(xy);
+    hi = hi.cwiseMax(xy);
+    z_min = std::min(z_min, p.z());
+    ++s.points;
+  }
+  s.p_FC = R_WF.transpose() * (p_WC - x_WF);
+  s.R_FC = R_WF.transpose() * R_WC;
+  s.length = 2 * std::min(-lo.x(), hi.x());
+  s.width = 2 * std::min(-lo.y(), hi.y());
+  s.lowest_z = z_min;
+  s.tilt_deg = std::acos(std::clamp(R_WC(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
+  return s;
+}
+
+bool IsCollisionGeom(const mjModel* m, int g) {
+  if (m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0) return true;
+  for (int p = 0; p < m->npair; ++p) {
+    if (m->pair_geom1[p] == g || m->pair_geom2[p] == g) return true;
+  }
+  return false;
+}
+
+double GeomFriction(const mjModel* m, int g) {
+  double mu = -1;
+  for (int p = 0; p < m->npair; ++p) {
+    if (m->pair_geom1[p] == g || m->pair_geom2[p] == g) mu = std::max(mu, m->pair_friction[5 * p]);
+  }
+  return mu >= 0 ? mu : m->geom_friction[3 * g];
+}
+
+double LowestCollisionPoint(const mjModel* m, const mjData* d) {
+  std::vector<Eigen::Vector3d> points;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] == 0 || !Collides(m, g)) continue;
+    SupportPoints(m, d, g, &points);
+  }
+  double z = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : points) z = std::min(z, p.z());
+  return z;
+}
+
+}  // namespace poise::mujoco

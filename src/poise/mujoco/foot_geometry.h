@@ -1,0 +1,49 @@
+#pragma once
+// Sole geometry from a foot's collision geoms: the contact frame and the sole rectangle
+// poise uses when a robot config names a foot body instead of a site, or leaves out the
+// sole size.
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+namespace poise::mujoco {
+
+struct SoleGeometry {
+  Eigen::Vector3d p_FC = Eigen::Vector3d::Zero();       // contact frame origin in the foot frame
+  Eigen::Matrix3d R_FC = Eigen::Matrix3d::Identity();   // contact frame axes in the foot frame
+  double length = 0;  // sole size along the contact frame's x axis, m
+  double width = 0;   // along its y axis, m
+  int points = 0;     // support points the rectangle spans
+  double lowest_z = 0;   // height in W of the lowest support point at d, m
+  double tilt_deg = 0;   // angle of the sole normal from W's z at d
+};
+
+// The collision geoms of the foot body's subtree (contype or conaffinity set) give support
+// points at d (boxes: corners; spheres, capsules: their lowest points; cylinders: rim
+// points; meshes: vertices). The sole normal is the axis of the reference frame nearest
+// to W's z at d, where the reference is the lowest geom's frame if it is a box and the
+// foot body's frame otherwise. The support points within 2 mm of the lowest along that
+// normal form the sole; its bounding rectangle, with x the axis nearest to heading (a
+// unit vector in W, normally the base's x axis), gives the frame (origin at the
+// rectangle's centre, on the sole plane) and the size. d must have current kinematics.
+// Returns points = 0 when the foot has no collision geometry.
+SoleGeometry DeriveSole(const mjModel* m, const mjData* d, int foot_body,
+                        const Eigen::Vector3d& heading);
+
+// The sole rectangle centred on a given frame (a site at the sole centre, z the normal):
+// twice the smaller of the support points' extents on either side of the origin, so the
+// rectangle lies inside the sole.
+SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
+                             const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC);
+
+// Whether geom g collides: contype or conaffinity set, or named in an explicit <pair>.
+bool IsCollisionGeom(const mjModel* m, int g);
+// Its sliding friction coefficient: the largest of the <pair>s naming it, if any, else the
+// geom's own.
+double GeomFriction(const mjModel* m, int g);
+
+// The height in W of the lowest point of the robot's collision geoms (those of bodies
+// other than the world), at d.
+double LowestCollisionPoint(const mjModel* m, const mjData* d);
+
+}  // namespace poise::mujoco
