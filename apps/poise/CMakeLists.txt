@@ -1,5 +1,5 @@
 add_executable(poise main.cc run_command.cc push_limit_command.cc sweep_command.cc plot_command.cc
-  fault_command.cc gnuplot.cc)
+  fault_command.cc robot_command.cc gnuplot.cc)
 target_compile_options(poise PRIVATE ${POISE_WARNINGS})
 target_compile_definitions(poise PRIVATE POISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(poise PRIVATE poise::sim CLI11::CLI11 fmt::fmt)

@@ -13,6 +13,7 @@ namespace poise::app {
 
 // Exit codes: 0 done, 1 the run itself reports a failure, 2 bad input.
 inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 
 // The robot config used when --robot is not given.
@@ -25,6 +26,8 @@ void AddPushLimitCommand(CLI::App& app, std::function<int()>* action);
 void AddPushSweepCommand(CLI::App& app, std::function<int()>* action);
 void AddPlotCommand(CLI::App& app, std::function<int()>* action);
 void AddFaultMatrixCommand(CLI::App& app, std::function<int()>* action);
+// `poise robot check` and `poise robot init`.
+void AddRobotCommand(CLI::App& app, std::function<int()>* action);
 // A progress bar on stderr: [####....] done/total.
 void PrintProgress(int done, int total);
 

@@ -42,7 +42,7 @@ int RunFaultMatrix(const MatrixArgs& a) {
   const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.limit.robot);
   const mujoco::Robot robot(config);
   const control::Preset preset =
-      mujoco::FindPreset(config, a.preset.empty() ? config.default_preset : a.preset);
+      mujoco::FindPreset(robot.config(), a.preset.empty() ? config.default_preset : a.preset);
   std::vector<sim::FaultCase> cases = {{"none (nominal)", sim::Faults{}}};
   for (const sim::FaultCase& c : sim::StandardFaultCases()) cases.push_back(c);
   const std::vector<Direction> dirs = {{"+x", Eigen::Vector3d::UnitX()},

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   poise::app::AddPushSweepCommand(app, &action);
   poise::app::AddPlotCommand(app, &action);
   poise::app::AddFaultMatrixCommand(app, &action);
+  poise::app::AddRobotCommand(app, &action);
   // name an unknown command instead of CLI11's generic "a subcommand is required"
   bool known = argc < 2 || argv[1][0] == '-';
   for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];

@@ -75,7 +75,7 @@ int RunPushLimit(const PushLimitArgs& a) {
   const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.limit.robot);
   const mujoco::Robot robot(config);
   const control::Preset preset =
-      mujoco::FindPreset(config, a.preset.empty() ? config.default_preset : a.preset);
+      mujoco::FindPreset(robot.config(), a.preset.empty() ? config.default_preset : a.preset);
   sim::PushTrial trial;
   trial.kind = sim::ParsePushKind(a.kind);
   trial.direction = sim::ParseDirection(a.direction);

@@ -49,7 +49,7 @@ int Run(const RunArgs& a) {
   const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.robot);
   const mujoco::Robot robot(config);
   const control::Preset preset =
-      mujoco::FindPreset(config, a.preset.empty() ? config.default_preset : a.preset);
+      mujoco::FindPreset(robot.config(), a.preset.empty() ? config.default_preset : a.preset);
   sim::RunOptions options;
   options.duration = a.duration;
   for (const std::string& spec : a.pushes) options.pushes.push_back(sim::ParsePush(spec));
@@ -114,12 +114,16 @@ void AddRunCommand(CLI::App& app, std::function<int()>* action) {
 void AddPresetsCommand(CLI::App& app, std::function<int()>* action) {
   auto robot = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand(
-      "presets", "List the controller presets with their gains (with the robot's overrides).");
+      "presets",
+      "List the controller presets with their gains: the qp preset's defaults derived from "
+      "the robot model's size (docs/robots.md), and the robot config's overrides.");
   cmd->add_option("--robot,-r", *robot, "robot config (YAML)")->default_str(DefaultRobotConfig());
   cmd->callback([robot, action]() {
     if (robot->empty()) *robot = DefaultRobotConfig();
     *action = [robot]() {
-      const mujoco::RobotConfig config = mujoco::LoadRobotConfig(*robot);
+      // the model's derived default gains need the model
+      const mujoco::Robot model(mujoco::LoadRobotConfig(*robot));
+      const mujoco::RobotConfig& config = model.config();
       for (const control::Preset& p : config.presets) {
         fmt::print("{}{}\n  {}\n", p.name, p.name == config.default_preset ? " (default)" : "",
                    p.description);
@@ -155,6 +159,16 @@ void AddPresetsCommand(CLI::App& app, std::function<int()>* action) {
                                      p.foot_hold_kd, p.posture_kp, p.posture_kd)
                        : "",
                    extras);
+        if (p.name == control::kDefaultPreset) {
+          std::string derived, set;
+          for (const std::string& f : model.derived_fields()) derived += " " + f;
+          const auto it = config.overrides.find(p.name);
+          if (it != config.overrides.end()) {
+            for (const std::string& f : it->second) set += " " + f;
+          }
+          fmt::print("  derived from the model:{}\n  set by the robot config:{}\n",
+                     derived.empty() ? " (none)" : derived, set.empty() ? " (none)" : set);
+        }
       }
       return kExitOk;
     };

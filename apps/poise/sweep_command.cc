@@ -125,7 +125,7 @@ int RunPushSweep(const SweepArgs& a) {
   if (a.directions < 1) throw std::invalid_argument("--directions must be >= 1");
   const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.limit.robot);
   const mujoco::Robot robot(config);
-  const std::vector<control::Preset> presets = ResolvePresets(config, a.presets);
+  const std::vector<control::Preset> presets = ResolvePresets(robot.config(), a.presets);
   std::vector<double> durations;
   for (const std::string& d : a.durations) durations.push_back(ParseDuration(d));
   const sim::Faults faults = ParseFaults(a.limit.faults);
@@ -191,7 +191,7 @@ int RunReportTable(const TableArgs& a) {
   ValidateLimitOptions(a.limit.options);
   const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.limit.robot);
   const mujoco::Robot robot(config);
-  const std::vector<control::Preset> presets = ResolvePresets(config, a.presets);
+  const std::vector<control::Preset> presets = ResolvePresets(robot.config(), a.presets);
   std::vector<double> durations;
   for (const std::string& d : a.durations) durations.push_back(ParseDuration(d));
   const sim::Faults faults = ParseFaults(a.limit.faults);

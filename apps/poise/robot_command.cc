@@ -1,0 +1,95 @@
+// `poise robot check` and `poise robot init`.
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "poise/mujoco/robot_check.h"
+#include "poise/mujoco/robot_config.h"
+
+namespace poise::app {
+
+namespace {
+
+struct InitArgs {
+  std::string model;
+  std::string out;
+  bool force = false;
+};
+
+int Check(const std::string& path) {
+  const mujoco::RobotConfig config = mujoco::LoadRobotConfig(path);
+  const mujoco::RobotReport report = mujoco::CheckRobot(config);
+  std::fputs(report.text.c_str(), stdout);
+  for (const std::string& n : report.notes) fmt::print("note: {}\n", n);
+  for (const std::string& p : report.problems) fmt::print("problem: {}\n", p);
+  if (!report.problems.empty()) {
+    fmt::print("refused: poise cannot balance this robot ({} problem{})\n", report.problems.size(),
+               report.problems.size() == 1 ? "" : "s");
+    return kExitFailure;
+  }
+  fmt::print("ok: poise can balance this robot\n");
+  return kExitOk;
+}
+
+int Init(const InitArgs& a) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(a.model, ec)) {
+    throw std::runtime_error("model '" + a.model + "' does not exist or is not a file");
+  }
+  // the model as the config will name it: relative to the config's folder
+  std::string ref = fs::absolute(a.model).lexically_normal().string();
+  if (!a.out.empty()) {
+    const fs::path dir = fs::absolute(a.out).parent_path();
+    ref = fs::absolute(a.model).lexically_normal().lexically_relative(dir).string();
+  }
+  const std::string yaml = mujoco::InitialConfig(a.model, ref);
+  if (a.out.empty()) {
+    std::fputs(yaml.c_str(), stdout);
+    return kExitOk;
+  }
+  if (fs::exists(a.out) && !a.force) {
+    throw std::runtime_error("'" + a.out + "' exists (use --force to overwrite)");
+  }
+  WriteTextFile(a.out, yaml);
+  fmt::print("wrote {}; check it with: poise robot check {}\n", a.out, a.out);
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddRobotCommand(CLI::App& app, std::function<int()>* action) {
+  CLI::App* robot = app.add_subcommand(
+      "robot", "Robot configs: check what poise derives from a model and config, or write a "
+               "first config for a new model.");
+  robot->require_subcommand(1);
+
+  auto config = std::make_shared<std::string>();
+  CLI::App* check = robot->add_subcommand(
+      "check",
+      "Load the model and config and report what poise derived (mass, COM height, contacts "
+      "and soles, support polygon, actuated/passive/coupled joints, torque limits, the static "
+      "torques that hold the keyframe, the qp gains and which were derived) and every "
+      "problem that keeps poise from balancing it. Exit code 1 when there is one, 2 when the "
+      "config or model does not load.");
+  check->add_option("config", *config, "robot config (YAML)")->required();
+  check->callback([config, action]() { *action = [config]() { return Check(*config); }; });
+
+  auto args = std::make_shared<InitArgs>();
+  CLI::App* init = robot->add_subcommand(
+      "init",
+      "Write a first robot config for a MuJoCo model: the free joint's body as base, the "
+      "first keyframe, the torque motors, and as feet the lowest collision geoms of two "
+      "separate leaf chains (left = the base's +y side). Review it, then run `poise robot "
+      "check` on it.");
+  init->add_option("model", args->model, "MuJoCo model (MJCF)")->required();
+  init->add_option("--output,-o", args->out, "write the config to this file (default: stdout)");
+  init->add_flag("--force,-f", args->force, "overwrite the output file");
+  init->callback([args, action]() { *action = [args]() { return Init(*args); }; });
+}
+
+}  // namespace poise::app

@@ -1,0 +1,405 @@
+#include "poise/mujoco/robot_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include <Eigen/Geometry>
+
+#include "poise/control/static_stance.h"
+#include "poise/math/support_polygon.h"
+#include "poise/mujoco/foot_geometry.h"
+#include "poise/mujoco/model.h"
+#include "poise/mujoco/robot.h"
+
+namespace poise::mujoco {
+
+namespace {
+
+// An unbalanced static load on the unactuated rows above this share of the weight is a
+// problem; below it, passive parts too light to matter (a gripper's fingers).
+constexpr double kMaxStaticResidual = 0.01;
+// A sole tilted more than this from the floor at the keyframe stands on an edge, deg.
+constexpr double kMaxSoleTilt = 5.0;
+
+std::string Name(const mjModel* m, mjtObj type, int id) {
+  const char* n = mj_id2name(m, type, id);
+  return n && *n ? n : "#" + std::to_string(id);
+}
+
+bool IsServo(const mjModel* m, int a) {
+  return m->actuator_biastype[a] != mjBIAS_NONE || m->actuator_gaintype[a] != mjGAIN_FIXED ||
+         m->actuator_dyntype[a] != mjDYN_NONE;
+}
+
+bool InSubtree(const mjModel* m, int body, int root) {
+  for (int b = body; b > 0; b = m->body_parentid[b]) {
+    if (b == root) return true;
+  }
+  return root == 0;
+}
+
+const char* EqualityType(int t) {
+  switch (t) {
+    case mjEQ_CONNECT: return "connect";
+    case mjEQ_WELD: return "weld";
+    case mjEQ_JOINT: return "joint";
+    case mjEQ_TENDON: return "tendon";
+    default: return "other";
+  }
+}
+
+std::string Fmt(double v, int digits = 3) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+RobotReport CheckRobot(const RobotConfig& config) {
+  RobotReport r;
+  std::ostringstream out;
+  // servos first: Robot refuses them, check names them all
+  {
+    const ModelPtr model = LoadModel(config.model_path);
+    const mjModel* m = model.get();
+    std::vector<std::string> servos;
+    for (int a = 0; a < m->nu; ++a) {
+      const std::string name = Name(m, mjOBJ_ACTUATOR, a);
+      const bool chosen = config.actuators.empty() ||
+                          std::find(config.actuators.begin(), config.actuators.end(), name) !=
+                              config.actuators.end();
+      if (chosen && IsServo(m, a)) servos.push_back(name);
+    }
+    if (!servos.empty()) {
+      std::string list;
+      for (size_t i = 0; i < servos.size() && i < 4; ++i) list += (i ? ", " : "") + servos[i];
+      if (servos.size() > 4) list += ", ...";
+      r.problems.push_back(std::to_string(servos.size()) +
+                           " actuators are position or velocity servos, not torque motors (" +
+                           list + "): poise drives joint torques; use a model with <motor> "
+                           "actuators (the *_torque variants)");
+      out << "model: " << config.model_path << "\n";
+      r.text = out.str();
+      return r;
+    }
+  }
+
+  // a foot that is a point or a line: Robot refuses it; check says why, with the couplings
+  std::unique_ptr<Robot> loaded;
+  try {
+    loaded = std::make_unique<Robot>(config);
+  } catch (const ConfigError& e) {
+    if (std::string(e.what()).find("not an area") == std::string::npos) throw;
+    const ModelPtr model = LoadModel(config.model_path);
+    const mjModel* m = model.get();
+    out << "model: " << config.model_path << "\n";
+    r.problems.push_back(std::string(e.what()) +
+                         ": poise's feet need a sole area (a support polygon in both directions)");
+    if (m->neq > 0) {
+      r.problems.push_back(std::to_string(m->neq) + " equality constraints (closed chains or "
+                           "coupled joints) that poise's inverse dynamics does not model");
+    }
+    int springs = 0;
+    for (int j = 0; j < m->njnt; ++j) springs += m->jnt_stiffness[j] > 0;
+    if (springs > 0) {
+      r.notes.push_back(std::to_string(springs) + " joints have springs (passive stiffness)");
+    }
+    r.text = out.str();
+    return r;
+  }
+  const Robot& robot = *loaded;
+  const mjModel* m = robot.model();
+  const control::RobotInfo& info = robot.info();
+  DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  robot.ResetToKeyframe(d);
+  const control::ModelScale& s = robot.scale();
+
+  out << "robot: " << robot.config().name << "  (" << config.config_path << ")\n";
+  out << "model: " << config.model_path << "\n";
+  out << "sizes: nq " << m->nq << "  nv " << m->nv << "  nu " << m->nu << " (" << info.nu
+      << " driven)  bodies " << m->nbody - 1 << "  timestep " << m->opt.timestep << " s\n";
+  out << "base: " << robot.config().base_body << "  keyframe: "
+      << (robot.keyframe() >= 0 ? Name(m, mjOBJ_KEY, robot.keyframe())
+                                : std::string("none (qpos0 set on the floor)"))
+      << "\n";
+  out << "mass: " << Fmt(s.mass, 6) << " kg  COM height: " << Fmt(s.com_height, 6)
+      << " m  w = sqrt(g/h): " << Fmt(s.NaturalFrequency(), 4) << " 1/s\n";
+  out << "rotational inertia about the COM (roll/pitch mean): " << Fmt(s.rotational_inertia, 6)
+      << " kg m^2  leg joint inertia (mean M_ii): " << Fmt(s.leg_inertia, 6) << " kg m^2\n";
+
+  // contacts and the support polygon
+  out << "contacts:\n";
+  std::vector<Eigen::Vector2d> corners;
+  for (size_t i = 0; i < info.contacts.size(); ++i) {
+    const ContactConfig& cc = config.contacts[i];
+    const int foot = robot.foot_bodies()[i];
+    const Eigen::Vector3d p = robot.ContactPosition(d, static_cast<int>(i));
+    const Eigen::Matrix3d R = robot.ContactRotation(d, static_cast<int>(i));
+    const math::SoleLimits& sole = info.contacts[i].sole;
+    const SoleGeometry g = SoleAroundFrame(m, d, foot, p, R);
+    const double tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
+    const bool given = cc.length > 0;
+    out << "  " << cc.name << ": " << (cc.site.empty() ? "body " + cc.body : "site " + cc.site)
+        << " on " << Name(m, mjOBJ_BODY, foot) << "  frame at (" << Fmt(p.x()) << ", "
+        << Fmt(p.y()) << ", " << Fmt(p.z()) << ") m  sole " << Fmt(2 * sole.half_length)
+        << " x " << Fmt(2 * sole.half_width) << " m (" << (given ? "given" : "derived from "
+        + std::to_string(g.points) + " support points") << ")  mu " << sole.mu
+        << "  lowest point z " << Fmt(g.lowest_z) << " m  tilt " << Fmt(tilt, 2) << " deg\n";
+    if (std::abs(g.lowest_z) > kMaxFootGap) {
+      r.problems.push_back("foot '" + cc.name + "' is " + Fmt(g.lowest_z) +
+                           " m from the floor at the keyframe: the keyframe is not standing");
+    }
+    if (tilt > kMaxSoleTilt) {
+      r.problems.push_back("the sole of '" + cc.name + "' is tilted " + Fmt(tilt, 2) +
+                           " deg from the floor at the keyframe");
+    } else if (tilt > 1.0) {
+      r.notes.push_back("the sole of '" + cc.name + "' is tilted " + Fmt(tilt, 2) +
+                        " deg at the keyframe; it settles flat");
+    }
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector3d corner = p + R * Eigen::Vector3d((c & 1 ? 1 : -1) * sole.half_length,
+                                                             (c & 2 ? 1 : -1) * sole.half_width, 0);
+      corners.push_back(corner.head<2>());
+    }
+  }
+  const std::vector<Eigen::Vector2d> hull = math::ConvexHull(corners);
+  const Eigen::Vector2d com(d->subtree_com[3 * robot.base_body()], d->subtree_com[3 * robot.base_body() + 1]);
+  out << "support polygon (W, m):";
+  for (const Eigen::Vector2d& v : hull) out << " (" << Fmt(v.x()) << ", " << Fmt(v.y()) << ")";
+  out << "\n";
+  double margin = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& dir : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0),
+                                    Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1)}) {
+    margin = std::min(margin, math::DistanceToEdge(hull, com, dir));
+  }
+  out << "COM ground projection (" << Fmt(com.x()) << ", " << Fmt(com.y())
+      << ") m, nearest edge along +-x, +-y: " << Fmt(margin) << " m\n";
+  if (hull.size() < 3 || margin <= 0) {
+    r.problems.push_back("the COM's ground projection is not inside the support polygon "
+                         "(or the feet give no area)");
+  }
+
+  // joints: actuated, passive, coupled
+  std::vector<bool> actuated(m->nv, false);
+  for (const int dof : info.actuated_dof) actuated[dof] = true;
+  out << "actuated joints (" << info.nu << "), torque limit = ctrlrange x gear:\n ";
+  for (int k = 0; k < info.nu; ++k) {
+    const double lim = std::max(std::abs(info.ctrl_min(k)), std::abs(info.ctrl_max(k))) * std::abs(info.gear(k));
+    out << " " << info.actuator_names[k] << " " << Fmt(lim) << (k + 1 < info.nu ? "," : "\n");
+  }
+  std::vector<std::string> passive, springs;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] == mjJNT_FREE) continue;
+    if (!actuated[m->jnt_dofadr[j]]) passive.push_back(Name(m, mjOBJ_JOINT, j));
+    if (m->jnt_stiffness[j] > 0) springs.push_back(Name(m, mjOBJ_JOINT, j));
+  }
+  out << "joints without an actuator (" << passive.size() << "):";
+  for (const std::string& n : passive) out << " " << n;
+  out << "\n";
+  if (!springs.empty()) {
+    out << "joints with springs (" << springs.size() << "):";
+    for (const std::string& n : springs) out << " " << n;
+    out << "\n";
+  }
+  if (m->neq > 0) {
+    // a constraint on a leg (between the base and a foot) changes the dynamics the
+    // controller plans with; one elsewhere (a gripper's mimic joints) only holds a light part
+    // a body hangs on a leg when one of its ancestors (or itself), below the base, is on
+    // the path from the base to a foot
+    const auto on_leg = [&](int body) {
+      for (int a = body; a > 0 && a != robot.base_body(); a = m->body_parentid[a]) {
+        for (const int foot : robot.foot_bodies()) {
+          if (InSubtree(m, foot, a)) return true;
+        }
+      }
+      return false;
+    };
+    int on_legs = 0;
+    out << "equality constraints (" << m->neq << "):";
+    for (int e = 0; e < m->neq; ++e) {
+      const bool joints = m->eq_type[e] == mjEQ_JOINT;
+      const mjtObj obj = joints ? mjOBJ_JOINT : m->eq_type[e] == mjEQ_TENDON ? mjOBJ_TENDON : mjOBJ_BODY;
+      out << " " << EqualityType(m->eq_type[e]) << "(" << Name(m, obj, m->eq_obj1id[e]) << ", "
+          << (m->eq_obj2id[e] >= 0 ? Name(m, obj, m->eq_obj2id[e]) : std::string("world")) << ")";
+      bool leg = m->eq_type[e] == mjEQ_TENDON;  // a tendon coupling: assume it may be
+      for (const int id : {m->eq_obj1id[e], m->eq_obj2id[e]}) {
+        if (id < 0) continue;
+        if (joints) leg = leg || on_leg(m->jnt_bodyid[id]);
+        if (m->eq_type[e] == mjEQ_CONNECT || m->eq_type[e] == mjEQ_WELD) leg = leg || on_leg(id);
+      }
+      on_legs += leg;
+    }
+    out << "\n";
+    if (on_legs > 0) {
+      r.problems.push_back(std::to_string(on_legs) +
+                           " equality constraints couple leg joints or close kinematic chains "
+                           "in the legs: poise's whole-body inverse dynamics treats the joints "
+                           "as an open tree and knows no constraint forces but the feet's");
+    }
+    if (on_legs < m->neq) {
+      r.notes.push_back(std::to_string(m->neq - on_legs) +
+                        " equality constraints away from the legs: poise neglects their "
+                        "forces (the parts they couple are held by the posture term)");
+    }
+  }
+  if (!passive.empty()) {
+    r.notes.push_back(std::to_string(passive.size()) +
+                      " joints have no actuator; the inverse dynamics keeps them as "
+                      "unactuated rows");
+  }
+
+  // static feasibility: hold the keyframe at rest on both feet
+  control::RobotState state;
+  state.Resize(info);
+  robot.ExtractState(d, &state);
+  const control::StaticStance st = control::SolveStaticStance(info, state);
+  out << "static stance at the keyframe: worst joint " << info.actuator_names[st.worst] << " at "
+      << Fmt(100 * st.worst_share) << "% of its limit (|tau| " << Fmt(std::abs(st.tau(st.worst)))
+      << "); unactuated residual " << Fmt(st.residual) << " N; foot normal forces";
+  for (size_t i = 0; i < info.contacts.size(); ++i) out << " " << Fmt(st.wrenches(6 * i + 2)) << " N";
+  out << "\n";
+  if (st.worst_share > kMaxStaticShare) {
+    r.problems.push_back("torque limits too weak to stand: holding the keyframe needs " +
+                         Fmt(100 * st.worst_share) + "% of the limit of " +
+                         info.actuator_names[st.worst]);
+  }
+  // the unactuated rows: the base (balanced by the feet) and passive joints, which only
+  // their own constraints or springs can hold
+  if (st.residual > kMaxStaticResidual * s.mass * s.gravity) {
+    r.problems.push_back("the feet and motors cannot hold the keyframe statically (residual " +
+                         Fmt(st.residual) + " N on the unactuated rows)");
+  } else if (st.residual > 1e-9 * s.mass * s.gravity) {
+    r.notes.push_back("the passive joints' static load is " + Fmt(st.residual) +
+                      " (N or N m), which neither the feet nor the motors hold");
+  }
+
+  // the default preset's gains: derived or set by the config
+  const control::Preset p = FindPreset(robot.config(), control::kDefaultPreset);
+  out << "qp gains: K_t [" << p.K_t.transpose() << "]  D_t [" << p.D_t.transpose() << "]  K_r ["
+      << p.K_r.transpose() << "]  D_r [" << p.D_r.transpose() << "]  dcm_gain " << p.dcm_gain
+      << "  push_observer_gain " << p.push_observer_gain << "  joint_damping " << p.joint_damping
+      << "  foot hold " << p.foot_hold_kp << " / " << p.foot_hold_kd << "  posture "
+      << p.posture_kp << " / " << p.posture_kd << "\n";
+  out << "  derived from the model:";
+  for (const std::string& f : robot.derived_fields()) out << " " << f;
+  out << "\n  set by the config:";
+  const auto it = robot.config().overrides.find(control::kDefaultPreset);
+  if (it != robot.config().overrides.end()) {
+    for (const std::string& f : it->second) out << " " << f;
+  }
+  out << "\n";
+  r.text = out.str();
+  return r;
+}
+
+namespace {
+
+struct FootCandidate {
+  int body = -1;
+  double z = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace
+
+std::string InitialConfig(const std::string& model_path, const std::string& model_ref) {
+  const ModelPtr model = LoadModel(model_path);
+  const mjModel* m = model.get();
+  if (m->njnt < 1 || m->jnt_type[0] != mjJNT_FREE) {
+    throw std::runtime_error(model_path + ": the first joint is not a free joint: no floating base");
+  }
+  const int base = m->jnt_bodyid[0];
+  DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  if (m->nkey > 0) {
+    mj_resetDataKeyframe(m, d, 0);
+  } else {
+    mj_resetData(m, d);
+  }
+  mj_forward(m, d);
+  // per body: the lowest point of its own collision geoms' bounding spheres (enough to
+  // rank the bodies; the sole itself is derived from the exact shapes on load)
+  std::vector<double> lowest(m->nbody, std::numeric_limits<double>::infinity());
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int b = m->geom_bodyid[g];
+    if (b == 0 || !IsCollisionGeom(m, g)) continue;
+    lowest[b] = std::min(lowest[b], d->geom_xpos[3 * g + 2] - m->geom_rbound[g]);
+  }
+  // leaves of the base's subtree, and on each chain the body with the lowest geom
+  std::vector<bool> has_child(m->nbody, false);
+  for (int b = 1; b < m->nbody; ++b) has_child[m->body_parentid[b]] = true;
+  std::vector<FootCandidate> chains;
+  for (int leaf = 1; leaf < m->nbody; ++leaf) {
+    if (has_child[leaf] || !InSubtree(m, leaf, base) || leaf == base) continue;
+    FootCandidate c;
+    for (int b = leaf; b != base && b > 0; b = m->body_parentid[b]) {
+      if (lowest[b] < c.z) c = {b, lowest[b]};
+    }
+    if (c.body >= 0) chains.push_back(c);
+  }
+  std::sort(chains.begin(), chains.end(),
+            [](const FootCandidate& a, const FootCandidate& b) { return a.z < b.z; });
+  if (chains.empty()) throw std::runtime_error(model_path + ": no collision geometry below the base");
+  const FootCandidate first = chains.front();
+  FootCandidate second;
+  for (const FootCandidate& c : chains) {
+    if (InSubtree(m, c.body, first.body) || InSubtree(m, first.body, c.body)) continue;
+    second = c;
+    break;
+  }
+  if (second.body < 0) throw std::runtime_error(model_path + ": found no second foot");
+  // the left foot is on the base's +y side
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_WB(d->xmat + 9 * base);
+  const Eigen::Vector3d x_WB(d->xpos + 3 * base);
+  const auto side = [&](int b) {
+    return (R_WB.transpose() * (Eigen::Vector3d(d->xpos + 3 * b) - x_WB)).y();
+  };
+  const int left = side(first.body) > side(second.body) ? first.body : second.body;
+  const int right = left == first.body ? second.body : first.body;
+
+  std::vector<std::string> motors, servos;
+  for (int a = 0; a < m->nu; ++a) (IsServo(m, a) ? servos : motors).push_back(Name(m, mjOBJ_ACTUATOR, a));
+
+  std::ostringstream y;
+  const std::string name = std::filesystem::path(model_path).parent_path().filename().string();
+  y << "# poise robot config written by `poise robot init`; check it with `poise robot check`.\n";
+  y << "# Keys left out are derived from the model (docs/robots.md).\n";
+  y << "name: " << (name.empty() ? "robot" : name) << "\n";
+  y << "model: " << model_ref << "\n";
+  if (m->nkey > 0) {
+    const char* key = mj_id2name(m, mjOBJ_KEY, 0);
+    if (key && *key) {
+      y << "keyframe: " << key << "\n";
+    } else {
+      y << "# keyframe: the model's first key (unnamed)\n";
+    }
+  } else {
+    y << "# keyframe: the model has none; qpos0 set on the floor\n";
+  }
+  y << "base: " << Name(m, mjOBJ_BODY, base) << "\n";
+  if (!servos.empty()) {
+    y << "# " << servos.size() << " actuators are servos, not torque motors (poise robot check "
+      << "refuses them):";
+    for (const std::string& s : servos) y << " " << s;
+    y << "\n";
+  }
+  if (!servos.empty() && !motors.empty()) {
+    y << "actuators: [";
+    for (size_t i = 0; i < motors.size(); ++i) y << (i ? ", " : "") << motors[i];
+    y << "]\n";
+  } else {
+    y << "# actuators: all " << m->nu << " of the model\n";
+  }
+  y << "contacts:   # frames and soles derived from each foot body's collision geoms\n";
+  y << "  - {name: left, body: " << Name(m, mjOBJ_BODY, left) << "}\n";
+  y << "  - {name: right, body: " << Name(m, mjOBJ_BODY, right) << "}\n";
+  return y.str();
+}
+
+}  // namespace poise::mujoco

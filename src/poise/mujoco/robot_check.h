@@ -1,0 +1,40 @@
+#pragma once
+// What poise derives from a robot model and config, and the problems that keep it from
+// balancing the robot (`poise robot check`); and a first config for a model it has never
+// seen (`poise robot init`).
+
+#include <string>
+#include <vector>
+
+#include "poise/mujoco/robot_config.h"
+
+namespace poise::mujoco {
+
+struct RobotReport {
+  std::string text;                   // what was derived, one item a line
+  std::vector<std::string> problems;  // each makes balancing impossible
+  std::vector<std::string> notes;     // worth a look, but poise can balance the robot
+};
+
+// Loads the model and resolves the config (throws ConfigError or std::runtime_error for a
+// config or model that does not load, as Robot does) and reports: mass, sizes, COM
+// height, contacts and soles, support polygon, actuated, passive and coupled joints,
+// torque limits, static feasibility of the keyframe, derived gains. Problems: position
+// servos, coupled joints (equality constraints), a foot off the floor at the keyframe,
+// the COM outside the support polygon, torque limits too weak to hold the keyframe.
+RobotReport CheckRobot(const RobotConfig& config);
+
+// The static torque of the keyframe above this share of a joint's limit is a problem:
+// standing needs headroom on top of the static load to reject any push.
+inline constexpr double kMaxStaticShare = 0.9;
+// A foot's lowest point further than this from the floor at the keyframe is a problem, m.
+inline constexpr double kMaxFootGap = 0.01;
+
+// A first robot config for the model (YAML text): the free joint's body as base, the first
+// keyframe, the torque motors, and two feet: the lowest collision geoms of two separate
+// leaf chains, named left and right by their side of the base. model_ref is the model
+// path as the config should write it. Throws std::runtime_error when the model does not
+// load or has no free joint or no two feet.
+std::string InitialConfig(const std::string& model_path, const std::string& model_ref);
+
+}  // namespace poise::mujoco

@@ -1,0 +1,144 @@
+// `poise robot check` and `poise robot init` as library calls: Dodo passes; each problem the
+// check knows is reported for a model that has it; init writes a config that loads.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "poise/mujoco/robot_check.h"
+#include "poise/mujoco/robot_config.h"
+#include "support/paths.h"
+
+namespace poise::mujoco {
+namespace {
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not found";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// Dodo's config on an edited copy of dodo.xml (every occurrence of `from` replaced).
+RobotConfig DodoWithModel(const std::string& name, const std::string& from, const std::string& to) {
+  std::string xml = ReadFile(testing::SourcePath("models/dodo/dodo.xml"));
+  for (size_t at = xml.find(from); at != std::string::npos; at = xml.find(from, at + to.size())) {
+    xml.replace(at, from.size(), to);
+  }
+  const std::string model = testing::WriteTempFile(name + ".xml", xml);
+  const std::string yaml = Replace(ReadFile(testing::DodoConfig()), "model: dodo.xml", "model: " + model);
+  return LoadRobotConfig(testing::WriteTempFile(name + ".yaml", yaml));
+}
+
+bool HasProblem(const RobotReport& r, const std::string& needle) {
+  for (const std::string& p : r.problems) {
+    if (p.find(needle) != std::string::npos) return true;
+  }
+  return false;
+}
+
+std::string Problems(const RobotReport& r) {
+  std::string s;
+  for (const std::string& p : r.problems) s += p + "\n";
+  return s;
+}
+
+TEST(RobotCheck, DodoHasNoProblem) {
+  const RobotReport r = CheckRobot(LoadRobotConfig(testing::DodoConfig()));
+  EXPECT_TRUE(r.problems.empty()) << Problems(r);
+  for (const char* item : {"mass: 4.02 kg", "sole 0.15 x 0.075 m (given)", "support polygon",
+                           "static stance", "l_ankle_pitch 9", "derived from the model"}) {
+    EXPECT_NE(r.text.find(item), std::string::npos) << item << "\n" << r.text;
+  }
+}
+
+TEST(RobotCheck, WeakMotorsCannotHoldTheKeyframe) {
+  // Dodo's knees hold about 0.9 N m at the keyframe (3.4% of 27 N m): 0.5 N m is too little
+  const RobotReport r = CheckRobot(DodoWithModel("weak", "ctrlrange=\"-27 27\"", "ctrlrange=\"-0.5 0.5\""));
+  EXPECT_TRUE(HasProblem(r, "too weak to stand")) << Problems(r);
+}
+
+TEST(RobotCheck, AKeyframeInTheAirIsNotStanding) {
+  const RobotReport r = CheckRobot(DodoWithModel("air", "qpos=\"0 0 0.5221346", "qpos=\"0 0 0.6221346"));
+  EXPECT_TRUE(HasProblem(r, "m from the floor at the keyframe")) << Problems(r);
+}
+
+TEST(RobotCheck, PositionServosAreNamed) {
+  const RobotReport r = CheckRobot(DodoWithModel("servos", "<motor ", "<position kp=\"50\" "));
+  EXPECT_TRUE(HasProblem(r, "servos, not torque motors")) << Problems(r);
+  EXPECT_TRUE(HasProblem(r, "l_hip_yaw")) << Problems(r);
+}
+
+TEST(RobotCheck, CoupledLegJointsAreRefused) {
+  const RobotReport r = CheckRobot(DodoWithModel(
+      "coupled", "  <keyframe>",
+      "  <equality><joint joint1=\"l_knee\" joint2=\"r_knee\"/></equality>\n  <keyframe>"));
+  EXPECT_TRUE(HasProblem(r, "couple leg joints")) << Problems(r);
+}
+
+TEST(RobotCheck, AFootWithoutCollisionGeometryIsRefusedByName) {
+  // the sole geom's class gives it collisions; without them the foot has none
+  try {
+    CheckRobot(DodoWithModel("no_collision", "name=\"l_sole_geom\" class=\"collider\"",
+                             "name=\"l_sole_geom\" contype=\"0\" conaffinity=\"0\""));
+    ADD_FAILURE() << "a foot without collision geometry was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("no collision geometry"), std::string::npos) << e.what();
+  }
+}
+
+// init, then load, then check: the config it writes for a model is one poise accepts.
+void ExpectInitLoadsAndChecks(const std::string& model, const std::string& name) {
+  const std::string yaml = InitialConfig(model, std::filesystem::absolute(model).string());
+  const std::string path = testing::WriteTempFile(name + "_init.yaml", yaml);
+  const RobotReport r = CheckRobot(LoadRobotConfig(path));
+  EXPECT_TRUE(r.problems.empty()) << yaml << Problems(r);
+}
+
+TEST(RobotInit, DodoConfigLoadsAndChecks) {
+  const std::string yaml = InitialConfig(testing::SourcePath("models/dodo/dodo.xml"), "dodo.xml");
+  // the feet it finds are the feet, on the right sides
+  EXPECT_NE(yaml.find("{name: left, body: l_foot}"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("{name: right, body: r_foot}"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("base: torso"), std::string::npos) << yaml;
+  ExpectInitLoadsAndChecks(testing::SourcePath("models/dodo/dodo.xml"), "dodo");
+}
+
+TEST(RobotInit, SharedRobotConfigLoadsAndChecks) {
+  const std::string model = testing::SharedDir() + "/robots/booster_t1/scene_torque.xml";
+  if (!std::filesystem::exists(model)) GTEST_SKIP() << "shared robots absent: " << model;
+  ExpectInitLoadsAndChecks(model, "booster_t1");
+}
+
+// The shared robots poise refuses, each with its reason.
+TEST(RobotCheck, SharedRobotsWithCoupledJointsOrLineFeetAreRefused) {
+  const std::string shared = testing::SharedDir() + "/robots";
+  if (!std::filesystem::exists(shared)) GTEST_SKIP() << "shared robots absent: " << shared;
+  const RobotReport toddlerbot =
+      CheckRobot(LoadRobotConfig(testing::SourcePath("models/toddlerbot/toddlerbot.yaml")));
+  EXPECT_TRUE(HasProblem(toddlerbot, "couple leg joints or close kinematic chains"))
+      << Problems(toddlerbot);
+  const RobotReport cassie =
+      CheckRobot(LoadRobotConfig(testing::SourcePath("models/agility_cassie/agility_cassie.yaml")));
+  EXPECT_TRUE(HasProblem(cassie, "not an area")) << Problems(cassie);
+  EXPECT_TRUE(HasProblem(cassie, "equality constraints")) << Problems(cassie);
+}
+
+TEST(RobotInit, AModelWithoutAFreeJointIsRefused) {
+  const std::string xml = testing::WriteTempFile(
+      "fixed.xml", "<mujoco><worldbody><body><joint/><geom size=\"0.1\"/></body></worldbody></mujoco>");
+  EXPECT_THROW(InitialConfig(xml, xml), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace poise::mujoco
