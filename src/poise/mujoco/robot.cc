@@ -10,6 +10,10 @@ namespace poise::mujoco {
 
 namespace {
 
+// Soles of the keyframe closer than this to the floor stay where the keyframe puts them, m:
+// within the contact solver's own penetration at rest.
+constexpr double kFloorTolerance = 0.0005;
+
 [[noreturn]] void Fail(const RobotConfig& c, const std::string& key, const std::string& what) {
   throw ConfigError(c.config_path + ": " + key + ": " + what);
 }
@@ -212,6 +216,15 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
     info_.contacts.push_back(ci);
   }
 
+  // a keyframe whose soles sink into the floor (or float) starts with a contact impulse:
+  // stand it on the floor
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const int foot : foot_bodies_) lowest = std::min(lowest, LowestFootPoint(m, data.get(), foot));
+  if (std::isfinite(lowest) && std::abs(lowest) > kFloorTolerance) {
+    standing_qpos_(2) -= lowest;
+    ResetToKeyframe(data.get());
+  }
+
   info_.mass = m->body_subtreemass[base_body_];
   info_.gravity = g.norm();
 
@@ -295,8 +308,9 @@ void Robot::ResetToKeyframe(mjData* d, const mjModel* m) const {
     mj_resetDataKeyframe(m, d, key_);
   } else {
     mj_resetData(m, d);
-    for (int i = 0; i < m->nq; ++i) d->qpos[i] = standing_qpos_(i);
   }
+  // the keyframe's qpos, set on the floor
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = standing_qpos_(i);
   mj_forward(m, d);
 }
 
