@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -109,3 +110,41 @@ TEST(Cli, PushLimitRefusesBadInput) {
 }
 
 }  // namespace
+
+TEST(Cli, RobotCheckPassesDodoAndNamesWhatItDerived) {
+  const Outcome o = RunPoise("robot check " + poise::testing::DodoConfig());
+  EXPECT_EQ(o.code, 0) << o.output;
+  for (const char* item : {"mass:", "COM height:", "support polygon", "static stance", "ok:"}) {
+    EXPECT_NE(o.output.find(item), std::string::npos) << item << "\n" << o.output;
+  }
+}
+
+TEST(Cli, RobotCheckRefusesBadInput) {
+  ExpectBadInput("robot check /no/such/robot.yaml", "/no/such/robot.yaml");
+  ExpectBadInput("robot check", "config");
+  ExpectBadInput("robot init /no/such/model.xml", "/no/such/model.xml");
+}
+
+TEST(Cli, RobotCheckRefusesARobotItCannotBalance) {
+  const std::string config = poise::testing::SourcePath("models/toddlerbot/toddlerbot.yaml");
+  if (!std::filesystem::exists(poise::testing::SharedDir() + "/robots/toddlerbot")) {
+    GTEST_SKIP() << "shared robots absent: " << poise::testing::SharedDir();
+  }
+  const Outcome o = RunPoise("robot check " + config);
+  EXPECT_EQ(o.code, 1) << o.output;
+  EXPECT_NE(o.output.find("problem: "), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("refused"), std::string::npos) << o.output;
+}
+
+TEST(Cli, RobotInitWritesAConfigThatChecks) {
+  const std::string out = poise::testing::WriteTempFile("cli_init.yaml", "");
+  std::filesystem::remove(out);
+  const Outcome init =
+      RunPoise("robot init " + poise::testing::SourcePath("models/dodo/dodo.xml") + " -o " + out);
+  EXPECT_EQ(init.code, 0) << init.output;
+  // a second init does not overwrite it
+  ExpectBadInput("robot init " + poise::testing::SourcePath("models/dodo/dodo.xml") + " -o " + out,
+                 "exists");
+  const Outcome check = RunPoise("robot check " + out);
+  EXPECT_EQ(check.code, 0) << check.output;
+}
