@@ -68,9 +68,20 @@ TEST(RobotCheck, WeakMotorsCannotHoldTheKeyframe) {
   EXPECT_TRUE(HasProblem(r, "too weak to stand")) << Problems(r);
 }
 
-TEST(RobotCheck, AKeyframeInTheAirIsNotStanding) {
+TEST(RobotCheck, AKeyframeInTheAirIsStoodOnTheFloor) {
+  // 0.1 m up: lowered onto the floor, and then standing
   const RobotReport r = CheckRobot(DodoWithModel("air", "qpos=\"0 0 0.5221346", "qpos=\"0 0 0.6221346"));
-  EXPECT_TRUE(HasProblem(r, "m from the floor at the keyframe")) << Problems(r);
+  EXPECT_TRUE(r.problems.empty()) << Problems(r);
+  EXPECT_NE(r.text.find("lowered 0.1 m"), std::string::npos) << r.text;
+}
+
+TEST(RobotCheck, AKeyframeWithALiftedFootIsNotStanding) {
+  // the left knee bent further (0.3 -> 0.5 rad at hip and ankle, 1.0 at the knee) lifts the
+  // left sole by 0.4 (cos 0.3 - cos 0.5) = 0.0311 m
+  const RobotReport r = CheckRobot(DodoWithModel(
+      "lifted", "0 0 -0.3 0.6 -0.3 0\n               0 0 -0.3 0.6 -0.3 0",
+      "0 0 -0.5 1.0 -0.5 0\n               0 0 -0.3 0.6 -0.3 0"));
+  EXPECT_TRUE(HasProblem(r, "foot 'left' is 0.0311 m above the floor")) << Problems(r);
 }
 
 TEST(RobotCheck, PositionServosAreNamed) {

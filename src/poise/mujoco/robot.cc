@@ -222,6 +222,7 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
   for (const int foot : foot_bodies_) lowest = std::min(lowest, LowestFootPoint(m, data.get(), foot));
   if (std::isfinite(lowest) && std::abs(lowest) > kFloorTolerance) {
     standing_qpos_(2) -= lowest;
+    floor_offset_ = lowest;
     ResetToKeyframe(data.get());
   }
 

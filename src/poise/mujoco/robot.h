@@ -43,6 +43,9 @@ class Robot {
   // set on the floor is used; and its qpos (nq).
   int keyframe() const { return key_; }
   const Eigen::VectorXd& standing_qpos() const { return standing_qpos_; }
+  // How far the keyframe was lowered to stand its lowest sole point on the floor, m (0 when
+  // it was within 0.5 mm; negative when it was raised).
+  double floor_offset() const { return floor_offset_; }
   // The quantities the qp preset's default gains are derived from (model_gains.h), and the
   // fields of the qp preset that were derived (not set by the config).
   const control::ModelScale& scale() const { return scale_; }
@@ -88,6 +91,7 @@ class Robot {
   std::vector<Eigen::Vector3d> p_FC_;
   std::vector<Eigen::Matrix3d> R_FC_;
   Eigen::VectorXd standing_qpos_;
+  double floor_offset_ = 0;
   control::ModelScale scale_;
   std::vector<std::string> derived_fields_;
 };

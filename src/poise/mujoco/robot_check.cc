@@ -128,6 +128,9 @@ RobotReport CheckRobot(const RobotConfig& config) {
   out << "base: " << robot.config().base_body << "  keyframe: "
       << (robot.keyframe() >= 0 ? Name(m, mjOBJ_KEY, robot.keyframe())
                                 : std::string("none (qpos0 set on the floor)"))
+      << (robot.floor_offset() != 0
+              ? "  (lowered " + Fmt(robot.floor_offset()) + " m to stand its lowest sole point on the floor)"
+              : std::string())
       << "\n";
   out << "mass: " << Fmt(s.mass, 6) << " kg  COM height: " << Fmt(s.com_height, 6)
       << " m  w = sqrt(g/h): " << Fmt(s.NaturalFrequency(), 4) << " 1/s\n";
@@ -146,15 +149,18 @@ RobotReport CheckRobot(const RobotConfig& config) {
     const SoleGeometry g = SoleAroundFrame(m, d, foot, p, R);
     const double tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
     const bool given = cc.length > 0;
-    out << "  " << cc.name << ": " << (cc.site.empty() ? "body " + cc.body : "site " + cc.site)
-        << " on " << Name(m, mjOBJ_BODY, foot) << "  frame at (" << Fmt(p.x()) << ", "
+    out << "  " << cc.name << ": "
+        << (cc.site.empty() ? "body " + cc.body
+                            : "site " + cc.site + " on " + Name(m, mjOBJ_BODY, foot))
+        << "  frame at (" << Fmt(p.x()) << ", "
         << Fmt(p.y()) << ", " << Fmt(p.z()) << ") m  sole " << Fmt(2 * sole.half_length)
         << " x " << Fmt(2 * sole.half_width) << " m (" << (given ? "given" : "derived from "
         + std::to_string(g.points) + " support points") << ")  mu " << sole.mu
         << "  lowest point z " << Fmt(g.lowest_z) << " m  tilt " << Fmt(tilt, 2) << " deg\n";
     if (std::abs(g.lowest_z) > kMaxFootGap) {
       r.problems.push_back("foot '" + cc.name + "' is " + Fmt(g.lowest_z) +
-                           " m from the floor at the keyframe: the keyframe is not standing");
+                           " m above the floor at the keyframe (stood on its lowest sole): the "
+                           "keyframe is not a double-support stance");
     }
     if (tilt > kMaxSoleTilt) {
       r.problems.push_back("the sole of '" + cc.name + "' is tilted " + Fmt(tilt, 2) +

@@ -20,7 +20,8 @@ struct RobotReport {
 // config or model that does not load, as Robot does) and reports: mass, sizes, COM
 // height, contacts and soles, support polygon, actuated, passive and coupled joints,
 // torque limits, static feasibility of the keyframe, derived gains. Problems: position
-// servos, coupled joints (equality constraints), a foot off the floor at the keyframe,
+// servos, coupled joints (equality constraints), a foot off the floor at the keyframe
+// (after the keyframe is stood on its lowest sole point, Robot::floor_offset()),
 // the COM outside the support polygon, torque limits too weak to hold the keyframe.
 RobotReport CheckRobot(const RobotConfig& config);
 
