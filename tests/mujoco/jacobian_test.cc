@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <random>
+#include <string>
+#include <utility>
+#include <sstream>
 
 #include <Eigen/Geometry>
 
@@ -18,8 +22,26 @@ namespace {
 constexpr double kStep = 1e-6;
 constexpr double kTolerance = 1e-7;
 
+// Dodo with both feet given by body: contact frames derived from the sole geoms, whose
+// Jacobians come from mj_jac at a point on the foot rather than mj_jacSite.
+std::string DodoByBodyConfig() {
+  std::ifstream in(testing::DodoConfig());
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"model: dodo.xml", "model: " + testing::SourcePath("models/dodo/dodo.xml")},
+        {"site: l_sole, sole: [0.150, 0.075]", "body: l_foot"},
+        {"site: r_sole, sole: [0.150, 0.075]", "body: r_foot"}}) {
+    s.replace(s.find(from), from.size(), to);
+  }
+  return testing::WriteTempFile("jacobian_by_body.yaml", s);
+}
+
 struct Fixture {
-  Robot robot{LoadRobotConfig(testing::DodoConfig())};
+  explicit Fixture(const std::string& config = testing::DodoConfig())
+      : robot(LoadRobotConfig(config)) {}
+  Robot robot;
   DataPtr data = MakeData(robot.model());
   control::RobotState state;
 };
@@ -45,17 +67,15 @@ Positions Measure(const Robot& robot, mjData* d) {
   mj_forward(m, d);
   Positions p;
   p.com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * robot.base_body());
-  for (int site : robot.contact_sites()) {
-    p.site_pos.emplace_back(Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site));
-    Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-        d->site_xmat + 9 * site);
-    p.site_quat.emplace_back(R);
+  for (size_t i = 0; i < robot.contact_sites().size(); ++i) {
+    p.site_pos.emplace_back(robot.ContactPosition(d, static_cast<int>(i)));
+    p.site_quat.emplace_back(robot.ContactRotation(d, static_cast<int>(i)));
   }
   return p;
 }
 
-TEST(Jacobian, MatchesCentralDifferences) {
-  Fixture f;
+void ExpectJacobiansMatchCentralDifferences(const std::string& config) {
+  Fixture f(config);
   const mjModel* m = f.robot.model();
   mjData* d = f.data.get();
   f.state.Resize(f.robot.info());
@@ -98,6 +118,14 @@ TEST(Jacobian, MatchesCentralDifferences) {
     EXPECT_GT(max_fd_difference, 0.0) << "finite differences identical to the Jacobian";
     std::copy(q0.begin(), q0.end(), d->qpos);
   }
+}
+
+TEST(Jacobian, MatchesCentralDifferences) {
+  ExpectJacobiansMatchCentralDifferences(testing::DodoConfig());
+}
+
+TEST(Jacobian, DerivedContactFramesMatchCentralDifferences) {
+  ExpectJacobiansMatchCentralDifferences(DodoByBodyConfig());
 }
 
 TEST(Jacobian, StateVelocitiesAreJacobianTimesQvel) {
