@@ -187,12 +187,6 @@ SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
   return s;
 }
 
-double LowestFootPoint(const mjModel* m, const mjData* d, int foot_body) {
-  double z = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& p : CollectPoints(m, d, foot_body).points) z = std::min(z, p.z());
-  return z;
-}
-
 bool IsCollisionGeom(const mjModel* m, int g) {
   if (m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0) return true;
   for (int p = 0; p < m->npair; ++p) {

@@ -42,10 +42,6 @@ bool IsCollisionGeom(const mjModel* m, int g);
 // geom's own.
 double GeomFriction(const mjModel* m, int g);
 
-// The height in W of the lowest support point of the foot body's collision geoms at d
-// (+infinity when it has none).
-double LowestFootPoint(const mjModel* m, const mjData* d, int foot_body);
-
 // The height in W of the lowest point of the robot's collision geoms (those of bodies
 // other than the world), at d.
 double LowestCollisionPoint(const mjModel* m, const mjData* d);

@@ -10,7 +10,8 @@ namespace poise::mujoco {
 
 namespace {
 
-// Soles of the keyframe closer than this to the floor stay where the keyframe puts them, m:
+// Sole centres of the keyframe closer than this to the floor stay where the keyframe puts
+// them, m:
 // within the contact solver's own penetration at rest.
 constexpr double kFloorTolerance = 0.0005;
 
@@ -217,9 +218,12 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
   }
 
   // a keyframe whose soles sink into the floor (or float) starts with a contact impulse:
-  // stand it on the floor
+  // stand it on the floor, with the lowest sole centre (contact frame origin) at z = 0 (for
+  // a flat sole its lowest point; a tilted one rocks flat about its centre)
   double lowest = std::numeric_limits<double>::infinity();
-  for (const int foot : foot_bodies_) lowest = std::min(lowest, LowestFootPoint(m, data.get(), foot));
+  for (size_t i = 0; i < foot_bodies_.size(); ++i) {
+    lowest = std::min(lowest, ContactPosition(data.get(), static_cast<int>(i)).z());
+  }
   if (std::isfinite(lowest) && std::abs(lowest) > kFloorTolerance) {
     standing_qpos_(2) -= lowest;
     floor_offset_ = lowest;

@@ -43,8 +43,8 @@ class Robot {
   // set on the floor is used; and its qpos (nq).
   int keyframe() const { return key_; }
   const Eigen::VectorXd& standing_qpos() const { return standing_qpos_; }
-  // How far the keyframe was lowered to stand its lowest sole point on the floor, m (0 when
-  // it was within 0.5 mm; negative when it was raised).
+  // How far the keyframe was lowered to stand its lowest sole centre (contact frame origin)
+  // on the floor, m (0 when it was within 0.5 mm; negative when it was raised).
   double floor_offset() const { return floor_offset_; }
   // The quantities the qp preset's default gains are derived from (model_gains.h), and the
   // fields of the qp preset that were derived (not set by the config).

@@ -129,7 +129,9 @@ RobotReport CheckRobot(const RobotConfig& config) {
       << (robot.keyframe() >= 0 ? Name(m, mjOBJ_KEY, robot.keyframe())
                                 : std::string("none (qpos0 set on the floor)"))
       << (robot.floor_offset() != 0
-              ? "  (lowered " + Fmt(robot.floor_offset()) + " m to stand its lowest sole point on the floor)"
+              ? std::string(robot.floor_offset() > 0 ? "  (lowered " : "  (raised ") +
+                    Fmt(std::abs(robot.floor_offset())) +
+                    " m to stand its lowest sole centre on the floor)"
               : std::string())
       << "\n";
   out << "mass: " << Fmt(s.mass, 6) << " kg  COM height: " << Fmt(s.com_height, 6)
@@ -159,7 +161,7 @@ RobotReport CheckRobot(const RobotConfig& config) {
         << "  lowest point z " << Fmt(g.lowest_z) << " m  tilt " << Fmt(tilt, 2) << " deg\n";
     if (std::abs(g.lowest_z) > kMaxFootGap) {
       r.problems.push_back("foot '" + cc.name + "' is " + Fmt(g.lowest_z) +
-                           " m above the floor at the keyframe (stood on its lowest sole): the "
+                           " m above the floor at the keyframe (stood on its lowest sole centre): the "
                            "keyframe is not a double-support stance");
     }
     if (tilt > kMaxSoleTilt) {
