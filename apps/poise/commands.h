@@ -20,6 +20,7 @@ namespace poise::app {
 // Exit codes: 0 done, 1 the run itself reports a failure, 2 bad input, 4 the machine
 // cannot render (no display, no OpenGL, no ffmpeg).
 inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitNoRendering = 4;
 
@@ -57,6 +58,8 @@ struct Scenario {
 // Loads the robot config (the default one when --robot is empty), the preset and parses
 // the pushes and faults; throws naming the bad input.
 Scenario LoadScenario(const ScenarioArgs& args);
+// `poise robot check` and `poise robot init`.
+void AddRobotCommand(CLI::App& app, std::function<int()>* action);
 // A progress bar on stderr: [####....] done/total.
 void PrintProgress(int done, int total);
 

@@ -125,7 +125,9 @@ struct SweepArgs {
 struct SweepSetup {
   SweepSetup(const LimitArgs& limit, const std::vector<std::string>& preset_names,
              const std::vector<std::string>& duration_texts)
-      : config(LoadValidated(limit)), robot(config), presets(ResolvePresets(config, preset_names)) {
+      : config(LoadValidated(limit)),
+        robot(config),
+        presets(ResolvePresets(robot.config(), preset_names)) {  // with the derived gains
     for (const std::string& d : duration_texts) durations.push_back(ParseDuration(d));
     FillTrialScenario(limit, &scenario);
   }
