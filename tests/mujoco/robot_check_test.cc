@@ -15,13 +15,6 @@
 namespace poise::mujoco {
 namespace {
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << "test setup: '" << from << "' not found";
@@ -31,12 +24,12 @@ std::string Replace(std::string text, const std::string& from, const std::string
 
 // Dodo's config on an edited copy of dodo.xml (every occurrence of `from` replaced).
 RobotConfig DodoWithModel(const std::string& name, const std::string& from, const std::string& to) {
-  std::string xml = ReadFile(testing::SourcePath("models/dodo/dodo.xml"));
+  std::string xml = testing::ReadTextFile(testing::SourcePath("models/dodo/dodo.xml"));
   for (size_t at = xml.find(from); at != std::string::npos; at = xml.find(from, at + to.size())) {
     xml.replace(at, from.size(), to);
   }
   const std::string model = testing::WriteTempFile(name + ".xml", xml);
-  const std::string yaml = Replace(ReadFile(testing::DodoConfig()), "model: dodo.xml", "model: " + model);
+  const std::string yaml = Replace(testing::ReadTextFile(testing::DodoConfig()), "model: dodo.xml", "model: " + model);
   return LoadRobotConfig(testing::WriteTempFile(name + ".yaml", yaml));
 }
 

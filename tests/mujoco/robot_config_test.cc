@@ -14,16 +14,9 @@
 namespace poise::mujoco {
 namespace {
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Dodo's config with one text replaced, written to a temp file with an absolute model path.
 std::string DodoVariant(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = ReadFile(testing::DodoConfig());
+  std::string text = testing::ReadTextFile(testing::DodoConfig());
   const std::string model_line = "model: dodo.xml";
   text.replace(text.find(model_line), model_line.size(),
                "model: " + testing::SourcePath("models/dodo/dodo.xml"));
@@ -237,7 +230,7 @@ TEST(RobotConfig, SoleLeftOutAroundASiteIsDerived) {
 
 TEST(RobotConfig, KeyframeAndBaseDefaultToTheModels) {
   // Dodo's first key is stand and its free joint is the torso's
-  std::string text = ReadFile(DodoVariant("defaults", "keyframe: stand", ""));
+  std::string text = testing::ReadTextFile(DodoVariant("defaults", "keyframe: stand", ""));
   text.replace(text.find("base: torso"), 11, "");
   const Robot robot(LoadRobotConfig(testing::WriteTempFile("defaults2.yaml", text)));
   EXPECT_EQ(robot.config().base_body, "torso");
@@ -255,7 +248,7 @@ TEST(RobotConfig, DerivedGainsKeepDodosTunedOnes) {
   // Dodo's config sets most qp gains; derived from the model they come out the same, so a
   // config without the presets section gives Dodo's tuned preset exactly
   const Robot tuned(LoadRobotConfig(testing::DodoConfig()));
-  std::string text = ReadFile(DodoVariant("no_presets", "", ""));
+  std::string text = testing::ReadTextFile(DodoVariant("no_presets", "", ""));
   text = text.substr(0, text.find("presets:"));
   const Robot derived(LoadRobotConfig(testing::WriteTempFile("no_presets2.yaml", text)));
   const control::Preset a = FindPreset(tuned.config(), "qp");

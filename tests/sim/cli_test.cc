@@ -11,25 +11,14 @@
 #include <string>
 
 #include "support/paths.h"
+#include "support/shell.h"
 
 namespace {
 
-struct Outcome {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
+using poise::testing::Outcome;
 
 Outcome RunPoise(const std::string& args) {
-  const std::string cmd = std::string(POISE_BINARY) + " " + args + " 2>&1 </dev/null";
-  Outcome o;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return o;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) o.output.append(buf, n);
-  const int status = pclose(pipe);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
+  return poise::testing::Shell(std::string(POISE_BINARY) + " " + args);
 }
 
 void ExpectBadInput(const std::string& args, const std::string& needle) {

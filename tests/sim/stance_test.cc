@@ -170,13 +170,6 @@ TEST(Push, HopelessPushIsAFall) {
   EXPECT_GT(s.fall_time, p.start);
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Without the wall-time column, two runs of the same scenario write the same bytes: the
 // simulation, the controller and the noise of faulty runs are deterministic.
 TEST(Determinism, IdenticalRunsGiveByteIdenticalLogs) {
@@ -195,7 +188,7 @@ TEST(Determinism, IdenticalRunsGiveByteIdenticalLogs) {
       Runner runner(Dodo(), mujoco::FindPreset(Dodo().config(), "qp"), options);
       CsvLog log(path, runner, 1, /*timing=*/false);
       runner.Run([&](const Runner& r) { log.Write(r); });
-      logs[i] = ReadFile(path);
+      logs[i] = testing::ReadTextFile(path);
     }
     EXPECT_GT(logs[0].size(), 100000u);
     EXPECT_TRUE(logs[0] == logs[1]) << (noisy ? "noisy" : "nominal") << " runs differ";

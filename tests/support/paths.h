@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace poise::testing {
@@ -18,6 +19,12 @@ inline std::string DodoConfig() { return SourcePath("models/dodo/dodo.yaml"); }
 inline std::string SharedDir() {
   if (const char* env = std::getenv("POISE_SHARED")) return env;
   return POISE_SHARED_DIR;
+}
+
+// The whole text of a file ("" if it cannot be read).
+inline std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // A fresh file under the system temp folder with the given text; returns its path.

@@ -17,25 +17,12 @@
 #include <vector>
 
 #include "support/paths.h"
+#include "support/shell.h"
 
 namespace {
 
-struct Outcome {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Outcome Shell(const std::string& cmd) {
-  Outcome o;
-  FILE* pipe = popen((cmd + " 2>&1 </dev/null").c_str(), "r");
-  if (!pipe) return o;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) o.output.append(buf, n);
-  const int status = pclose(pipe);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
+using poise::testing::Outcome;
+using poise::testing::Shell;
 
 std::string Poise() { return std::string(POISE_BINARY) + " "; }
 std::string Robot() { return " -r " + poise::testing::DodoConfig(); }
