@@ -153,7 +153,7 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
     }
     cmd->phase = Phase::kBalance;
     BalanceTargets targets = targets_;
-    targets.p_WCom += com_offset_;
+    targets.p_WCom = com_target();
     // step 1: desired COM wrench
     cmd->wrench_desired = DesiredComWrench(info_, preset_, targets, state);
     cmd->push_estimate =

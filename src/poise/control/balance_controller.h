@@ -83,6 +83,8 @@ class BalanceController {
     inverse_dynamics_.SetFootReference(contact, reference);
   }
   const Eigen::Vector3d& com_offset() const { return com_offset_; }
+  // The COM target of this tick: the captured one plus the schedule's offset, W.
+  Eigen::Vector3d com_target() const { return targets_.p_WCom + com_offset_; }
 
   const RobotInfo& info() const { return info_; }
   const Preset& preset() const { return preset_; }

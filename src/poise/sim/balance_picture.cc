@@ -24,7 +24,7 @@ BalancePicture DescribeBalance(const Runner& runner) {
   const int base = robot.base_body();
   pic.p_WCom = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * base);
   if (runner.controller().balancing()) {
-    pic.com_error = runner.controller().targets().p_WCom - pic.p_WCom;
+    pic.com_error = runner.controller().com_target() - pic.p_WCom;
   }
 
   // feet: contact frames from the simulation (site poses), wrenches planned and measured

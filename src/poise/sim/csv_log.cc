@@ -39,8 +39,7 @@ void CsvLog::Write(const Runner& r) {
   const control::Command& c = r.command();
   const control::RobotInfo& info = r.robot().info();
   const Eigen::Vector3d err =
-      c.phase == control::Phase::kBalance ? Eigen::Vector3d(r.controller().targets().p_WCom +
-                                                                  r.controller().com_offset() - s.p_WCom)
+      c.phase == control::Phase::kBalance ? Eigen::Vector3d(r.controller().com_target() - s.p_WCom)
                                           : Eigen::Vector3d::Zero();
   fmt::memory_buffer b;
   auto out = std::back_inserter(b);
