@@ -87,8 +87,7 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Pr
     if (n > 1e-12) cmp = p + std::min(n, reach) * beyond / n;
     if (hip_moment) {
       // (p - cmp, 0) x (f_x, f_y, m g): its x, y parts
-      const double mg = info.mass * info.gravity;
-      *hip_moment = mg * Eigen::Vector2d(-(cmp - p).y(), (cmp - p).x());
+      *hip_moment = weight * Eigen::Vector2d(-(cmp - p).y(), (cmp - p).x());
     }
   }
   // f_xy = m w^2 (x - cmp), cmp = p without the hip strategy

@@ -90,9 +90,7 @@ TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& pre
   RunOptions options;
   if (!trial.one_foot.foot.empty()) {
     // on one foot: push `quiet` s into the hold, which lasts to the end of the run
-    options.one_foot = trial.one_foot;
-    options.one_foot.return_to_double = false;
-    ResolveStart(robot.config().settle.duration, &options.one_foot);
+    options.one_foot = EndingInTheHold(trial.one_foot, robot.config().settle.duration);
     push.start = options.one_foot.HoldStart() + c.quiet;
   }
   options.pushes = {push};

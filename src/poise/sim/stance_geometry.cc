@@ -44,9 +44,7 @@ SettledStance MeasureSettledStance(const mujoco::Robot& robot, const control::Pr
   RunOptions options;
   options.duration = robot.config().settle.duration + quiet;
   if (!one_foot.foot.empty()) {
-    options.one_foot = one_foot;
-    options.one_foot.return_to_double = false;
-    ResolveStart(robot.config().settle.duration, &options.one_foot);
+    options.one_foot = EndingInTheHold(one_foot, robot.config().settle.duration);
     options.one_foot.hold = quiet;
     options.duration = options.one_foot.HoldEnd();
   }

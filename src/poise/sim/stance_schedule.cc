@@ -35,6 +35,12 @@ void ResolveStart(double settle_duration, OneFootStance* s) {
   }
 }
 
+OneFootStance EndingInTheHold(OneFootStance s, double settle_duration) {
+  s.return_to_double = false;
+  ResolveStart(settle_duration, &s);
+  return s;
+}
+
 StanceSetpoint Evaluate(const OneFootStance& s, double t) {
   StanceSetpoint p;
   if (t < s.start || t >= s.End()) return p;

@@ -47,6 +47,10 @@ struct StanceSetpoint {
 // settle phase is refused (std::invalid_argument).
 void ResolveStart(double settle_duration, OneFootStance* s);
 
+// The schedule for measuring on one foot: it ends in its hold (no return), with its start
+// resolved as by ResolveStart.
+OneFootStance EndingInTheHold(OneFootStance s, double settle_duration);
+
 // start must be resolved (>= 0).
 StanceSetpoint Evaluate(const OneFootStance& s, double time);
 
