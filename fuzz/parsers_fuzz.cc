@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
 #include "poise/sim/faults.h"
 #include "poise/sim/push.h"
 
@@ -18,8 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   switch (data[0] % 4) {
     case 0:
       try {
-        poise::mujoco::ParseRobotConfig(text, "fuzz.yaml");
-      } catch (const poise::mujoco::ConfigError&) {
+        poise::config::ParseRobotConfig(text, "fuzz.yaml");
+      } catch (const poise::config::ConfigError&) {
       }
       break;
     case 1:

@@ -13,6 +13,7 @@
 
 #include "poise/sim/push.h"
 #include "poise/sim/push_limit.h"
+#include "poise/sim/robot_presets.h"
 #include "poise/sim/runner.h"
 
 namespace poise::app {

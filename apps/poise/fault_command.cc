@@ -13,6 +13,7 @@
 #include "poise/mujoco/robot.h"
 #include "poise/sim/faults.h"
 #include "poise/sim/push_sweep.h"
+#include "poise/sim/robot_presets.h"
 #include "poise/sim/runner.h"
 
 namespace poise::app {
@@ -39,10 +40,10 @@ int RunFaultMatrix(const MatrixArgs& a) {
     throw std::invalid_argument("--stand must be a finite time > 0 s");
   }
   const double T = ParseDuration(a.duration);
-  const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.limit.robot);
+  const config::RobotConfig config = config::LoadRobotConfig(a.limit.robot);
   const mujoco::Robot robot(config);
   const control::Preset preset =
-      mujoco::FindPreset(robot.config(), a.preset.empty() ? config.default_preset : a.preset);
+      sim::FindPreset(robot, a.preset);
   std::vector<sim::FaultCase> cases = {{"none (nominal)", sim::Faults{}}};
   for (const sim::FaultCase& c : sim::StandardFaultCases()) cases.push_back(c);
   const std::vector<Direction> dirs = {{"+x", Eigen::Vector3d::UnitX()},

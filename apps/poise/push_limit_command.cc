@@ -81,10 +81,10 @@ struct PushLimitArgs {
 
 int RunPushLimit(const PushLimitArgs& a) {
   ValidateLimitOptions(a.limit.options);
-  const mujoco::RobotConfig config = mujoco::LoadRobotConfig(a.limit.robot);
+  const config::RobotConfig config = config::LoadRobotConfig(a.limit.robot);
   const mujoco::Robot robot(config);
   const control::Preset preset =
-      mujoco::FindPreset(robot.config(), a.preset.empty() ? config.default_preset : a.preset);
+      sim::FindPreset(robot, a.preset);
   sim::PushTrial trial;
   trial.kind = sim::ParsePushKind(a.kind);
   trial.direction = sim::ParseDirection(a.direction);

@@ -8,7 +8,7 @@
 
 #include "commands.h"
 #include "poise/mujoco/robot_check.h"
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
 
 namespace poise::app {
 
@@ -21,7 +21,7 @@ struct InitArgs {
 };
 
 int Check(const std::string& path) {
-  const mujoco::RobotConfig config = mujoco::LoadRobotConfig(path);
+  const config::RobotConfig config = config::LoadRobotConfig(path);
   const mujoco::RobotReport report = mujoco::CheckRobot(config);
   std::fputs(report.text.c_str(), stdout);
   for (const std::string& n : report.notes) fmt::print("note: {}\n", n);

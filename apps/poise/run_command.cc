@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "commands.h"
+#include "poise/control/preset_fields.h"
 #include "poise/mujoco/robot.h"
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
 #include "poise/sim/csv_log.h"
+#include "poise/sim/robot_presets.h"
 #include "poise/sim/runner.h"
 
 namespace poise::app {
@@ -90,13 +92,12 @@ void AddScenarioOptions(CLI::App* cmd, ScenarioArgs* args) {
 }
 
 Scenario LoadScenario(const ScenarioArgs& a) {
-  const mujoco::RobotConfig config =
-      mujoco::LoadRobotConfig(a.robot.empty() ? DefaultRobotConfig() : a.robot);
+  const config::RobotConfig config =
+      config::LoadRobotConfig(a.robot.empty() ? DefaultRobotConfig() : a.robot);
   Scenario s;
   s.robot = std::make_unique<mujoco::Robot>(config);
   // the robot's presets: the config's, with the gains derived from the model
-  s.preset = mujoco::FindPreset(s.robot->config(),
-                                a.preset.empty() ? config.default_preset : a.preset);
+  s.preset = sim::FindPreset(*s.robot, a.preset);
   s.options.duration = a.duration;
   for (const std::string& spec : a.pushes) s.options.pushes.push_back(sim::ParsePush(spec));
   s.options.faults = ParseFaults(a.faults);
@@ -138,54 +139,26 @@ void AddPresetsCommand(CLI::App& app, std::function<int()>* action) {
     if (robot->empty()) *robot = DefaultRobotConfig();
     *action = [robot]() {
       // the model's derived default gains need the model
-      const mujoco::Robot model(mujoco::LoadRobotConfig(*robot));
-      const mujoco::RobotConfig& config = model.config();
-      for (const control::Preset& p : config.presets) {
-        fmt::print("{}{}\n  {}\n", p.name, p.name == config.default_preset ? " (default)" : "",
+      const mujoco::Robot model(config::LoadRobotConfig(*robot));
+      const config::RobotPresets presets = sim::ResolvePresets(model);
+      for (const control::Preset& p : presets.presets) {
+        fmt::print("{}{}\n  {}\n", p.name, p.name == presets.default_preset ? " (default)" : "",
                    p.description);
-        fmt::print("  distribution {}  K_t [{} {} {}]  D_t [{} {} {}]  K_r [{} {} {}]  D_r [{} {} {}]\n",
-                   control::ToString(p.distribution), p.K_t.x(), p.K_t.y(), p.K_t.z(), p.D_t.x(),
-                   p.D_t.y(), p.D_t.z(), p.K_r.x(), p.K_r.y(), p.K_r.z(), p.D_r.x(), p.D_r.y(),
-                   p.D_r.z());
-        if (p.distribution != control::Distribution::kPseudoInverse) {
-          const bool uniform = (p.Q.array() == p.Q(0)).all();
-          const std::string Q = uniform ? fmt::format("{}", p.Q(0))
-                                        : fmt::format("[{} {} {} {} {} {}]", p.Q(0), p.Q(1), p.Q(2),
-                                                      p.Q(3), p.Q(4), p.Q(5));
-          const std::string sole = p.distribution == control::Distribution::kSoleQp
-                                       ? fmt::format("  sole margin {}", p.sole_margin)
-                                       : "";
-          fmt::print("  Q {}  alpha {}  mu {}{}  joint damping {}\n", Q, p.alpha,
-                     p.mu > 0 ? fmt::format("{} (fixed)", p.mu)
-                              : fmt::format("model x {}", p.friction_margin),
-                     sole, p.joint_damping);
+        // the preset's fields, a line per component, as the table lists them
+        std::vector<std::pair<std::string, std::string>> lines;
+        for (const control::PresetField& f : control::PresetFields()) {
+          const std::optional<Eigen::VectorXd> v = f.get(p);
+          if (!v && !f.optional) continue;  // inside a feature that is off
+          if (lines.empty() || lines.back().first != f.component) lines.push_back({f.component, ""});
+          std::string& line = lines.back().second;
+          line += fmt::format("{}{} {}{}", line.empty() ? " " : ", ", f.name,
+                              control::FormatFieldValue(f, v), v && !f.unit.empty() ? " " + f.unit : "");
         }
-        std::string extras;
-        if (p.dcm_gain > 0) extras += fmt::format("  capture-point gain {} 1/s", p.dcm_gain);
-        if (p.hip_reach > 0) {
-          extras += fmt::format("  hip strategy: pivot up to {} m beyond the CoP (none at {} rad)",
-                                p.hip_reach, p.hip_max_tilt);
-        }
-        if (p.push_observer_gain > 0) {
-          extras += fmt::format("  push observer {} 1/s", p.push_observer_gain);
-        }
-        if (p.torque_limits) extras += "  torque limits in the QP";
-        if (p.tangential_weight > 0) {
-          extras += fmt::format("  tangential weight {} 1/N", p.tangential_weight);
-        }
-        fmt::print("  torques {}{}{}\n", control::ToString(p.torque_mapping),
-                   p.torque_mapping == control::TorqueMapping::kInverseDynamics
-                       ? fmt::format("  foot hold {} / {}  posture {} / {}", p.foot_hold_kp,
-                                     p.foot_hold_kd, p.posture_kp, p.posture_kd)
-                       : "",
-                   extras);
+        for (const auto& [component, fields] : lines) fmt::print("  {}:{}\n", component, fields);
         if (p.name == control::kDefaultPreset) {
           std::string derived, set;
-          for (const std::string& f : model.derived_fields()) derived += " " + f;
-          const auto it = config.overrides.find(p.name);
-          if (it != config.overrides.end()) {
-            for (const std::string& f : it->second) set += " " + f;
-          }
+          for (const std::string& f : presets.derived_fields) derived += " " + f;
+          for (const std::string& f : presets.set_fields) set += " " + f;
           fmt::print("  derived from the model:{}\n  set by the robot config:{}\n",
                      derived.empty() ? " (none)" : derived, set.empty() ? " (none)" : set);
         }

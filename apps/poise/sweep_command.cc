@@ -42,10 +42,11 @@ std::string DurationLabel(double T) {
 
 // A progress bar on stderr: jobs done, simulations per second.
 
-std::vector<control::Preset> ResolvePresets(const mujoco::RobotConfig& config,
-                                            const std::vector<std::string>& names) {
+std::vector<control::Preset> FindPresets(const mujoco::Robot& robot,
+                                        const std::vector<std::string>& names) {
+  const config::RobotPresets resolved = sim::ResolvePresets(robot);
   std::vector<control::Preset> presets;
-  for (const std::string& n : names) presets.push_back(mujoco::FindPreset(config, n));
+  for (const std::string& n : names) presets.push_back(resolved.Find(n));
   if (presets.empty()) throw std::invalid_argument("--presets: at least one preset is needed");
   return presets;
 }
@@ -127,15 +128,15 @@ struct SweepSetup {
              const std::vector<std::string>& duration_texts)
       : config(LoadValidated(limit)),
         robot(config),
-        presets(ResolvePresets(robot.config(), preset_names)) {  // with the derived gains
+        presets(FindPresets(robot, preset_names)) {  // with the derived gains
     for (const std::string& d : duration_texts) durations.push_back(ParseDuration(d));
     FillTrialScenario(limit, &scenario);
   }
-  static mujoco::RobotConfig LoadValidated(const LimitArgs& limit) {
+  static config::RobotConfig LoadValidated(const LimitArgs& limit) {
     ValidateLimitOptions(limit.options);
-    return mujoco::LoadRobotConfig(limit.robot);
+    return config::LoadRobotConfig(limit.robot);
   }
-  mujoco::RobotConfig config;
+  config::RobotConfig config;
   mujoco::Robot robot;
   std::vector<control::Preset> presets;
   std::vector<double> durations;

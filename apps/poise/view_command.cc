@@ -7,7 +7,7 @@
 #include <string>
 
 #include "commands.h"
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
 #include "poise/viewer/render_error.h"
 #include "poise/viewer/viewer.h"
 

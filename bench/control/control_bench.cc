@@ -6,13 +6,14 @@
 #include <string>
 
 #include "poise/mujoco/robot.h"
+#include "poise/sim/robot_presets.h"
 #include "poise/sim/runner.h"
 
 namespace {
 
 const poise::mujoco::Robot& Dodo() {
   static const poise::mujoco::Robot robot(
-      poise::mujoco::LoadRobotConfig(std::string(POISE_SOURCE_DIR) + "/models/dodo/dodo.yaml"));
+      poise::config::LoadRobotConfig(std::string(POISE_SOURCE_DIR) + "/models/dodo/dodo.yaml"));
   return robot;
 }
 
@@ -21,7 +22,7 @@ const poise::mujoco::Robot& Dodo() {
 poise::sim::Runner SettledRunner(const std::string& preset) {
   poise::sim::RunOptions options;
   options.duration = 1.0;
-  poise::sim::Runner runner(Dodo(), poise::mujoco::FindPreset(Dodo().config(), preset), options);
+  poise::sim::Runner runner(Dodo(), poise::sim::FindPreset(Dodo(), preset), options);
   runner.Run();
   return runner;
 }

@@ -150,7 +150,7 @@ std::vector<Preset> PresetsUnderTest() {
   std::vector<Preset> presets = BuiltinPresets();
   Preset dcm = FindBuiltinPreset("qp");
   dcm.name = "qp-capture-point";
-  dcm.dcm_gain = 20.0;
+  dcm.capture_point->gain = 20.0;
   presets.push_back(dcm);
   return presets;
 }

@@ -146,8 +146,8 @@ TEST_F(BalanceControllerTest, CapturesTargetsAtFirstTickAfterSettle) {
   controller.Compute(s, &cmd);
   EXPECT_EQ(cmd.phase, Phase::kBalance);
   EXPECT_EQ(controller.targets().p_WCom, captured);
-  EXPECT_LT((cmd.wrench_desired.head<3>() - weight.head<3>() + preset.K_t.cwiseProduct(e)).norm(),
-            kAtTargetTol * preset.K_t.maxCoeff());
+  EXPECT_LT((cmd.wrench_desired.head<3>() - weight.head<3>() + preset.wrench.K_t.cwiseProduct(e)).norm(),
+            kAtTargetTol * preset.wrench.K_t.maxCoeff());
 
   // Reset: settle again, then capture the new COM
   controller.Reset();
@@ -163,7 +163,11 @@ TEST_F(BalanceControllerTest, CapturesTargetsAtFirstTickAfterSettle) {
 TEST_F(BalanceControllerTest, BalanceTickChainsTheThreeSteps) {
   for (Preset preset : BuiltinPresets()) {
     // a fresh distributor below has no history for the load-aware tangential term
-    preset.tangential_weight = 0;
+    preset.distribution.tangential_weight.reset();
+    // step 1 as the report's eq. 3-5 alone: the capture-point law (which replaces the
+    // horizontal force) is checked on its own in capture_point_test.cc
+    preset.capture_point.reset();
+    preset.push_observer_gain.reset();
     SCOPED_TRACE(preset.name);
     BalanceController controller(info_, preset, TestSettle());
     Command cmd = controller.MakeCommand();
@@ -171,26 +175,26 @@ TEST_F(BalanceControllerTest, BalanceTickChainsTheThreeSteps) {
     const RobotState s = RandomState(0.5);
     controller.Compute(s, &cmd);
     ASSERT_EQ(cmd.status, ControlStatus::kOk);
-    const Vector6d F_d = DesiredComWrench(info_, preset, controller.targets(), s);
+    const Vector6d F_d = DesiredComWrench(info_, preset.wrench, controller.targets(), s);
     EXPECT_LT((cmd.wrench_desired - F_d).norm(), kChainRelTol * F_d.norm());
-    auto distributor = MakeDistributor(preset, info_);
+    auto distributor = MakeDistributor(preset.distribution, info_);
     DistributionResult r;
     r.wrenches.setZero(12);
     Eigen::VectorXd tau(info_.nv);
-    if (preset.torque_mapping == TorqueMapping::kInverseDynamics) {
+    if (preset.torques.method == TorqueMapping::kInverseDynamics) {
       // the same history as the controller's: captured and prepared once at state_; the
       // distribution sees the torque map
       InverseDynamics id(info_);
       id.Capture(state_);
-      id.Prepare(preset, state_);
-      id.Prepare(preset, s);
+      id.Prepare(preset.torques.inverse_dynamics, preset.torques.joint_damping, state_);
+      id.Prepare(preset.torques.inverse_dynamics, preset.torques.joint_damping, s);
       const TorqueMap map{&id.T(), &id.t0()};
       distributor->Distribute(F_d, testing::ContactMapOf(s), s, &map, &r);
       id.Torques(r.wrenches, &tau);
     } else {
       distributor->Distribute(F_d, testing::ContactMapOf(s), s, &r);
       ContactWrenchesToTorques(s, r.wrenches, &tau);
-      for (int k = 0; k < info_.nu; ++k) tau(6 + k) -= preset.joint_damping * s.v_joint(k);
+      for (int k = 0; k < info_.nu; ++k) tau(6 + k) -= preset.torques.joint_damping * s.v_joint(k);
     }
     EXPECT_LT((cmd.distribution.wrenches - r.wrenches).norm(), kChainRelTol * r.wrenches.norm());
     EXPECT_LT((cmd.tau - tau).norm(), kChainRelTol * tau.norm());
@@ -278,22 +282,30 @@ TEST_F(BalanceControllerTest, ConstructorRejectsBadConfiguration) {
   };
   std::vector<Case> cases;
   for (double bad : {-1.0, kNaN, kInf}) {
-    cases.push_back({"K_t", "qp", [bad](Preset* p) { p->K_t.y() = bad; }});
-    cases.push_back({"D_t", "report-pinv", [bad](Preset* p) { p->D_t.z() = bad; }});
-    cases.push_back({"K_r", "report-qp", [bad](Preset* p) { p->K_r.x() = bad; }});
-    cases.push_back({"D_r", "qp", [bad](Preset* p) { p->D_r.y() = bad; }});
-    cases.push_back({"Q", "qp", [bad](Preset* p) { p->Q(4) = bad; }});
-    cases.push_back({"alpha", "report-qp", [bad](Preset* p) { p->alpha = bad; }});
-    if (!(bad < 0)) {  // a negative mu is documented as "use the model's", so only non-finite
-      cases.push_back({"mu", "qp", [bad](Preset* p) { p->mu = bad; }});
-    }
-    cases.push_back({"joint_damping", "qp", [bad](Preset* p) { p->joint_damping = bad; }});
+    cases.push_back({"K_t", "qp", [bad](Preset* p) { p->wrench.K_t.y() = bad; }});
+    cases.push_back({"D_t", "report-pinv", [bad](Preset* p) { p->wrench.D_t.z() = bad; }});
+    cases.push_back({"K_r", "report-qp", [bad](Preset* p) { p->wrench.K_r.x() = bad; }});
+    cases.push_back({"D_r", "qp", [bad](Preset* p) { p->wrench.D_r.y() = bad; }});
+    cases.push_back({"Q", "qp", [bad](Preset* p) { p->distribution.Q(4) = bad; }});
+    cases.push_back({"alpha", "report-qp", [bad](Preset* p) { p->distribution.alpha = bad; }});
+    cases.push_back({"mu", "qp", [bad](Preset* p) { p->distribution.fixed_mu = bad; }});
+    cases.push_back({"joint_damping", "qp", [bad](Preset* p) { p->torques.joint_damping = bad; }});
+    cases.push_back({"dcm_gain", "qp", [bad](Preset* p) { p->capture_point->gain = bad; }});
+    cases.push_back({"hip_max_tilt", "qp-hip",
+                     [bad](Preset* p) { p->capture_point->hip->max_tilt = bad; }});
   }
-  cases.push_back({"alpha", "qp", [](Preset* p) { p->alpha = 0.0; }});
-  cases.push_back({"alpha", "report-qp", [](Preset* p) { p->alpha = 0.0; }});
+  // an optional feature that is on needs a value > 0: off is the way to turn it off
+  cases.push_back({"mu", "qp", [](Preset* p) { p->distribution.fixed_mu = 0.0; }});
+  cases.push_back({"dcm_gain", "qp", [](Preset* p) { p->capture_point->gain = 0.0; }});
+  cases.push_back({"hip_reach", "qp-hip", [](Preset* p) { p->capture_point->hip->reach = 0.0; }});
+  cases.push_back({"push_observer_gain", "qp", [](Preset* p) { p->push_observer_gain = 0.0; }});
+  cases.push_back({"qp_max_iterations", "qp", [](Preset* p) { p->distribution.max_iterations = 0; }});
+  cases.push_back({"alpha", "qp", [](Preset* p) { p->distribution.alpha = 0.0; }});
+  cases.push_back({"alpha", "report-qp", [](Preset* p) { p->distribution.alpha = 0.0; }});
   for (double bad : {0.0, -0.5, 1.0001, kNaN, kInf}) {
-    cases.push_back({"friction_margin", "qp", [bad](Preset* p) { p->friction_margin = bad; }});
-    cases.push_back({"sole_margin", "qp", [bad](Preset* p) { p->sole_margin = bad; }});
+    cases.push_back({"friction_margin", "qp",
+                     [bad](Preset* p) { p->distribution.friction_margin = bad; }});
+    cases.push_back({"sole_margin", "qp", [bad](Preset* p) { p->distribution.sole_margin = bad; }});
   }
   for (const Case& c : cases) {
     Preset p = FindBuiltinPreset(c.base);
@@ -317,11 +329,11 @@ TEST_F(BalanceControllerTest, ConstructorRejectsBadConfiguration) {
   }
   // the edges of the valid ranges are accepted
   Preset edge = FindBuiltinPreset("qp");
-  edge.friction_margin = 1.0;
-  edge.sole_margin = 1.0;
+  edge.distribution.friction_margin = 1.0;
+  edge.distribution.sole_margin = 1.0;
   EXPECT_NO_THROW(BalanceController(info_, edge, TestSettle()));
   Preset pinv = FindBuiltinPreset("report-pinv");
-  pinv.alpha = 0.0;  // the pseudo-inverse has no regularizer
+  pinv.distribution.alpha = 0.0;  // the pseudo-inverse has no regularizer
   EXPECT_NO_THROW(BalanceController(info_, pinv, TestSettle()));
 }
 

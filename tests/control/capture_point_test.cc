@@ -25,8 +25,7 @@ class CapturePointTest : public ::testing::Test {
   void SetUp() override {
     state_ = testing::MakeBipedState(info_, rng_);
     targets_.p_WCom = state_.p_WCom;
-    preset_.dcm_gain = 10.0;
-    preset_.sole_margin = 0.9;
+    params_.gain = 10.0;
   }
   double Omega() const {
     const double ground = 0.5 * (state_.contacts[0].p_WC.z() + state_.contacts[1].p_WC.z());
@@ -36,8 +35,8 @@ class CapturePointTest : public ::testing::Test {
   std::vector<Eigen::Vector2d> Polygon() const {
     std::vector<Eigen::Vector2d> corners;
     for (size_t i = 0; i < state_.contacts.size(); ++i) {
-      const double a = preset_.sole_margin * info_.contacts[i].sole.half_length;
-      const double b = preset_.sole_margin * info_.contacts[i].sole.half_width;
+      const double a = sole_margin_ * info_.contacts[i].sole.half_length;
+      const double b = sole_margin_ * info_.contacts[i].sole.half_width;
       for (double sx : {-1.0, 1.0}) {
         for (double sy : {-1.0, 1.0}) {
           const Eigen::Vector3d p =
@@ -53,25 +52,26 @@ class CapturePointTest : public ::testing::Test {
   RobotInfo info_ = testing::MakeBipedInfo();
   RobotState state_;
   BalanceTargets targets_;
-  Preset preset_ = FindBuiltinPreset("qp");
+  CapturePointParams params_;  // no hip strategy unless a test sets one
+  double sole_margin_ = 0.9;
   CapturePointLaw law_{info_};
 };
 
 TEST_F(CapturePointTest, AtTargetAtRestIsZero) {
   state_.v_WCom.setZero();
   Eigen::Vector2d cop;
-  const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop);
+  const Eigen::Vector2d f = law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop);
   EXPECT_LT(f.norm(), kForceTol);
   EXPECT_LT((cop - state_.p_WCom.head<2>()).norm(), kBoundaryTol);
 }
 
 TEST_F(CapturePointTest, InsideThePolygonItIsAPd) {
   // p_cmd inside the polygon: f = -m w k (x - x_d) - m (w + k) v  (from p_cmd's formula)
-  const double m = info_.mass, w = Omega(), k = preset_.dcm_gain;
+  const double m = info_.mass, w = Omega(), k = params_.gain;
   targets_.p_WCom.head<2>() += Eigen::Vector2d(0.004, -0.003);
   state_.v_WCom = Eigen::Vector3d(0.01, 0.02, 0.0);
   Eigen::Vector2d cop;
-  const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop);
+  const Eigen::Vector2d f = law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop);
   const Eigen::Vector2d e = state_.p_WCom.head<2>() - targets_.p_WCom.head<2>();
   const Eigen::Vector2d expected = -m * w * k * e - m * (w + k) * state_.v_WCom.head<2>();
   EXPECT_LT((f - expected).norm(), kForceTol) << f.transpose() << " vs " << expected.transpose();
@@ -87,7 +87,7 @@ TEST_F(CapturePointTest, OutsideThePolygonTheCopIsClamped) {
     const double a = angle(rng_);
     state_.v_WCom = Eigen::Vector3d(2.0 * std::cos(a), 2.0 * std::sin(a), 0.0);
     Eigen::Vector2d cop;
-    const Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop);
+    const Eigen::Vector2d f = law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop);
     // on the boundary: inside, with no room left along the direction of the clamp
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
     for (const Eigen::Vector2d& v : polygon) centre += v;
@@ -107,8 +107,7 @@ TEST_F(CapturePointTest, OutsideThePolygonTheCopIsClamped) {
 // pivot's force acting at the CoP; sideways, and with the base turned past hip_max_tilt,
 // there is none.
 TEST_F(CapturePointTest, HipStrategyMovesThePivotAlongTheHeadingOnly) {
-  preset_.hip_reach = 0.02;
-  preset_.hip_max_tilt = 0.35;
+  params_.hip = HipStrategy{0.02, 0.35};
   const double w = Omega();
   const double mg = info_.mass * info_.gravity;
   const Eigen::Vector3d x_B = state_.q_WB.normalized() * Eigen::Vector3d::UnitX();
@@ -116,9 +115,9 @@ TEST_F(CapturePointTest, HipStrategyMovesThePivotAlongTheHeadingOnly) {
   // fast forward: far outside along the heading
   state_.v_WCom.head<2>() = 2.0 * h;
   Eigen::Vector2d cop, moment;
-  Eigen::Vector2d f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop, &moment);
+  Eigen::Vector2d f = law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop, &moment);
   const Eigen::Vector2d cmp = state_.p_WCom.head<2>() - f / (info_.mass * w * w);
-  EXPECT_NEAR((cmp - cop).dot(h), preset_.hip_reach, 1e-9);
+  EXPECT_NEAR((cmp - cop).dot(h), params_.hip->reach, 1e-9);
   EXPECT_NEAR((cmp - cop).dot(Eigen::Vector2d(-h.y(), h.x())), 0.0, 1e-9);
   // (p - cmp, 0) x (f, m g), x and y parts
   const Eigen::Vector3d expected =
@@ -126,13 +125,13 @@ TEST_F(CapturePointTest, HipStrategyMovesThePivotAlongTheHeadingOnly) {
   EXPECT_LT((moment - expected.head<2>()).norm(), kForceTol);
   // sideways: the ankle strategy alone
   state_.v_WCom.head<2>() = 2.0 * Eigen::Vector2d(-h.y(), h.x());
-  f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop, &moment);
+  f = law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop, &moment);
   EXPECT_LT((f - info_.mass * w * w * (state_.p_WCom.head<2>() - cop)).norm(), kForceTol);
   EXPECT_EQ(moment, Eigen::Vector2d::Zero());
   // forward again, the base already turned by hip_max_tilt: no reach left
   state_.v_WCom.head<2>() = 2.0 * h;
   targets_.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitY())) * state_.q_WB.normalized();
-  f = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop, &moment);
+  f = law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop, &moment);
   EXPECT_LT((f - info_.mass * w * w * (state_.p_WCom.head<2>() - cop)).norm(), kForceTol);
   EXPECT_LT(moment.norm(), kForceTol);
 }
@@ -141,7 +140,7 @@ TEST_F(CapturePointTest, NoActiveContactGivesNoForce) {
   for (ContactState& c : state_.contacts) c.active = false;
   state_.v_WCom = Eigen::Vector3d(1, 0, 0);
   Eigen::Vector2d cop;
-  EXPECT_EQ(law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop), Eigen::Vector2d::Zero());
+  EXPECT_EQ(law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop), Eigen::Vector2d::Zero());
 }
 
 // A known external force is met by the centre of pressure: while the shifted centre stays
@@ -149,15 +148,15 @@ TEST_F(CapturePointTest, NoActiveContactGivesNoForce) {
 TEST_F(CapturePointTest, ExternalForceIsCancelledInsideThePolygon) {
   state_.v_WCom.setZero();
   Eigen::Vector2d cop0, cop1;
-  const Eigen::Vector2d f0 = law_.HorizontalForce(info_, preset_, targets_, state_, kNoPush, &cop0);
+  const Eigen::Vector2d f0 = law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop0);
   const Eigen::Vector2d push(3.0, -2.0);  // N: a CoP shift of ~1 cm for this 30 kg biped
-  const Eigen::Vector2d f1 = law_.HorizontalForce(info_, preset_, targets_, state_, push, &cop1);
+  const Eigen::Vector2d f1 = law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, push, &cop1);
   EXPECT_LT((f1 - f0 + push).norm(), kForceTol);
   const double w = Omega();
   EXPECT_LT((cop1 - cop0 - push / (info_.mass * w * w)).norm(), kBoundaryTol);
   // far beyond what the feet can resist, the centre of pressure stops at the boundary
   Eigen::Vector2d cop2;
-  law_.HorizontalForce(info_, preset_, targets_, state_, 1e4 * push, &cop2);
+  law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, 1e4 * push, &cop2);
   EXPECT_LT(math::DistanceToEdge(Polygon(), cop2, push.normalized()), 1e-9);
 }
 

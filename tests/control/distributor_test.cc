@@ -61,9 +61,9 @@ class DistributorTest : public ::testing::Test {
   // by sole_margin, on world components for the frame R_WC.
   ConeRows SoleQpCone(const Preset& p, int i, const Eigen::Matrix3d& R_WC) const {
     math::SoleLimits sole = info_.contacts[i].sole;
-    sole.mu *= p.friction_margin;
-    sole.half_length *= p.sole_margin;
-    sole.half_width *= p.sole_margin;
+    sole.mu *= p.distribution.friction_margin;
+    sole.half_length *= p.distribution.sole_margin;
+    sole.half_width *= p.distribution.sole_margin;
     return math::SoleConeRowsWorld(sole, R_WC);
   }
 
@@ -101,7 +101,7 @@ double Cond(const Eigen::MatrixXd& S) {
 
 TEST_F(DistributorTest, PseudoInverseDeliversDesiredWrench) {
   const Preset p = FindBuiltinPreset("report-pinv");
-  auto distributor = MakeDistributor(p, info_);
+  auto distributor = MakeDistributor(p.distribution, info_);
   DistributionResult r = MakeResult();
   for (int trial = 0; trial < 100; ++trial) {
     const Trial t = RandomTrial(trial % 2 == 1);
@@ -121,8 +121,8 @@ TEST_F(DistributorTest, PseudoInverseDeliversDesiredWrench) {
 // Every planned wrench is inside its (shrunk) sole cone, feasible request or not.
 TEST_F(DistributorTest, SoleQpWrenchesStayInsideCones) {
   const Preset p = FindBuiltinPreset("qp");
-  ASSERT_EQ(p.distribution, Distribution::kSoleQp);
-  auto distributor = MakeDistributor(p, info_);
+  ASSERT_EQ(p.distribution.method, Distribution::kSoleQp);
+  auto distributor = MakeDistributor(p.distribution, info_);
   DistributionResult r = MakeResult();
   int saturated = 0;
   for (int trial = 0; trial < 200; ++trial) {
@@ -155,11 +155,11 @@ TEST_F(DistributorTest, SoleQpWrenchesStayInsideCones) {
 TEST_F(DistributorTest, SoleQpDeliversComfortablyFeasibleWrench) {
   // the closed form below is eq. 11's cost; the load-aware tangential term is tested apart
   Preset p = FindBuiltinPreset("qp");
-  p.tangential_weight = 0;
-  ASSERT_EQ(p.Q, Vector6d::Constant(p.Q(0)));
-  const double q = p.Q(0);
-  const double bias = p.alpha / q;
-  auto distributor = MakeDistributor(p, info_);
+  p.distribution.tangential_weight.reset();
+  ASSERT_EQ(p.distribution.Q, Vector6d::Constant(p.distribution.Q(0)));
+  const double q = p.distribution.Q(0);
+  const double bias = p.distribution.alpha / q;
+  auto distributor = MakeDistributor(p.distribution, info_);
   DistributionResult r = MakeResult();
   int comfortable = 0;
   for (int trial = 0; trial < 300; ++trial) {
@@ -178,7 +178,7 @@ TEST_F(DistributorTest, SoleQpDeliversComfortablyFeasibleWrench) {
     ++comfortable;
     distributor->Distribute(t.F_d, G, t.state, &r);
     ASSERT_EQ(r.status, DistributionStatus::kOk);
-    const Eigen::MatrixXd H = q * G.transpose() * G + p.alpha * Eigen::MatrixXd::Identity(12, 12);
+    const Eigen::MatrixXd H = q * G.transpose() * G + p.distribution.alpha * Eigen::MatrixXd::Identity(12, 12);
     EXPECT_LT((r.wrenches - F_star).norm(), kClosedFormSafety * Cond(H) * kEps * F_star.norm())
         << "trial " << trial;
     const double lambda_min = Eigen::SelfAdjointEigenSolver<Matrix6d>(GGt).eigenvalues()(0);
@@ -194,8 +194,8 @@ TEST_F(DistributorTest, SoleQpDeliversComfortablyFeasibleWrench) {
 // report-qp as printed: per foot f_z >= 0 and |f_x + f_y| <= mu f_z on world components.
 TEST_F(DistributorTest, ReportQpSatisfiesPrintedConstraints) {
   const Preset p = FindBuiltinPreset("report-qp");
-  ASSERT_EQ(p.distribution, Distribution::kReportQp);
-  auto distributor = MakeDistributor(p, info_);
+  ASSERT_EQ(p.distribution.method, Distribution::kReportQp);
+  auto distributor = MakeDistributor(p.distribution, info_);
   DistributionResult r = MakeResult();
   int friction_bound = 0;
   for (int trial = 0; trial < 100; ++trial) {
@@ -206,8 +206,8 @@ TEST_F(DistributorTest, ReportQpSatisfiesPrintedConstraints) {
     for (int i = 0; i < 2; ++i) {
       const auto F = r.wrenches.segment<6>(6 * i);
       EXPECT_GE(F(2), -tol) << "trial " << trial << " contact " << i;
-      EXPECT_LE(std::abs(F(0) + F(1)), p.mu * F(2) + tol) << "trial " << trial;
-      if (std::abs(F(0) + F(1)) > p.mu * F(2) - kOnBoundaryRel * F.norm()) ++friction_bound;
+      EXPECT_LE(std::abs(F(0) + F(1)), *p.distribution.fixed_mu * F(2) + tol) << "trial " << trial;
+      if (std::abs(F(0) + F(1)) > *p.distribution.fixed_mu * F(2) - kOnBoundaryRel * F.norm()) ++friction_bound;
     }
   }
   EXPECT_GT(friction_bound, 20);
@@ -220,32 +220,32 @@ TEST_F(DistributorTest, ReportQpSatisfiesPrintedConstraints) {
 // which is strictly inside the printed constraints, so the QP returns it.
 TEST_F(DistributorTest, ReportQpShrinksVerticalForceByRegularizer) {
   const Preset p = FindBuiltinPreset("report-qp");
-  const double q = p.Q(0);
-  ASSERT_EQ(p.Q, Vector6d::Constant(q));
-  auto distributor = MakeDistributor(p, info_);
+  const double q = p.distribution.Q(0);
+  ASSERT_EQ(p.distribution.Q, Vector6d::Constant(q));
+  auto distributor = MakeDistributor(p.distribution, info_);
   DistributionResult r = MakeResult();
   Vector6d F_d;
   F_d << 0, 0, Weight(), 0, 0, 0;
   const Matrix6Xd G = testing::ContactMapOf(state_);
   distributor->Distribute(F_d, G, state_, &r);
   ASSERT_EQ(r.status, DistributionStatus::kOk);
-  const double per_foot = q * Weight() / (2 * q + p.alpha);  // 38 W / 161
-  const Eigen::MatrixXd H = q * G.transpose() * G + p.alpha * Eigen::MatrixXd::Identity(12, 12);
+  const double per_foot = q * Weight() / (2 * q + p.distribution.alpha);  // 38 W / 161
+  const Eigen::MatrixXd H = q * G.transpose() * G + p.distribution.alpha * Eigen::MatrixXd::Identity(12, 12);
   const double tol = kClosedFormSafety * Cond(H) * kEps * Weight();
   for (int i = 0; i < 2; ++i) {
     Vector6d expected;
     expected << 0, 0, per_foot, 0, 0, 0;
     EXPECT_LT((r.wrenches.segment<6>(6 * i) - expected).norm(), tol) << "contact " << i;
   }
-  EXPECT_NEAR(r.achieved(2) / Weight(), 2 * q / (2 * q + p.alpha), tol / Weight());
-  EXPECT_NEAR(r.force_residual, Weight() * p.alpha / (2 * q + p.alpha), tol);
+  EXPECT_NEAR(r.achieved(2) / Weight(), 2 * q / (2 * q + p.distribution.alpha), tol / Weight());
+  EXPECT_NEAR(r.force_residual, Weight() * p.distribution.alpha / (2 * q + p.distribution.alpha), tol);
 }
 
 TEST_F(DistributorTest, InactiveContactGetsZeroWrench) {
   for (const Preset& p : BuiltinPresets()) {
     for (int off = 0; off < 2; ++off) {
       SCOPED_TRACE(p.name + ", contact " + std::to_string(off) + " inactive");
-      auto distributor = MakeDistributor(p, info_);
+      auto distributor = MakeDistributor(p.distribution, info_);
       DistributionResult r = MakeResult();
       const int on = 1 - off;
       for (int trial = 0; trial < 20; ++trial) {
@@ -257,10 +257,10 @@ TEST_F(DistributorTest, InactiveContactGetsZeroWrench) {
         EXPECT_EQ(r.wrenches.segment<6>(6 * off), Vector6d::Zero()) << "trial " << trial;
         EXPECT_LT((r.achieved - G * r.wrenches).norm(), kPinvRelTol * t.F_d.norm());
         const auto F_on = r.wrenches.segment<6>(6 * on);
-        if (p.distribution == Distribution::kPseudoInverse) {
+        if (p.distribution.method == Distribution::kPseudoInverse) {
           // one contact's Ad^T is invertible: the remaining foot delivers F_d alone
           EXPECT_LT((G * r.wrenches - t.F_d).norm(), kPinvRelTol * t.F_d.norm());
-        } else if (p.distribution == Distribution::kSoleQp) {
+        } else if (p.distribution.method == Distribution::kSoleQp) {
           // the active foot is held to its own cone, not the other foot's
           const double tol = kSolverFeasTol + kConeRoundingRel * F_on.norm();
           const Eigen::Matrix<double, math::kSoleConeRows, 1> rows =
@@ -268,7 +268,7 @@ TEST_F(DistributorTest, InactiveContactGetsZeroWrench) {
           EXPECT_GE(rows.minCoeff(), -tol) << "trial " << trial << ": " << rows.transpose();
         } else {
           EXPECT_LE(std::abs(F_on(0) + F_on(1)),
-                    p.mu * F_on(2) + kSolverFeasTol + kConeRoundingRel * F_on.norm());
+                    *p.distribution.fixed_mu * F_on(2) + kSolverFeasTol + kConeRoundingRel * F_on.norm());
         }
       }
     }
@@ -280,9 +280,9 @@ TEST_F(DistributorTest, InactiveContactGetsZeroWrench) {
 // wrench is unchanged (the quiet-stance request is feasible on one sole under the COM).
 TEST_F(DistributorTest, LoadLimitCapsTheNormalForce) {
   for (const Preset& p : BuiltinPresets()) {
-    if (p.distribution == Distribution::kPseudoInverse) continue;  // no limits: documented
+    if (p.distribution.method == Distribution::kPseudoInverse) continue;  // no limits: documented
     SCOPED_TRACE(p.name);
-    auto distributor = MakeDistributor(p, info_);
+    auto distributor = MakeDistributor(p.distribution, info_);
     DistributionResult r = MakeResult();
     RobotState s = state_;
     // the COM over the left sole's centre, asking for the weight only
@@ -298,7 +298,7 @@ TEST_F(DistributorTest, LoadLimitCapsTheNormalForce) {
       const double fn = n.dot(r.wrenches.segment<3>(6));
       const double tol = kSolverFeasTol + kConeRoundingRel * Weight();
       EXPECT_LE(fn, share * Weight() + tol) << share;
-      if (p.distribution == Distribution::kSoleQp) {
+      if (p.distribution.method == Distribution::kSoleQp) {
         // a feasible request is still met: the residual is alpha's shrinkage only
         // (alpha / (alpha + Q) of the weight, 1e-5 for the qp preset)
         EXPECT_LT(r.force_residual, 1e-4 * Weight()) << share;
@@ -310,7 +310,7 @@ TEST_F(DistributorTest, LoadLimitCapsTheNormalForce) {
 TEST_F(DistributorTest, NoActiveContactGivesNoContactAndZeroWrenches) {
   for (const Preset& p : BuiltinPresets()) {
     SCOPED_TRACE(p.name);
-    auto distributor = MakeDistributor(p, info_);
+    auto distributor = MakeDistributor(p.distribution, info_);
     DistributionResult r = MakeResult();
     // a solved tick first, so that nothing from it may leak into the no-contact tick
     Trial t = RandomTrial(false);
@@ -332,8 +332,8 @@ TEST_F(DistributorTest, NoActiveContactGivesNoContactAndZeroWrenches) {
 // the torque rows bind for the biped's 30-120 N m limits and its 294 N weight.
 TEST_F(DistributorTest, TorqueRowsKeepEveryJointInsideItsLimits) {
   const Preset p = FindBuiltinPreset("qp");
-  ASSERT_TRUE(p.torque_limits);
-  auto distributor = MakeDistributor(p, info_);
+  ASSERT_TRUE(p.distribution.torque_limits);
+  auto distributor = MakeDistributor(p.distribution, info_);
   int binding = 0;
   for (int trial = 0; trial < 30; ++trial) {
     const Trial t = RandomTrial(false);
@@ -370,7 +370,7 @@ TEST_F(DistributorTest, TorqueRowsKeepEveryJointInsideItsLimits) {
 // torque rows, and says so.
 TEST_F(DistributorTest, UnreachableTorqueLimitsFallBackToTheCones) {
   const Preset p = FindBuiltinPreset("qp");
-  auto distributor = MakeDistributor(p, info_);
+  auto distributor = MakeDistributor(p.distribution, info_);
   const Trial t = RandomTrial(false);
   Eigen::MatrixXd T = testing::RandomMatrix(rng_, info_.nv, 12, 0.1);
   Eigen::VectorXd t0 = Eigen::VectorXd::Zero(info_.nv);
@@ -382,7 +382,7 @@ TEST_F(DistributorTest, UnreachableTorqueLimitsFallBackToTheCones) {
   EXPECT_EQ(r.status, DistributionStatus::kOk);
   EXPECT_FALSE(r.torque_limited);
   DistributionResult plain = MakeResult();
-  auto fresh = MakeDistributor(p, info_);
+  auto fresh = MakeDistributor(p.distribution, info_);
   fresh->Distribute(t.F_d, testing::ContactMapOf(t.state), t.state, &plain);
   EXPECT_LT((r.wrenches - plain.wrenches).norm(), 1e-9 * plain.wrenches.norm());
 }
@@ -393,8 +393,8 @@ TEST_F(DistributorTest, UnreachableTorqueLimitsFallBackToTheCones) {
 // to 1 / (w / f_z,i + alpha), with f_z,i the previous tick's loads.
 TEST_F(DistributorTest, TangentialForceGoesToTheLoadedFoot) {
   Preset p = FindBuiltinPreset("qp");
-  p.tangential_weight = 10.0;  // 1/N: well above alpha for this 294 N biped's loads
-  auto distributor = MakeDistributor(p, info_);
+  p.distribution.tangential_weight = 10.0;  // 1/N: well above alpha for this 294 N biped's loads
+  auto distributor = MakeDistributor(p.distribution, info_);
   RobotState s = state_;
   // first tick: a roll moment that loads the left foot
   Vector6d F_d = Vector6d::Zero();
@@ -409,8 +409,8 @@ TEST_F(DistributorTest, TangentialForceGoesToTheLoadedFoot) {
   F_d(1) = 20.0;
   distributor->Distribute(F_d, testing::ContactMapOf(s), s, &r);
   ASSERT_EQ(r.status, DistributionStatus::kOk);
-  const double w = p.tangential_weight;
-  const double predicted = (w / fz_right + p.alpha) / (w / fz_left + p.alpha);
+  const double w = *p.distribution.tangential_weight;
+  const double predicted = (w / fz_right + p.distribution.alpha) / (w / fz_left + p.distribution.alpha);
   // 2%: the QP's weights on the moments couple the split weakly through the feet's
   // different soles and frames
   EXPECT_NEAR(r.wrenches(1) / r.wrenches(7), predicted, 0.02 * predicted);

@@ -28,7 +28,7 @@ class InverseDynamicsTest : public ::testing::Test {
     wrenches_ = testing::RandomMatrix(rng_, 12, 1, 20.0);
     wrenches_(2) = wrenches_(8) = 0.5 * testing::kBipedMass * info_.gravity;
     preset_ = FindBuiltinPreset("qp");
-    preset_.joint_damping = 0;  // the equations below are those of the dynamics alone
+    preset_.torques.joint_damping = 0;  // the equations below are those of the dynamics alone
   }
 
   // M vdot + h - sum J^T F - tau: zero on every row when tau and vdot satisfy the dynamics
@@ -50,7 +50,7 @@ TEST_F(InverseDynamicsTest, TorquesSatisfyTheDynamicsWithTheFeetHeld) {
   InverseDynamics id(info_);
   id.Capture(state_);  // the feet are at their hold poses: zero pose error
   Eigen::VectorXd tau(info_.nv);
-  id.Compute(preset_, state_, wrenches_, &tau);
+  id.Compute(preset_.torques.inverse_dynamics, preset_.torques.joint_damping, state_, wrenches_, &tau);
   const Eigen::VectorXd& vdot = id.accelerations();
   const double scale = state_.h.norm() + wrenches_.norm();
   // the free base is not actuated: its rows of tau (the residual) vanish
@@ -63,7 +63,7 @@ TEST_F(InverseDynamicsTest, TorquesSatisfyTheDynamicsWithTheFeetHeld) {
   for (int c = 0; c < 2; ++c) {
     const Vector6d v = state_.contacts[c].J_WC * state_.v;
     const Vector6d a = state_.contacts[c].J_WC * vdot;
-    EXPECT_LT((a + preset_.foot_hold_kd * v).norm(), kEquationRelTol * scale) << "contact " << c;
+    EXPECT_LT((a + preset_.torques.inverse_dynamics.foot_hold_kd * v).norm(), kEquationRelTol * scale) << "contact " << c;
   }
 }
 
@@ -78,14 +78,14 @@ TEST_F(InverseDynamicsTest, HoldPullsADisplacedFootBack) {
   const double yaw = 0.02;
   state_.contacts[1].R_WC = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).matrix();
   Eigen::VectorXd tau(info_.nv);
-  id.Compute(preset_, state_, wrenches_, &tau);
+  id.Compute(preset_.torques.inverse_dynamics, preset_.torques.joint_damping, state_, wrenches_, &tau);
   const Vector6d a_left = state_.contacts[0].J_WC * id.accelerations();
   const Vector6d a_right = state_.contacts[1].J_WC * id.accelerations();
   const double tol = kEquationRelTol * (state_.h.norm() + wrenches_.norm());
-  EXPECT_LT((a_left.head<3>() + preset_.foot_hold_kp * offset).norm(), tol);
+  EXPECT_LT((a_left.head<3>() + preset_.torques.inverse_dynamics.foot_hold_kp * offset).norm(), tol);
   EXPECT_LT(a_left.tail<3>().norm(), tol);
   EXPECT_LT(a_right.head<3>().norm(), tol);
-  EXPECT_LT((a_right.tail<3>() - Eigen::Vector3d(0, 0, -preset_.foot_hold_kp * yaw)).norm(), tol);
+  EXPECT_LT((a_right.tail<3>() - Eigen::Vector3d(0, 0, -preset_.torques.inverse_dynamics.foot_hold_kp * yaw)).norm(), tol);
 }
 
 // On one foot the equations leave the free leg's 6 dofs open: the accelerations are the
@@ -98,12 +98,12 @@ TEST_F(InverseDynamicsTest, OneFootFollowsThePostureReferenceInTheNullSpace) {
   wrenches_.segment<6>(6).setZero();
   for (int k = 0; k < info_.nu; ++k) state_.q_joint(k) += 0.05 * (k % 3 - 1);
   Eigen::VectorXd tau(info_.nv);
-  id.Compute(preset_, state_, wrenches_, &tau);
+  id.Compute(preset_.torques.inverse_dynamics, preset_.torques.joint_damping, state_, wrenches_, &tau);
   const Eigen::VectorXd& vdot = id.accelerations();
   Eigen::VectorXd vdot_ref = Eigen::VectorXd::Zero(info_.nv);
   for (int k = 0; k < info_.nu; ++k) {
-    vdot_ref(6 + k) = preset_.posture_kp * (info_.q_home(k) - state_.q_joint(k)) -
-                      preset_.posture_kd * state_.v_joint(k);
+    vdot_ref(6 + k) = preset_.torques.inverse_dynamics.posture_kp * (info_.q_home(k) - state_.q_joint(k)) -
+                      preset_.torques.inverse_dynamics.posture_kd * state_.v_joint(k);
   }
   // the equations: 6 base rows and the left foot's 6 rows
   Eigen::MatrixXd A(12, info_.nv);
@@ -132,20 +132,20 @@ TEST_F(InverseDynamicsTest, SwingFootFollowsItsReferenceWithoutLoad) {
   lift.velocity = Eigen::Vector3d(0, 0, 0.1);
   id.SetFootReference(1, lift);
   Eigen::VectorXd tau(info_.nv);
-  id.Compute(preset_, state_, wrenches_, &tau);
+  id.Compute(preset_.torques.inverse_dynamics, preset_.torques.joint_damping, state_, wrenches_, &tau);
   const Vector6d v = state_.contacts[1].J_WC * state_.v;
   const Vector6d a = state_.contacts[1].J_WC * id.accelerations();
   Vector6d expected;
-  expected.head<3>() = preset_.foot_hold_kp * lift.offset +
-                       preset_.foot_hold_kd * (lift.velocity - v.head<3>());
-  expected.tail<3>() = -preset_.foot_hold_kd * v.tail<3>();
+  expected.head<3>() = preset_.torques.inverse_dynamics.foot_hold_kp * lift.offset +
+                       preset_.torques.inverse_dynamics.foot_hold_kd * (lift.velocity - v.head<3>());
+  expected.tail<3>() = -preset_.torques.inverse_dynamics.foot_hold_kd * v.tail<3>();
   const double scale = state_.h.norm() + wrenches_.norm() + expected.norm();
   EXPECT_LT((a - expected).norm(), kEquationRelTol * scale) << a.transpose();
   EXPECT_EQ(id.T().middleCols<6>(6).norm(), 0.0);
   EXPECT_LT(tau.head<6>().norm(), kEquationRelTol * scale);
   // and without swing the same foot has no rows: the posture term decides (test above)
   id.SetFootReference(1, FootReference{});
-  id.Compute(preset_, state_, wrenches_, &tau);
+  id.Compute(preset_.torques.inverse_dynamics, preset_.torques.joint_damping, state_, wrenches_, &tau);
   const Vector6d a_free = state_.contacts[1].J_WC * id.accelerations();
   EXPECT_GT((a_free - expected).norm(), 0.1 * expected.norm());
 }
@@ -155,7 +155,7 @@ TEST_F(InverseDynamicsTest, SwingFootFollowsItsReferenceWithoutLoad) {
 TEST_F(InverseDynamicsTest, TorqueMapIsAffineInTheWrenchesWithDampingInT0) {
   InverseDynamics id(info_);
   id.Capture(state_);
-  id.Prepare(preset_, state_);
+  id.Prepare(preset_.torques.inverse_dynamics, preset_.torques.joint_damping, state_);
   const Eigen::VectorXd t0 = id.t0();
   const Eigen::MatrixXd T = id.T();
   for (int trial = 0; trial < 5; ++trial) {
@@ -163,14 +163,14 @@ TEST_F(InverseDynamicsTest, TorqueMapIsAffineInTheWrenchesWithDampingInT0) {
     Eigen::VectorXd tau(info_.nv);
     InverseDynamics fresh(info_);
     fresh.Capture(state_);
-    fresh.Compute(preset_, state_, F, &tau);
+    fresh.Compute(preset_.torques.inverse_dynamics, preset_.torques.joint_damping, state_, F, &tau);
     EXPECT_LT((tau - (t0 + T * F)).norm(), 1e-9 * tau.norm()) << "trial " << trial;
   }
   Preset damped = preset_;
-  damped.joint_damping = 0.3;
+  damped.torques.joint_damping = 0.3;
   InverseDynamics with_damping(info_);
   with_damping.Capture(state_);
-  with_damping.Prepare(damped, state_);
+  with_damping.Prepare(damped.torques.inverse_dynamics, damped.torques.joint_damping, state_);
   for (int k = 0; k < info_.nu; ++k) {
     EXPECT_NEAR(with_damping.t0()(6 + k), t0(6 + k) - 0.3 * state_.v_joint(k), 1e-9) << k;
   }

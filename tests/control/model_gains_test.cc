@@ -20,20 +20,20 @@ TEST(ModelGains, DodoGivesItsTunedGains) {
   const Preset derived = DeriveGains(DodoScale(), base);
   const Preset tuned = DodoTunedGains();
   // exact: the rounding absorbs the reference quantities' 6-digit precision
-  EXPECT_EQ(derived.K_t, tuned.K_t);
-  EXPECT_EQ(derived.D_t, tuned.D_t);
-  EXPECT_EQ(derived.K_r, tuned.K_r);
-  EXPECT_EQ(derived.D_r, tuned.D_r);
-  EXPECT_EQ(derived.dcm_gain, 40.0);
-  EXPECT_EQ(derived.push_observer_gain, 100.0);
-  EXPECT_EQ(derived.joint_damping, 0.1);
-  EXPECT_EQ(derived.foot_hold_kp, 400.0);
-  EXPECT_EQ(derived.foot_hold_kd, 40.0);
-  EXPECT_EQ(derived.posture_kp, 100.0);
-  EXPECT_EQ(derived.posture_kd, 20.0);
+  EXPECT_EQ(derived.wrench.K_t, tuned.wrench.K_t);
+  EXPECT_EQ(derived.wrench.D_t, tuned.wrench.D_t);
+  EXPECT_EQ(derived.wrench.K_r, tuned.wrench.K_r);
+  EXPECT_EQ(derived.wrench.D_r, tuned.wrench.D_r);
+  EXPECT_EQ(derived.capture_point->gain, 40.0);
+  EXPECT_EQ(*derived.push_observer_gain, 100.0);
+  EXPECT_EQ(derived.torques.joint_damping, 0.1);
+  EXPECT_EQ(derived.torques.inverse_dynamics.foot_hold_kp, 400.0);
+  EXPECT_EQ(derived.torques.inverse_dynamics.foot_hold_kd, 40.0);
+  EXPECT_EQ(derived.torques.inverse_dynamics.posture_kp, 100.0);
+  EXPECT_EQ(derived.torques.inverse_dynamics.posture_kd, 20.0);
   // fields that are not gains stay the preset's
-  EXPECT_EQ(derived.Q, base.Q);
-  EXPECT_EQ(derived.sole_margin, base.sole_margin);
+  EXPECT_EQ(derived.distribution.Q, base.distribution.Q);
+  EXPECT_EQ(derived.distribution.sole_margin, base.distribution.sole_margin);
 }
 
 TEST(ModelGains, ScalingLawsForALargerRobot) {
@@ -48,17 +48,17 @@ TEST(ModelGains, ScalingLawsForALargerRobot) {
   const auto near = [](double value, double expected) {
     return std::abs(value - expected) <= kRoundingTolerance * std::abs(expected);
   };
-  EXPECT_PRED2(near, p.K_t.z(), t.K_t.z() * 20 * rw * rw);
-  EXPECT_PRED2(near, p.D_t.z(), t.D_t.z() * 20 * rw);
-  EXPECT_PRED2(near, p.K_r.x(), t.K_r.x() * 100 * rw * rw);
-  EXPECT_PRED2(near, p.D_r.y(), t.D_r.y() * 100 * rw);
-  EXPECT_PRED2(near, p.dcm_gain, t.dcm_gain * rw);
-  EXPECT_PRED2(near, p.push_observer_gain, t.push_observer_gain * rw);
-  EXPECT_PRED2(near, p.foot_hold_kp, t.foot_hold_kp * rw * rw);
-  EXPECT_PRED2(near, p.posture_kd, t.posture_kd * rw);
-  EXPECT_PRED2(near, p.joint_damping, t.joint_damping * 50 * rw);
+  EXPECT_PRED2(near, p.wrench.K_t.z(), t.wrench.K_t.z() * 20 * rw * rw);
+  EXPECT_PRED2(near, p.wrench.D_t.z(), t.wrench.D_t.z() * 20 * rw);
+  EXPECT_PRED2(near, p.wrench.K_r.x(), t.wrench.K_r.x() * 100 * rw * rw);
+  EXPECT_PRED2(near, p.wrench.D_r.y(), t.wrench.D_r.y() * 100 * rw);
+  EXPECT_PRED2(near, p.capture_point->gain, t.capture_point->gain * rw);
+  EXPECT_PRED2(near, *p.push_observer_gain, *t.push_observer_gain * rw);
+  EXPECT_PRED2(near, p.torques.inverse_dynamics.foot_hold_kp, t.torques.inverse_dynamics.foot_hold_kp * rw * rw);
+  EXPECT_PRED2(near, p.torques.inverse_dynamics.posture_kd, t.torques.inverse_dynamics.posture_kd * rw);
+  EXPECT_PRED2(near, p.torques.joint_damping, t.torques.joint_damping * 50 * rw);
   // and they are not Dodo's
-  EXPECT_NE(p.K_t.z(), t.K_t.z());
+  EXPECT_NE(p.wrench.K_t.z(), t.wrench.K_t.z());
   EXPECT_NO_THROW(ValidatePreset(p));
 }
 
@@ -88,11 +88,11 @@ TEST(ModelGains, BadQuantitiesAreRefusedByName) {
 TEST(ModelGains, CopiesOnlyTheNamedFields) {
   Preset from = DodoTunedGains();
   Preset to = FindBuiltinPreset(kDefaultPreset);
-  to.posture_kp = 7;
+  to.torques.inverse_dynamics.posture_kp = 7;
   CopyGainFields(from, {"K_t", "dcm_gain"}, &to);
-  EXPECT_EQ(to.K_t, from.K_t);
-  EXPECT_EQ(to.dcm_gain, from.dcm_gain);
-  EXPECT_EQ(to.posture_kp, 7.0);
+  EXPECT_EQ(to.wrench.K_t, from.wrench.K_t);
+  EXPECT_EQ(to.capture_point->gain, from.capture_point->gain);
+  EXPECT_EQ(to.torques.inverse_dynamics.posture_kp, 7.0);
   EXPECT_THROW(CopyGainFields(from, {"Q"}, &to), std::invalid_argument);
 }
 

@@ -36,7 +36,7 @@ class WrenchLawTest : public ::testing::TestWithParam<Preset> {
 };
 
 TEST_P(WrenchLawTest, AtTargetAtRestIsGravityCompensation) {
-  const Vector6d F_d = DesiredComWrench(info_, GetParam(), targets_, state_);
+  const Vector6d F_d = DesiredComWrench(info_, GetParam().wrench, targets_, state_);
   Vector6d expected;
   expected << 0, 0, Weight(), 0, 0, 0;
   EXPECT_EQ(F_d, expected);
@@ -46,9 +46,9 @@ TEST_P(WrenchLawTest, ComOffsetGivesSpringForce) {
   const Preset& p = GetParam();
   const Eigen::Vector3d e(0.03, -0.02, 0.01);
   state_.p_WCom = targets_.p_WCom + e;
-  const Vector6d F_d = DesiredComWrench(info_, p, targets_, state_);
+  const Vector6d F_d = DesiredComWrench(info_, p.wrench, targets_, state_);
   const Eigen::Vector3d extra = F_d.head<3>() - Weight() * Eigen::Vector3d::UnitZ();
-  EXPECT_LT((extra - p.K_t.cwiseProduct(-e)).norm(), kLinearTol) << extra.transpose();
+  EXPECT_LT((extra - p.wrench.K_t.cwiseProduct(-e)).norm(), kLinearTol) << extra.transpose();
   // every component opposes the offset
   EXPECT_LT(extra.dot(e), 0.0);
   EXPECT_EQ(F_d.tail<3>(), Eigen::Vector3d::Zero());
@@ -59,24 +59,24 @@ TEST_P(WrenchLawTest, VelocityGivesDamping) {
   state_.v_WCom = Eigen::Vector3d(0.4, -0.3, 0.2);
   state_.w_WB = Eigen::Vector3d(-0.5, 0.7, 0.1);
   targets_.w_WB = Eigen::Vector3d(0.1, 0.2, -0.3);
-  const Vector6d F_d = DesiredComWrench(info_, p, targets_, state_);
+  const Vector6d F_d = DesiredComWrench(info_, p.wrench, targets_, state_);
   const Eigen::Vector3d extra = F_d.head<3>() - Weight() * Eigen::Vector3d::UnitZ();
-  EXPECT_LT((extra + p.D_t.cwiseProduct(state_.v_WCom)).norm(), kLinearTol);
-  EXPECT_LT((F_d.tail<3>() + p.D_r.cwiseProduct(state_.w_WB - targets_.w_WB)).norm(), kLinearTol);
+  EXPECT_LT((extra + p.wrench.D_t.cwiseProduct(state_.v_WCom)).norm(), kLinearTol);
+  EXPECT_LT((F_d.tail<3>() + p.wrench.D_r.cwiseProduct(state_.w_WB - targets_.w_WB)).norm(), kLinearTol);
 }
 
 // base rolled by theta about x from the target: m = -K_r,x sin(theta) e_x (isotropic K_r in
 // every built-in preset).
 TEST_P(WrenchLawTest, RolledBaseGivesRestoringMoment) {
   const Preset& p = GetParam();
-  ASSERT_EQ(p.K_r, Eigen::Vector3d::Constant(p.K_r.x()));
+  ASSERT_EQ(p.wrench.K_r, Eigen::Vector3d::Constant(p.wrench.K_r.x()));
   for (double theta : {-0.2, -0.05, 0.05, 0.2}) {
     state_.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()));
-    const Vector6d F_d = DesiredComWrench(info_, p, targets_, state_);
+    const Vector6d F_d = DesiredComWrench(info_, p.wrench, targets_, state_);
     EXPECT_LT(F_d(3) * theta, 0.0) << "theta " << theta;
-    EXPECT_NEAR(F_d(3), -p.K_r.x() * std::sin(theta), kSpringTol * p.K_r.x());
-    EXPECT_NEAR(F_d(4), 0.0, kSpringTol * p.K_r.x());
-    EXPECT_NEAR(F_d(5), 0.0, kSpringTol * p.K_r.x());
+    EXPECT_NEAR(F_d(3), -p.wrench.K_r.x() * std::sin(theta), kSpringTol * p.wrench.K_r.x());
+    EXPECT_NEAR(F_d(4), 0.0, kSpringTol * p.wrench.K_r.x());
+    EXPECT_NEAR(F_d(5), 0.0, kSpringTol * p.wrench.K_r.x());
   }
 }
 

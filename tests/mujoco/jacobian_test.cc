@@ -40,7 +40,7 @@ std::string DodoByBodyConfig() {
 
 struct Fixture {
   explicit Fixture(const std::string& config = testing::DodoConfig())
-      : robot(LoadRobotConfig(config)) {}
+      : robot(config::LoadRobotConfig(config)) {}
   Robot robot;
   DataPtr data = MakeData(robot.model());
   control::RobotState state;

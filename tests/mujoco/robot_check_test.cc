@@ -9,7 +9,7 @@
 #include <string>
 
 #include "poise/mujoco/robot_check.h"
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
 #include "support/paths.h"
 
 namespace poise::mujoco {
@@ -23,14 +23,14 @@ std::string Replace(std::string text, const std::string& from, const std::string
 }
 
 // Dodo's config on an edited copy of dodo.xml (every occurrence of `from` replaced).
-RobotConfig DodoWithModel(const std::string& name, const std::string& from, const std::string& to) {
+config::RobotConfig DodoWithModel(const std::string& name, const std::string& from, const std::string& to) {
   std::string xml = testing::ReadTextFile(testing::SourcePath("models/dodo/dodo.xml"));
   for (size_t at = xml.find(from); at != std::string::npos; at = xml.find(from, at + to.size())) {
     xml.replace(at, from.size(), to);
   }
   const std::string model = testing::WriteTempFile(name + ".xml", xml);
   const std::string yaml = Replace(testing::ReadTextFile(testing::DodoConfig()), "model: dodo.xml", "model: " + model);
-  return LoadRobotConfig(testing::WriteTempFile(name + ".yaml", yaml));
+  return config::LoadRobotConfig(testing::WriteTempFile(name + ".yaml", yaml));
 }
 
 bool HasProblem(const RobotReport& r, const std::string& needle) {
@@ -47,7 +47,7 @@ std::string Problems(const RobotReport& r) {
 }
 
 TEST(RobotCheck, DodoHasNoProblem) {
-  const RobotReport r = CheckRobot(LoadRobotConfig(testing::DodoConfig()));
+  const RobotReport r = CheckRobot(config::LoadRobotConfig(testing::DodoConfig()));
   EXPECT_TRUE(r.problems.empty()) << Problems(r);
   for (const char* item : {"mass: 4.02 kg", "sole 0.15 x 0.075 m (given)", "support polygon",
                            "static stance", "l_ankle_pitch 9", "derived from the model"}) {
@@ -96,7 +96,7 @@ TEST(RobotCheck, AFootWithoutCollisionGeometryIsRefusedByName) {
     CheckRobot(DodoWithModel("no_collision", "name=\"l_sole_geom\" class=\"collider\"",
                              "name=\"l_sole_geom\" contype=\"0\" conaffinity=\"0\""));
     ADD_FAILURE() << "a foot without collision geometry was accepted";
-  } catch (const ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("no collision geometry"), std::string::npos) << e.what();
   }
 }
@@ -105,7 +105,7 @@ TEST(RobotCheck, AFootWithoutCollisionGeometryIsRefusedByName) {
 void ExpectInitLoadsAndChecks(const std::string& model, const std::string& name) {
   const std::string yaml = InitialConfig(model, std::filesystem::absolute(model).string());
   const std::string path = testing::WriteTempFile(name + "_init.yaml", yaml);
-  const RobotReport r = CheckRobot(LoadRobotConfig(path));
+  const RobotReport r = CheckRobot(config::LoadRobotConfig(path));
   EXPECT_TRUE(r.problems.empty()) << yaml << Problems(r);
 }
 
@@ -129,11 +129,11 @@ TEST(RobotCheck, SharedRobotsWithCoupledJointsOrLineFeetAreRefused) {
   const std::string shared = testing::SharedDir() + "/robots";
   if (!std::filesystem::exists(shared)) GTEST_SKIP() << "shared robots absent: " << shared;
   const RobotReport toddlerbot =
-      CheckRobot(LoadRobotConfig(testing::SourcePath("models/toddlerbot/toddlerbot.yaml")));
+      CheckRobot(config::LoadRobotConfig(testing::SourcePath("models/toddlerbot/toddlerbot.yaml")));
   EXPECT_TRUE(HasProblem(toddlerbot, "couple leg joints or close kinematic chains"))
       << Problems(toddlerbot);
   const RobotReport cassie =
-      CheckRobot(LoadRobotConfig(testing::SourcePath("models/agility_cassie/agility_cassie.yaml")));
+      CheckRobot(config::LoadRobotConfig(testing::SourcePath("models/agility_cassie/agility_cassie.yaml")));
   EXPECT_TRUE(HasProblem(cassie, "not an area")) << Problems(cassie);
   EXPECT_TRUE(HasProblem(cassie, "equality constraints")) << Problems(cassie);
 }

@@ -7,8 +7,9 @@
 #include <cmath>
 
 #include "poise/math/support_polygon.h"
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
 #include "poise/sim/balance_picture.h"
+#include "poise/sim/robot_presets.h"
 #include "poise/sim/runner.h"
 #include "support/dodo.h"
 
@@ -84,7 +85,7 @@ TEST(BalancePicture, QuietStance) {
 
 TEST(BalancePicture, NoCapturePointWithoutTheLaw) {
   RunOptions o;
-  Runner r(testing::Dodo(), mujoco::FindPreset(testing::Dodo().config(), "report-pinv"), o);
+  Runner r(testing::Dodo(), sim::FindPreset(testing::Dodo(), "report-pinv"), o);
   for (int i = 0; i < 100; ++i) r.Step();
   EXPECT_FALSE(DescribeBalance(r).has_capture_point);
 }
@@ -132,7 +133,7 @@ TEST(RunnerHooks, AddedPushActsAndResetDropsIt) {
 
 TEST(RunnerHooks, PresetSwitchedLiveKeepsStanding) {
   Runner r = QuietRunner(1.5);
-  r.controller().SetPreset(mujoco::FindPreset(testing::Dodo().config(), "report-pinv"));
+  r.controller().SetPreset(sim::FindPreset(testing::Dodo(), "report-pinv"));
   while (r.data()->time < 3.0) r.Step();
   EXPECT_EQ(r.controller().preset().name, "report-pinv");
   EXPECT_FALSE(r.metrics().fell());

@@ -18,7 +18,8 @@
 
 #include "poise/math/push_bounds.h"
 #include "poise/math/support_polygon.h"
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
+#include "poise/sim/robot_presets.h"
 #include "poise/sim/runner.h"
 #include "poise/sim/stance_geometry.h"
 #include "support/dodo.h"
@@ -461,7 +462,7 @@ TEST(RunPushTrial, TinyPushRecoversAndHugePushFails) {
 TEST(RunPushTrial, DefaultPresetRecoversAtThreeQuartersOfTheBound) {
   constexpr double kShare = 0.75;
   const TrialCriteria criteria;
-  const control::Preset report_qp = mujoco::FindPreset(Dodo().config(), "report-qp");
+  const control::Preset report_qp = sim::FindPreset(Dodo(), "report-qp");
   for (const double angle_deg : {0.0, 90.0, 135.0, -45.0}) {
     const double a = angle_deg * M_PI / 180.0;
     const Eigen::Vector3d dir(std::cos(a), std::sin(a), 0.0);
@@ -613,9 +614,9 @@ TEST(PushLimitInput, BadSearchOptionsThrowInvalidArgument) {
 
 TEST(PushLimitInput, UnknownPresetIsAConfigErrorNamingIt) {
   try {
-    mujoco::FindPreset(Dodo().config(), "no-such-preset");
+    sim::FindPreset(Dodo(), "no-such-preset");
     ADD_FAILURE() << "no exception";
-  } catch (const mujoco::ConfigError& e) {
+  } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("no-such-preset"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("qp"), std::string::npos) << e.what();  // known names
   }

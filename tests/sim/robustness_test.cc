@@ -63,7 +63,7 @@ TEST(NeverNaN, BothFeetUnloadedByAnUpwardPush) {
 // keep the previous wrenches, report solver-failed, and the summary counts them.
 TEST(NeverNaN, SolverIterationLimitIsReportedAndTheTorquesStayFinite) {
   control::Preset preset = Qp();
-  preset.qp_max_iterations = 1;
+  preset.distribution.max_iterations = 1;
   RunOptions o;
   o.duration = 2.0;
   o.stop_on_fall = false;

@@ -13,8 +13,9 @@
 
 #include "poise/math/push_bounds.h"
 #include "poise/mujoco/robot.h"
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
 #include "poise/sim/push_limit.h"
+#include "poise/sim/robot_presets.h"
 #include "poise/sim/runner.h"
 #include "poise/sim/stance_geometry.h"
 #include "support/paths.h"
@@ -42,8 +43,8 @@ class SharedRobot : public ::testing::TestWithParam<const char*> {
 };
 
 TEST_P(SharedRobot, StandsAndRecoversFromPushes) {
-  const mujoco::Robot robot(mujoco::LoadRobotConfig(Config()));
-  const control::Preset preset = mujoco::FindPreset(robot.config(), "qp");
+  const mujoco::Robot robot(config::LoadRobotConfig(Config()));
+  const control::Preset preset = sim::FindPreset(robot, "qp");
   RunOptions options;
   options.duration = kStandTime;
   Runner runner(robot, preset, options);

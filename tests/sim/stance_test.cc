@@ -10,6 +10,7 @@
 #include <string>
 
 #include "poise/sim/csv_log.h"
+#include "poise/sim/robot_presets.h"
 #include "poise/sim/runner.h"
 #include "support/dodo.h"
 #include "support/paths.h"
@@ -22,7 +23,7 @@ Runner MakeRunner(const std::string& preset, double duration, std::vector<Push> 
   RunOptions options;
   options.duration = duration;
   options.pushes = std::move(pushes);
-  return Runner(Dodo(), mujoco::FindPreset(Dodo().config(), preset), options);
+  return Runner(Dodo(), sim::FindPreset(Dodo(), preset), options);
 }
 
 Push MakePush(PushKind kind, const Eigen::Vector3d& dir, double magnitude) {
@@ -185,7 +186,7 @@ TEST(Determinism, IdenticalRunsGiveByteIdenticalLogs) {
         ParseFault("joint-noise=0.005", &options.faults);
         ParseFault("delay=3", &options.faults);
       }
-      Runner runner(Dodo(), mujoco::FindPreset(Dodo().config(), "qp"), options);
+      Runner runner(Dodo(), sim::FindPreset(Dodo(), "qp"), options);
       CsvLog log(path, runner, 1, /*timing=*/false);
       runner.Run([&](const Runner& r) { log.Write(r); });
       logs[i] = testing::ReadTextFile(path);

@@ -3,18 +3,19 @@
 // its default preset (with Dodo's overrides).
 
 #include "poise/mujoco/robot.h"
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
+#include "poise/sim/robot_presets.h"
 #include "support/paths.h"
 
 namespace poise::testing {
 
 inline const mujoco::Robot& Dodo() {
-  static const mujoco::Robot robot(mujoco::LoadRobotConfig(DodoConfig()));
+  static const mujoco::Robot robot(config::LoadRobotConfig(DodoConfig()));
   return robot;
 }
 
 inline const control::Preset& Qp() {
-  static const control::Preset preset = mujoco::FindPreset(Dodo().config(), "qp");
+  static const control::Preset preset = sim::FindPreset(Dodo(), "qp");
   return preset;
 }
 

@@ -86,7 +86,7 @@ BalanceController::BalanceController(RobotInfo info, Preset preset, SettleConfig
   ValidateInfo(info_);
   ValidatePreset(preset_);
   ValidateSettle(settle_);
-  distributor_ = MakeDistributor(preset_, info_);
+  distributor_ = MakeDistributor(preset_.distribution, info_);
   const int m = static_cast<int>(info_.contacts.size());
   G_.setZero(6, 6 * m);
   levers_.setZero(3, m);
@@ -105,7 +105,7 @@ void BalanceController::Reset() { balancing_ = false; }
 
 void BalanceController::SetPreset(const Preset& preset) {
   ValidatePreset(preset);
-  distributor_ = MakeDistributor(preset, info_);
+  distributor_ = MakeDistributor(preset.distribution, info_);
   preset_ = preset;
 }
 
@@ -155,14 +155,16 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
     BalanceTargets targets = targets_;
     targets.p_WCom = com_target();
     // step 1: desired COM wrench
-    cmd->wrench_desired = DesiredComWrench(info_, preset_, targets, state);
+    cmd->wrench_desired = DesiredComWrench(info_, preset_.wrench, targets, state);
     cmd->push_estimate =
-        push_observer_.Update(info_, preset_.push_observer_gain, state, last_ground_force_);
-    if (preset_.dcm_gain > 0) {
+        push_observer_.Update(info_, preset_.push_observer_gain.value_or(0.0), state,
+                              last_ground_force_);
+    if (preset_.capture_point) {
       // horizontal force from capture-point feedback, CoP kept in the polygon
       Eigen::Vector2d hip_moment;
       cmd->wrench_desired.head<2>() = capture_point_.HorizontalForce(
-          info_, preset_, targets, state, cmd->push_estimate, &cmd->cop_command, &hip_moment);
+          info_, *preset_.capture_point, preset_.distribution.sole_margin, targets, state,
+          cmd->push_estimate, &cmd->cop_command, &hip_moment);
       cmd->wrench_desired.segment<2>(3) += hip_moment;
     }
     // step 2: contact map (eq. 9) from the COM-to-contact lever arms, then distribution
@@ -170,10 +172,11 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
       levers_.col(static_cast<Eigen::Index>(i)) = state.contacts[i].p_WC - state.p_WCom;
     }
     math::FillContactMap(levers_, &G_);
-    const bool inverse_dynamics = preset_.torque_mapping == TorqueMapping::kInverseDynamics;
+    const bool inverse_dynamics = preset_.torques.method == TorqueMapping::kInverseDynamics;
     TorqueMap map;
     if (inverse_dynamics) {
-      inverse_dynamics_.Prepare(preset_, state);
+      inverse_dynamics_.Prepare(preset_.torques.inverse_dynamics, preset_.torques.joint_damping,
+                                state);
       map.T = &inverse_dynamics_.T();
       map.t0 = &inverse_dynamics_.t0();
     }
@@ -200,7 +203,7 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
     } else {
       ContactWrenchesToTorques(state, cmd->distribution.wrenches, &cmd->tau);
       for (int k = 0; k < info_.nu; ++k) {
-        cmd->tau(info_.actuated_dof[k]) -= preset_.joint_damping * state.v_joint(k);
+        cmd->tau(info_.actuated_dof[k]) -= preset_.torques.joint_damping * state.v_joint(k);
       }
     }
     cmd->saturated = TorquesToControls(info_, cmd->tau, &cmd->ctrl_unclamped, &cmd->ctrl);

@@ -12,7 +12,9 @@ CapturePointLaw::CapturePointLaw(const RobotInfo& info) {
   hull_.reserve(8 * info.contacts.size());
 }
 
-Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Preset& preset,
+Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info,
+                                                 const CapturePointParams& params,
+                                                 double sole_margin,
                                                  const BalanceTargets& targets,
                                                  const RobotState& state,
                                                  const Eigen::Vector2d& external,
@@ -32,8 +34,8 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Pr
   for (size_t i = 0; i < state.contacts.size(); ++i) {
     const ContactState& c = state.contacts[i];
     if (!c.active || (any_unlimited && c.max_normal_force < weight)) continue;
-    const double a = preset.sole_margin * info.contacts[i].sole.half_length;
-    const double b = preset.sole_margin * info.contacts[i].sole.half_width;
+    const double a = sole_margin * info.contacts[i].sole.half_length;
+    const double b = sole_margin * info.contacts[i].sole.half_width;
     for (const auto& [sx, sy] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
       const Eigen::Vector3d p = c.p_WC + c.R_WC * Eigen::Vector3d(sx * a, sy * b, 0.0);
       corners_.emplace_back(p.x(), p.y());
@@ -55,7 +57,7 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Pr
   const Eigen::Vector2d xi_d = targets.p_WCom.head<2>();
   // x'' = w^2 (x - p) + f_ext / m: the push is cancelled by p += f_ext / (m w^2)
   const Eigen::Vector2d p_cmd =
-      xi_d + (1.0 + preset.dcm_gain / w) * (xi - xi_d) + external / (info.mass * w * w);
+      xi_d + (1.0 + params.gain / w) * (xi - xi_d) + external / (info.mass * w * w);
 
   // clamp into the polygon along the ray from its vertex centroid (inside a convex polygon)
   math::ConvexHullInto(&corners_, &hull_);
@@ -74,9 +76,9 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info, const Pr
   *cop = p;
   // hip strategy: the pivot goes beyond p by at most the reach left by the base's rotation
   Eigen::Vector2d cmp = p;
-  if (preset.hip_reach > 0 && hull_.size() >= 3) {
+  if (params.hip && hull_.size() >= 3) {
     const double tilt = state.q_WB.normalized().angularDistance(targets.q_WB);
-    const double reach = preset.hip_reach * std::max(0.0, 1.0 - tilt / preset.hip_max_tilt);
+    const double reach = params.hip->reach * std::max(0.0, 1.0 - tilt / params.hip->max_tilt);
     // in the sagittal plane only (the base's heading): rolling the whole body sideways
     // in double support unloads a foot, and costs more than it gains
     const Eigen::Vector3d x_B = state.q_WB.normalized() * Eigen::Vector3d::UnitX();

@@ -11,15 +11,28 @@
 // do when it lies outside -- the ankle strategy of docs/push_bounds.md. The horizontal
 // ground force is then f_xy = m w^2 (x - p).
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "poise/control/preset.h"
 #include "poise/control/robot_state.h"
 #include "poise/control/wrench_law.h"
 
 namespace poise::control {
+
+// The hip strategy: beyond the clamped centre of pressure the centroidal moment pivot may go
+// up to `reach` further along the base's heading, less as the base turns from its target.
+struct HipStrategy {
+  double reach = 0.02;     // m
+  double max_tilt = 0.35;  // rad: the base's rotation from its target at which no reach is left
+};
+
+// The capture-point law's parameters.
+struct CapturePointParams {
+  double gain = 40.0;               // k, 1/s: the capture point's convergence rate
+  std::optional<HipStrategy> hip;   // none: the ankle strategy alone
+};
 
 class CapturePointLaw {
  public:
@@ -30,14 +43,15 @@ class CapturePointLaw {
   // of pressure. external: an estimate of the other horizontal force on the robot (a push),
   // N, met by moving the centre of pressure by external / (m w^2) before the clamp. With no
   // active contact, returns zero. Allocates nothing.
-  // With the preset's hip strategy (hip_reach > 0), the force follows the centroidal moment
+  // sole_margin: the share of each sole's half sizes the polygon uses.
+  // With the hip strategy (params.hip), the force follows the centroidal moment
   // pivot instead, up to hip_reach beyond the clamped centre of pressure p along the base's
   // heading (the sagittal plane), and *hip_moment
   // (when given) receives the moment about the COM this needs from the ground reaction at p,
   //     m_xy = m g e_z x (cmp - p)  (the x, y parts of (p - cmp) x (f_xy, m g));
   // zero otherwise.
-  Eigen::Vector2d HorizontalForce(const RobotInfo& info, const Preset& preset,
-                                  const BalanceTargets& targets, const RobotState& state,
+  Eigen::Vector2d HorizontalForce(const RobotInfo& info, const CapturePointParams& params,
+                                  double sole_margin, const BalanceTargets& targets, const RobotState& state,
                                   const Eigen::Vector2d& external, Eigen::Vector2d* cop,
                                   Eigen::Vector2d* hip_moment = nullptr);
 

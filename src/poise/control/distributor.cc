@@ -8,6 +8,15 @@
 
 namespace poise::control {
 
+const char* ToString(Distribution d) {
+  switch (d) {
+    case Distribution::kPseudoInverse: return "pinv";
+    case Distribution::kReportQp: return "report-qp";
+    case Distribution::kSoleQp: return "sole-qp";
+  }
+  return "?";
+}
+
 const char* ToString(DistributionStatus s) {
   switch (s) {
     case DistributionStatus::kOk: return "ok";
@@ -74,25 +83,26 @@ class QpDistributor final : public WrenchDistributor {
   struct Workspace;
 
  public:
-  QpDistributor(const Preset& preset, const RobotInfo& info)
-      : preset_(preset), m_(static_cast<int>(info.contacts.size())), nu_(info.nu) {
-    rows_ = (preset.distribution == Distribution::kReportQp ? kReportRows : math::kSoleConeRows) +
+  QpDistributor(const DistributionParams& params, const RobotInfo& info)
+      : params_(params), m_(static_cast<int>(info.contacts.size())), nu_(info.nu) {
+    rows_ = (params.method == Distribution::kReportQp ? kReportRows : math::kSoleConeRows) +
             kLoadRows;
     for (const ContactInfo& c : info.contacts) {
       math::SoleLimits sole = c.sole;
-      sole.mu = preset.mu > 0 ? preset.mu : c.sole.mu * preset.friction_margin;
-      sole.half_length *= preset.sole_margin;
-      sole.half_width *= preset.sole_margin;
+      sole.mu = params.fixed_mu ? *params.fixed_mu : c.sole.mu * params.friction_margin;
+      sole.half_length *= params.sole_margin;
+      sole.half_width *= params.sole_margin;
       soles_.push_back(sole);
     }
     // one workspace per number of active contacts, so nothing is allocated per tick: with
     // the actuators' torque rows, and without them (when no torque map is given, or the
     // torque limits leave no feasible wrench)
-    const int torque_rows = preset.torque_limits ? 2 * nu_ : 0;
+    const int torque_rows = params.torque_limits ? 2 * nu_ : 0;
+    const int max_iterations = params.max_iterations.value_or(0);  // 0: the solver's default
     for (int k = 1; k <= m_; ++k) {
-      work_.emplace_back(k, rows_, torque_rows, preset.qp_max_iterations);
+      work_.emplace_back(k, rows_, torque_rows, max_iterations);
       // the fallback without torque rows; without torque limits work_ is that already
-      if (torque_rows > 0) plain_.emplace_back(k, rows_, 0, preset.qp_max_iterations);
+      if (torque_rows > 0) plain_.emplace_back(k, rows_, 0, max_iterations);
     }
     previous_.setZero(6 * m_);
     // torque limits (N m) from the control ranges: tau = gear x ctrl
@@ -119,7 +129,7 @@ class QpDistributor final : public WrenchDistributor {
       FinishResult(F_d, G, out);
       return;
     }
-    const bool limit_torques = torques != nullptr && torques->T != nullptr && preset_.torque_limits;
+    const bool limit_torques = torques != nullptr && torques->T != nullptr && params_.torque_limits;
     qp::Result r = Solve(F_d, G, state, limit_torques ? torques : nullptr, &work_[k - 1]);
     Workspace* solved = &work_[k - 1];
     out->torque_limited = limit_torques && r.status == qp::Status::kSolved;
@@ -187,10 +197,10 @@ class QpDistributor final : public WrenchDistributor {
     }
     // H = G^T Q G + alpha I,  g = -G^T Q F_d
     // (products split so that Eigen needs no heap temporaries)
-    w.QG.noalias() = preset_.Q.asDiagonal() * w.G;
+    w.QG.noalias() = params_.Q.asDiagonal() * w.G;
     w.H.noalias() = w.G.transpose() * w.QG;
-    w.H.diagonal().array() += preset_.alpha;
-    if (preset_.tangential_weight > 0) {
+    w.H.diagonal().array() += params_.alpha;
+    if (params_.tangential_weight) {
       // w (I - n n^T) / f_z,last on each foot's force block: load-aware tangential split
       j = 0;
       for (int i = 0; i < m_; ++i) {
@@ -198,11 +208,11 @@ class QpDistributor final : public WrenchDistributor {
         const Eigen::Vector3d n = state.contacts[i].R_WC.col(2);
         const double fz = std::max(n.dot(previous_.segment<3>(6 * i)), kMinTangentialLoad);
         w.H.block<3, 3>(6 * j, 6 * j) +=
-            (preset_.tangential_weight / fz) * (Eigen::Matrix3d::Identity() - n * n.transpose());
+            (*params_.tangential_weight / fz) * (Eigen::Matrix3d::Identity() - n * n.transpose());
         ++j;
       }
     }
-    w.QF = -preset_.Q.cwiseProduct(F_d);
+    w.QF = -params_.Q.cwiseProduct(F_d);
     w.g.noalias() = w.G.transpose() * w.QF;
     return w.solver.Solve(w.H, w.g, w.A, w.b, w.C, w.d, &w.x);
   }
@@ -260,7 +270,7 @@ class QpDistributor final : public WrenchDistributor {
     auto C = w->C.block(rows_ * slot, 6 * slot, cone, 6);
     auto d = w->d.segment(rows_ * slot, cone);
     Eigen::Vector3d n = c.R_WC.col(2);
-    if (preset_.distribution == Distribution::kReportQp) {
+    if (params_.method == Distribution::kReportQp) {
       const double mu = soles_[contact].mu;
       C.setZero();
       C.row(0) << 0, 0, 1, 0, 0, 0;
@@ -286,7 +296,7 @@ class QpDistributor final : public WrenchDistributor {
     }
   }
 
-  Preset preset_;
+  DistributionParams params_;
   int m_;
   int nu_;
   int rows_;
@@ -299,12 +309,13 @@ class QpDistributor final : public WrenchDistributor {
 
 }  // namespace
 
-std::unique_ptr<WrenchDistributor> MakeDistributor(const Preset& preset, const RobotInfo& info) {
+std::unique_ptr<WrenchDistributor> MakeDistributor(const DistributionParams& params,
+                                                   const RobotInfo& info) {
   const int m = static_cast<int>(info.contacts.size());
-  if (preset.distribution == Distribution::kPseudoInverse) {
+  if (params.method == Distribution::kPseudoInverse) {
     return std::make_unique<PseudoInverseDistributor>(m);
   }
-  return std::make_unique<QpDistributor>(preset, info);
+  return std::make_unique<QpDistributor>(params, info);
 }
 
 }  // namespace poise::control

@@ -2,16 +2,50 @@
 // Step 2: distribution of the desired COM wrench over the contacts (report eq. 8-13).
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "poise/control/preset.h"
 #include "poise/control/robot_state.h"
 #include "poise/math/types.h"
 #include "poise/qp/dense_qp.h"
 
 namespace poise::control {
+
+// How step 2 distributes the desired COM wrench over the contacts.
+enum class Distribution {
+  kPseudoInverse,  // F_c = G^+ F_COM   (report eq. 10)
+  kReportQp,       // report eq. 11 with the constraint matrix exactly as in its Fig. 13
+  kSoleQp,         // eq. 11 with a per-contact friction pyramid and the CoP inside each sole
+};
+const char* ToString(Distribution d);
+
+// Step 2's method, weights and margins.
+struct DistributionParams {
+  Distribution method = Distribution::kSoleQp;
+  // report eq. 11: Q diagonal on the wrench error, alpha on |F_c|^2
+  Vector6d Q = Vector6d::Ones();
+  double alpha = 0;
+  // the QP solver's limit on active-set changes per solve (none: the solver's default); a
+  // solve that reaches it keeps the last tick's wrenches and reports solver-failed
+  std::optional<int> max_iterations;
+  // sole-qp: weight of each foot's tangential force over its normal force of the last tick,
+  // w |f_t|^2 / f_z (1/N): the free split of the horizontal force between the feet goes to
+  // the loaded one instead of sliding the light one (none: the plain alpha regulariser)
+  std::optional<double> tangential_weight;
+  // QP distributions with inverse dynamics: keep every planned joint torque inside its
+  // actuator's range (rows of the QP), rather than clamping downstream
+  bool torque_limits = false;
+  // friction: a fixed coefficient (the report's mu = 0.1), or, when none, the model's
+  // coefficient times friction_margin
+  std::optional<double> fixed_mu;
+  double friction_margin = 0.8;
+  // share of each sole's half length and half width the centre of pressure may use
+  // (sole-qp and the capture-point law's polygon), so planned wrenches stay clear of the
+  // edge the foot would tip about
+  double sole_margin = 0.9;
+};
 
 enum class DistributionStatus {
   kOk,             // wrenches computed this tick
@@ -56,6 +90,7 @@ class WrenchDistributor {
   }
 };
 
-std::unique_ptr<WrenchDistributor> MakeDistributor(const Preset& preset, const RobotInfo& info);
+std::unique_ptr<WrenchDistributor> MakeDistributor(const DistributionParams& params,
+                                                   const RobotInfo& info);
 
 }  // namespace poise::control

@@ -49,7 +49,8 @@ void InverseDynamics::SetFootReference(int contact, const FootReference& referen
   feet_[contact] = reference;
 }
 
-void InverseDynamics::Prepare(const Preset& preset, const RobotState& state) {
+void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_damping,
+                              const RobotState& state) {
   const int m = static_cast<int>(state.contacts.size());
   const int nU = static_cast<int>(unactuated_.size());
   int k = 0;
@@ -79,10 +80,10 @@ void InverseDynamics::Prepare(const Preset& preset, const RobotState& state) {
     if (cs.active || f.swing) {
       const Vector6d velocity = cs.J_WC * state.v;
       const Eigen::AngleAxisd rotation(R_hold_[c] * cs.R_WC.transpose());
-      a_.head<3>() = preset.foot_hold_kp * (p_hold_[c] + f.offset - cs.p_WC) +
-                     preset.foot_hold_kd * (f.velocity - velocity.head<3>());
-      a_.tail<3>() = preset.foot_hold_kp * rotation.angle() * rotation.axis() -
-                     preset.foot_hold_kd * velocity.tail<3>();
+      a_.head<3>() = gains.foot_hold_kp * (p_hold_[c] + f.offset - cs.p_WC) +
+                     gains.foot_hold_kd * (f.velocity - velocity.head<3>());
+      a_.tail<3>() = gains.foot_hold_kp * rotation.angle() * rotation.axis() -
+                     gains.foot_hold_kd * velocity.tail<3>();
       if (difference) {
         jdot_v_.noalias() = (cs.J_WC - J_previous_[c]) * state.v / dt;
       } else {
@@ -101,8 +102,8 @@ void InverseDynamics::Prepare(const Preset& preset, const RobotState& state) {
   for (int i = 0; i < nv_; ++i) {
     const int j = joint_of_dof_[i];
     vdot_ref_(i) = j < 0 ? 0.0
-                         : preset.posture_kp * (q_home_(j) - state.q_joint(j)) -
-                               preset.posture_kd * state.v_joint(j);
+                         : gains.posture_kp * (q_home_(j) - state.q_joint(j)) -
+                               gains.posture_kd * state.v_joint(j);
   }
   // As many equations as unknowns (a biped with two 6-D feet and one actuator per joint,
   // in double support): vdot = A^-1 b, and d vdot / d(unactuated rows' rhs) = A^-1 E_U.
@@ -136,7 +137,7 @@ void InverseDynamics::Prepare(const Preset& preset, const RobotState& state) {
   t0_ += state.h;
   for (int i = 0; i < nv_; ++i) {
     const int j = joint_of_dof_[i];
-    if (j >= 0) t0_(i) -= preset.joint_damping * state.v_joint(j);
+    if (j >= 0) t0_(i) -= joint_damping * state.v_joint(j);
   }
   T_.noalias() = MAtX_ * JU_;
   for (int c = 0; c < m; ++c) {
@@ -153,9 +154,10 @@ void InverseDynamics::Torques(const Eigen::VectorXd& wrenches, Eigen::VectorXd* 
   tau->noalias() += T_ * wrenches;
 }
 
-void InverseDynamics::Compute(const Preset& preset, const RobotState& state,
-                              const Eigen::VectorXd& wrenches, Eigen::VectorXd* tau) {
-  Prepare(preset, state);
+void InverseDynamics::Compute(const InverseDynamicsGains& gains, double joint_damping,
+                              const RobotState& state, const Eigen::VectorXd& wrenches,
+                              Eigen::VectorXd* tau) {
+  Prepare(gains, joint_damping, state);
   Torques(wrenches, tau);
 }
 

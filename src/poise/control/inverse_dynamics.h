@@ -31,11 +31,19 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
-#include "poise/control/preset.h"
 #include "poise/control/robot_state.h"
 #include "poise/math/types.h"
 
 namespace poise::control {
+
+// The inverse dynamics' acceleration gains: the hold on each active foot's pose (1/s^2,
+// 1/s) and the joint posture reference in the null space of the contacts (1/s^2, 1/s).
+struct InverseDynamicsGains {
+  double foot_hold_kp = 0;
+  double foot_hold_kd = 0;
+  double posture_kp = 0;
+  double posture_kd = 0;
+};
 
 // Where a contact schedule wants a foot, relative to the pose captured by Capture(), in W.
 struct FootReference {
@@ -59,9 +67,9 @@ class InverseDynamics {
   void SetFootReference(int contact, const FootReference& reference);
   const FootReference& foot_reference(int contact) const { return feet_[contact]; }
 
-  // This tick's equations and the map tau = t0 + T F (nv; the preset's joint damping is
+  // This tick's equations and the map tau = t0 + T F (nv; the joint damping, N m s/rad, is
   // included in t0). Does not allocate.
-  void Prepare(const Preset& preset, const RobotState& state);
+  void Prepare(const InverseDynamicsGains& gains, double joint_damping, const RobotState& state);
   // (nv) and (nv x 6m); the columns of inactive contacts are zero.
   const Eigen::VectorXd& t0() const { return t0_; }
   const Eigen::MatrixXd& T() const { return T_; }
@@ -73,8 +81,8 @@ class InverseDynamics {
   void Torques(const Eigen::VectorXd& wrenches, Eigen::VectorXd* tau);
 
   // Prepare() then Torques().
-  void Compute(const Preset& preset, const RobotState& state, const Eigen::VectorXd& wrenches,
-               Eigen::VectorXd* tau);
+  void Compute(const InverseDynamicsGains& gains, double joint_damping, const RobotState& state,
+               const Eigen::VectorXd& wrenches, Eigen::VectorXd* tau);
 
   // The accelerations of the last Torques(), (nv).
   const Eigen::VectorXd& accelerations() const { return vdot_; }

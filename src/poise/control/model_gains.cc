@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "poise/control/preset_fields.h"
+
 namespace poise::control {
 
 namespace {
@@ -28,26 +30,16 @@ ModelScale DodoScale() {
   return s;
 }
 
-Preset DodoTunedGains() {
-  Preset p = FindBuiltinPreset(kDefaultPreset);
-  p.K_t = Eigen::Vector3d(100.0, 100.0, 3000.0);
-  p.D_t = Eigen::Vector3d(20.0, 20.0, 100.0);
-  p.K_r = Eigen::Vector3d::Constant(20.0);
-  p.D_r = Eigen::Vector3d::Constant(2.0);
-  p.joint_damping = 0.1;
-  p.dcm_gain = 40.0;
-  p.push_observer_gain = 100.0;
-  p.foot_hold_kp = 400.0;
-  p.foot_hold_kd = 40.0;
-  p.posture_kp = 100.0;
-  p.posture_kd = 20.0;
-  return p;
-}
+Preset DodoTunedGains() { return FindBuiltinPreset(kDefaultPreset); }
 
 const std::vector<std::string>& DerivedGainFields() {
-  static const std::vector<std::string> fields = {
-      "K_t", "D_t", "K_r", "D_r", "dcm_gain", "push_observer_gain", "joint_damping",
-      "foot_hold_kp", "foot_hold_kd", "posture_kp", "posture_kd"};
+  static const std::vector<std::string> fields = [] {
+    std::vector<std::string> names;
+    for (const PresetField& f : PresetFields()) {
+      if (f.scaling != GainScaling::kNone) names.push_back(f.name);
+    }
+    return names;
+  }();
   return fields;
 }
 
@@ -87,42 +79,39 @@ Preset DeriveGains(const ModelScale& s, Preset p) {
   const double rI = s.rotational_inertia / dodo.rotational_inertia;
   const double rL = s.leg_inertia / dodo.leg_inertia;
   const double rw = s.NaturalFrequency() / dodo.NaturalFrequency();
-  const auto scaled = [](const Eigen::Vector3d& v, double f) {
-    Eigen::Vector3d out;
-    for (int i = 0; i < 3; ++i) out(i) = RoundToThreeDigits(v(i) * f);
-    return out;
+  // K ~ m w^2, D ~ m w (translation); the same with I for rotation; rates ~ w;
+  // acceleration gains ~ w^2 (stiffness) and w (damping); joint damping ~ L w
+  const auto scale = [&](GainScaling kind, double x) {
+    switch (kind) {
+      case GainScaling::kMassStiffness: return x * (rm * rw * rw);
+      case GainScaling::kMassDamping: return x * (rm * rw);
+      case GainScaling::kInertiaStiffness: return x * (rI * rw * rw);
+      case GainScaling::kInertiaDamping: return x * (rI * rw);
+      case GainScaling::kRate: return x * rw;
+      case GainScaling::kRateSquared: return x * rw * rw;
+      case GainScaling::kLegDamping: return x * rL * rw;
+      case GainScaling::kNone: break;
+    }
+    return x;
   };
-  // K ~ m w^2, D ~ m w (translation); the same with I for rotation
-  p.K_t = scaled(tuned.K_t, rm * rw * rw);
-  p.D_t = scaled(tuned.D_t, rm * rw);
-  p.K_r = scaled(tuned.K_r, rI * rw * rw);
-  p.D_r = scaled(tuned.D_r, rI * rw);
-  // rates ~ w; acceleration gains ~ w^2 (stiffness) and w (damping)
-  p.dcm_gain = RoundToThreeDigits(tuned.dcm_gain * rw);
-  p.push_observer_gain = RoundToThreeDigits(tuned.push_observer_gain * rw);
-  p.foot_hold_kp = RoundToThreeDigits(tuned.foot_hold_kp * rw * rw);
-  p.foot_hold_kd = RoundToThreeDigits(tuned.foot_hold_kd * rw);
-  p.posture_kp = RoundToThreeDigits(tuned.posture_kp * rw * rw);
-  p.posture_kd = RoundToThreeDigits(tuned.posture_kd * rw);
-  // joint damping torque per velocity ~ L w
-  p.joint_damping = RoundToThreeDigits(tuned.joint_damping * rL * rw);
+  for (const PresetField& f : PresetFields()) {
+    if (f.scaling == GainScaling::kNone) continue;
+    std::optional<Eigen::VectorXd> v = f.get(tuned);
+    if (v) {
+      for (Eigen::Index i = 0; i < v->size(); ++i) (*v)(i) = RoundToThreeDigits(scale(f.scaling, (*v)(i)));
+    }
+    f.set(v, &p);
+  }
   return p;
 }
 
 void CopyGainFields(const Preset& from, const std::vector<std::string>& fields, Preset* to) {
-  for (const std::string& f : fields) {
-    if (f == "K_t") to->K_t = from.K_t;
-    else if (f == "D_t") to->D_t = from.D_t;
-    else if (f == "K_r") to->K_r = from.K_r;
-    else if (f == "D_r") to->D_r = from.D_r;
-    else if (f == "dcm_gain") to->dcm_gain = from.dcm_gain;
-    else if (f == "push_observer_gain") to->push_observer_gain = from.push_observer_gain;
-    else if (f == "joint_damping") to->joint_damping = from.joint_damping;
-    else if (f == "foot_hold_kp") to->foot_hold_kp = from.foot_hold_kp;
-    else if (f == "foot_hold_kd") to->foot_hold_kd = from.foot_hold_kd;
-    else if (f == "posture_kp") to->posture_kp = from.posture_kp;
-    else if (f == "posture_kd") to->posture_kd = from.posture_kd;
-    else throw std::invalid_argument("not a derived gain field: '" + f + "'");
+  for (const std::string& name : fields) {
+    const PresetField* f = FindPresetField(name);
+    if (f == nullptr || f->scaling == GainScaling::kNone) {
+      throw std::invalid_argument("not a derived gain field: '" + name + "'");
+    }
+    f->set(f->get(from), to);
   }
 }
 

@@ -4,6 +4,14 @@
 
 namespace poise::control {
 
+const char* ToString(TorqueMapping t) {
+  switch (t) {
+    case TorqueMapping::kJacobianTranspose: return "jacobian-transpose";
+    case TorqueMapping::kInverseDynamics: return "inverse-dynamics";
+  }
+  return "?";
+}
+
 void ContactWrenchesToTorques(const RobotState& state, const Eigen::VectorXd& wrenches,
                               Eigen::VectorXd* tau) {
   // tau = J_WCom^T sum_i f_i - sum_i J_WC,i^T F_i

@@ -3,9 +3,25 @@
 
 #include <Eigen/Core>
 
+#include "poise/control/inverse_dynamics.h"
 #include "poise/control/robot_state.h"
 
 namespace poise::control {
+
+// How step 3 turns the planned contact wrenches into joint torques.
+enum class TorqueMapping {
+  kJacobianTranspose,  // tau = -sum_i J_i^T F_i with COM-relative Jacobians (report eq. 14)
+  kInverseDynamics,    // whole-body inverse dynamics with held feet (inverse_dynamics.h)
+};
+const char* ToString(TorqueMapping t);
+
+// Step 3's method and gains.
+struct TorqueMappingParams {
+  TorqueMapping method = TorqueMapping::kJacobianTranspose;
+  // joint velocity damping added to the torques, N m s/rad (0 = none, as the report)
+  double joint_damping = 0;
+  InverseDynamicsGains inverse_dynamics;  // used by kInverseDynamics only
+};
 
 // Writes the generalized forces (nv) that make the legs deliver the ground reactions F_i:
 //     tau = - sum_i J_i^T F_i,    J_i = [J_p,i - J_WCom ; J_w,i]   (report eq. 14, Fig. 14)

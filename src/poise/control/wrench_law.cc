@@ -4,7 +4,7 @@
 
 namespace poise::control {
 
-Vector6d DesiredComWrench(const RobotInfo& info, const Preset& gains,
+Vector6d DesiredComWrench(const RobotInfo& info, const ComWrenchGains& gains,
                           const BalanceTargets& targets, const RobotState& state) {
   Vector6d wrench;
   // f = m g e_z + K_t (p_d - p) - D_t v   (eq. 3; gravity compensation included)

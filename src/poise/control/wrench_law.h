@@ -4,11 +4,18 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "poise/control/preset.h"
 #include "poise/control/robot_state.h"
 #include "poise/math/types.h"
 
 namespace poise::control {
+
+// Step 1's gains, diagonal, on world axes (report eq. 3-5).
+struct ComWrenchGains {
+  Eigen::Vector3d K_t = Eigen::Vector3d::Zero();  // N/m
+  Eigen::Vector3d D_t = Eigen::Vector3d::Zero();  // N s/m
+  Eigen::Vector3d K_r = Eigen::Vector3d::Zero();  // N m (per unit of quaternion error)
+  Eigen::Vector3d D_r = Eigen::Vector3d::Zero();  // N m s/rad
+};
 
 // Targets captured at the end of the settle phase (report Fig. 8).
 struct BalanceTargets {
@@ -22,7 +29,7 @@ struct BalanceTargets {
 //   m = m_r(q_WB, q_d) - D_r (w - w_d)                         (report eq. 4-5)
 // The report writes eq. 5 with a rotation to the base frame; poise keeps every term in W,
 // so the diagonal gains act on world axes.
-Vector6d DesiredComWrench(const RobotInfo& info, const Preset& gains,
+Vector6d DesiredComWrench(const RobotInfo& info, const ComWrenchGains& gains,
                           const BalanceTargets& targets, const RobotState& state);
 
 }  // namespace poise::control

@@ -15,8 +15,8 @@ namespace {
 // within the contact solver's own penetration at rest.
 constexpr double kFloorTolerance = 0.0005;
 
-[[noreturn]] void Fail(const RobotConfig& c, const std::string& key, const std::string& what) {
-  throw ConfigError(c.config_path + ": " + key + ": " + what);
+[[noreturn]] void Fail(const config::RobotConfig& c, const std::string& key, const std::string& what) {
+  throw config::ConfigError(c.config_path + ": " + key + ": " + what);
 }
 
 std::string Name(const mjModel* m, mjtObj type, int id) {
@@ -33,7 +33,7 @@ bool InSubtree(const mjModel* m, int body, int root) {
 
 }  // namespace
 
-Robot::Robot(RobotConfig config) : config_(std::move(config)) {
+Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
   model_ = LoadModel(config_.model_path);
   const mjModel* m = model_.get();
 
@@ -75,7 +75,7 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
   // gravity must point down the world z axis
   const Eigen::Vector3d g(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
   if (g.norm() <= 0 || std::abs(g.x()) + std::abs(g.y()) > 1e-9 * g.norm() || g.z() >= 0) {
-    throw ConfigError(config_.model_path + ": gravity must point along -z");
+    throw config::ConfigError(config_.model_path + ": gravity must point along -z");
   }
 
   // actuators: torque motors on hinge or slide joints
@@ -144,7 +144,7 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
   const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_WB(data->xmat + 9 * base_body_);
   foot_of_body_.assign(m->nbody, -1);
   for (size_t i = 0; i < config_.contacts.size(); ++i) {
-    const ContactConfig& cc = config_.contacts[i];
+    const config::ContactConfig& cc = config_.contacts[i];
     const bool by_site = !cc.site.empty();
     const std::string key = "contacts[" + std::to_string(i) + (by_site ? "].site" : "].body");
     int site = -1;
@@ -202,10 +202,10 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
       }
     }
     if (length <= 0 || width <= 0) {
-      Fail(config_, key.substr(0, key.rfind('.')) + ".sole",
-           "the sole derived from the collision geoms of " + element + " is " +
-               std::to_string(length) + " x " + std::to_string(width) +
-               " m: not an area (a point or line foot); give sole: [length, width]");
+      throw FootNotAnArea(config_.config_path + ": " + key.substr(0, key.rfind('.')) +
+                          ".sole: the sole derived from the collision geoms of " + element +
+                          " is " + std::to_string(length) + " x " + std::to_string(width) +
+                          " m: not an area (a point or line foot); give sole: [length, width]");
     }
     contact_sites_.push_back(site);
     foot_bodies_.push_back(foot);
@@ -233,25 +233,8 @@ Robot::Robot(RobotConfig config) : config_(std::move(config)) {
   info_.mass = m->body_subtreemass[base_body_];
   info_.gravity = g.norm();
 
-  // the qp preset's default gains from the model's size, where the config sets none
+  // the model's size, which the qp preset's default gains are derived from
   scale_ = MeasureScale(data.get());
-  for (control::Preset& p : config_.presets) {
-    // qp, and the presets built on it (whose override sets include qp's)
-    const bool default_preset = p.name == control::kDefaultPreset;
-    if (!default_preset && p.base != control::kDefaultPreset) continue;
-    const std::set<std::string>& set_by_config = config_.overrides[p.name];
-    std::vector<std::string> derived;
-    for (const std::string& f : control::DerivedGainFields()) {
-      if (!set_by_config.count(f)) derived.push_back(f);
-    }
-    if (default_preset) derived_fields_ = derived;
-    try {
-      control::CopyGainFields(control::DeriveGains(scale_, p), derived, &p);
-      control::ValidatePreset(p);
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError(config_.config_path + ": presets." + p.name + ": " + e.what());
-    }
-  }
 }
 
 control::ModelScale Robot::MeasureScale(mjData* d) const {

@@ -1,6 +1,8 @@
 #pragma once
-// The MuJoCo adapter: a loaded model with its robot config resolved to ids, and the
-// translation between mjData and the controller's RobotState / Command.
+// The MuJoCo adapter: a loaded model with its robot config's names resolved to ids, its
+// contact frames, soles and standing keyframe, and the translation between mjData and the
+// controller's RobotState / Command. The presets are resolved elsewhere
+// (config/presets.h), from the model's size that scale() measures.
 
 #include <set>
 #include <string>
@@ -13,19 +15,26 @@
 #include "poise/control/model_gains.h"
 #include "poise/control/robot_state.h"
 #include "poise/mujoco/model.h"
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
 
 namespace poise::mujoco {
 
+// A foot whose sole, derived from its collision geoms, has no area (a point or a line
+// foot): poise needs a support polygon in both directions.
+class FootNotAnArea : public config::ConfigError {
+ public:
+  using config::ConfigError::ConfigError;
+};
+
 class Robot {
  public:
-  // Loads the model and resolves every name in the config against it. Throws ConfigError
-  // naming the key and the missing or unsuitable element, or std::runtime_error for a
-  // model that does not load.
-  explicit Robot(RobotConfig config);
+  // Loads the model and resolves every name in the config against it. Throws
+  // config::ConfigError naming the key and the missing or unsuitable element, or
+  // std::runtime_error for a model that does not load.
+  explicit Robot(config::RobotConfig config);
 
   const mjModel* model() const { return model_.get(); }
-  const RobotConfig& config() const { return config_; }
+  const config::RobotConfig& config() const { return config_; }
   const control::RobotInfo& info() const { return info_; }
   int base_body() const { return base_body_; }
   // Site id of each contact, or -1 for a contact whose frame was derived from its foot's
@@ -46,10 +55,9 @@ class Robot {
   // How far the keyframe was lowered to stand its lowest sole centre (contact frame origin)
   // on the floor, m (0 when it was within 0.5 mm; negative when it was raised).
   double floor_offset() const { return floor_offset_; }
-  // The quantities the qp preset's default gains are derived from (model_gains.h), and the
-  // fields of the qp preset that were derived (not set by the config).
+  // The quantities the qp preset's default gains are derived from (model_gains.h), measured
+  // at the standing keyframe.
   const control::ModelScale& scale() const { return scale_; }
-  const std::vector<std::string>& derived_fields() const { return derived_fields_; }
   // Index of the contact whose foot (the site's body and its subtree) holds the body, or -1.
   int FootOfBody(int body) const { return foot_of_body_[body]; }
   // Actuator id (in the model) of each controlled actuator, (nu).
@@ -79,7 +87,7 @@ class Robot {
   // The model's size at the keyframe (d) for the derived gains.
   control::ModelScale MeasureScale(mjData* d) const;
 
-  RobotConfig config_;
+  config::RobotConfig config_;
   ModelPtr model_;
   control::RobotInfo info_;
   int base_body_ = -1;
@@ -93,7 +101,6 @@ class Robot {
   Eigen::VectorXd standing_qpos_;
   double floor_offset_ = 0;
   control::ModelScale scale_;
-  std::vector<std::string> derived_fields_;
 };
 
 }  // namespace poise::mujoco

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "poise/config/presets.h"
 #include "poise/control/static_stance.h"
 #include "poise/math/support_polygon.h"
 #include "poise/mujoco/foot_geometry.h"
@@ -61,7 +62,7 @@ std::string Fmt(double v, int digits = 3) {
 
 }  // namespace
 
-RobotReport CheckRobot(const RobotConfig& config) {
+RobotReport CheckRobot(const config::RobotConfig& config) {
   RobotReport r;
   std::ostringstream out;
   // servos first: Robot refuses them, check names them all
@@ -94,8 +95,7 @@ RobotReport CheckRobot(const RobotConfig& config) {
   std::unique_ptr<Robot> loaded;
   try {
     loaded = std::make_unique<Robot>(config);
-  } catch (const ConfigError& e) {
-    if (std::string(e.what()).find("not an area") == std::string::npos) throw;
+  } catch (const FootNotAnArea& e) {
     const ModelPtr model = LoadModel(config.model_path);
     const mjModel* m = model.get();
     out << "model: " << config.model_path << "\n";
@@ -143,7 +143,7 @@ RobotReport CheckRobot(const RobotConfig& config) {
   out << "contacts:\n";
   std::vector<Eigen::Vector2d> corners;
   for (size_t i = 0; i < info.contacts.size(); ++i) {
-    const ContactConfig& cc = config.contacts[i];
+    const config::ContactConfig& cc = config.contacts[i];
     const int foot = robot.foot_bodies()[i];
     const Eigen::Vector3d p = robot.ContactPosition(d, static_cast<int>(i));
     const Eigen::Matrix3d R = robot.ContactRotation(d, static_cast<int>(i));
@@ -289,19 +289,22 @@ RobotReport CheckRobot(const RobotConfig& config) {
   }
 
   // the default preset's gains: derived or set by the config
-  const control::Preset p = FindPreset(robot.config(), control::kDefaultPreset);
-  out << "qp gains: K_t [" << p.K_t.transpose() << "]  D_t [" << p.D_t.transpose() << "]  K_r ["
-      << p.K_r.transpose() << "]  D_r [" << p.D_r.transpose() << "]  dcm_gain " << p.dcm_gain
-      << "  push_observer_gain " << p.push_observer_gain << "  joint_damping " << p.joint_damping
-      << "  foot hold " << p.foot_hold_kp << " / " << p.foot_hold_kd << "  posture "
-      << p.posture_kp << " / " << p.posture_kd << "\n";
+  const config::RobotPresets presets = config::ResolvePresets(robot.config(), s);
+  const control::Preset& p = presets.Find(control::kDefaultPreset);
+  out << "qp gains: K_t [" << p.wrench.K_t.transpose() << "]  D_t [" << p.wrench.D_t.transpose()
+      << "]  K_r [" << p.wrench.K_r.transpose() << "]  D_r [" << p.wrench.D_r.transpose()
+      << "]  dcm_gain "
+      << (p.capture_point ? Fmt(p.capture_point->gain, 6) : std::string("off"))
+      << "  push_observer_gain "
+      << (p.push_observer_gain ? Fmt(*p.push_observer_gain, 6) : std::string("off"))
+      << "  joint_damping " << p.torques.joint_damping << "  foot hold "
+      << p.torques.inverse_dynamics.foot_hold_kp << " / " << p.torques.inverse_dynamics.foot_hold_kd
+      << "  posture " << p.torques.inverse_dynamics.posture_kp << " / "
+      << p.torques.inverse_dynamics.posture_kd << "\n";
   out << "  derived from the model:";
-  for (const std::string& f : robot.derived_fields()) out << " " << f;
+  for (const std::string& f : presets.derived_fields) out << " " << f;
   out << "\n  set by the config:";
-  const auto it = robot.config().overrides.find(control::kDefaultPreset);
-  if (it != robot.config().overrides.end()) {
-    for (const std::string& f : it->second) out << " " << f;
-  }
+  for (const std::string& f : presets.set_fields) out << " " << f;
   out << "\n";
   r.text = out.str();
   return r;

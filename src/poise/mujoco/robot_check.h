@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
 
 namespace poise::mujoco {
 
@@ -16,14 +16,14 @@ struct RobotReport {
   std::vector<std::string> notes;     // worth a look, but poise can balance the robot
 };
 
-// Loads the model and resolves the config (throws ConfigError or std::runtime_error for a
+// Loads the model and resolves the config (throws config::ConfigError or std::runtime_error for a
 // config or model that does not load, as Robot does) and reports: mass, sizes, COM
 // height, contacts and soles, support polygon, actuated, passive and coupled joints,
 // torque limits, static feasibility of the keyframe, derived gains. Problems: position
 // servos, coupled joints (equality constraints), a foot off the floor at the keyframe
 // (after the keyframe is stood on its lowest sole point, Robot::floor_offset()),
 // the COM outside the support polygon, torque limits too weak to hold the keyframe.
-RobotReport CheckRobot(const RobotConfig& config);
+RobotReport CheckRobot(const config::RobotConfig& config);
 
 // The static torque of the keyframe above this share of a joint's limit is a problem:
 // standing needs headroom on top of the static load to reject any push.

@@ -72,7 +72,7 @@ BalancePicture DescribeBalance(const Runner& runner) {
 
   // the capture point, where the controller feeds it back
   const control::Preset& preset = runner.controller().preset();
-  if (preset.dcm_gain > 0) {
+  if (preset.capture_point) {
     const Eigen::Vector3d v_WCom = runner.state().v_WCom;
     const Eigen::Vector2d xi = CapturePoint(pic.p_WCom.head<2>(), v_WCom.head<2>(),
                                             pic.p_WCom.z() - pic.ground_z, info.gravity);

@@ -48,7 +48,7 @@ void CsvLog::Write(const Runner& r) {
   for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", err(k));
   for (int k = 0; k < 6; ++k) fmt::format_to(out, ",{:.6g}", c.wrench_desired(k));
   // the capture-point law's centre of pressure; empty without it
-  if (c.phase == control::Phase::kBalance && r.controller().preset().dcm_gain > 0) {
+  if (c.phase == control::Phase::kBalance && r.controller().preset().capture_point) {
     fmt::format_to(out, ",{:.6g},{:.6g}", c.cop_command.x(), c.cop_command.y());
   } else {
     fmt::format_to(out, ",,");

@@ -26,7 +26,7 @@ TextBlock StatusText(const sim::Runner& runner, const sim::BalancePicture& pic,
   row("phase", control::ToString(cmd.phase));
   row("COM error", fmt::format("{:.1f} mm", 1e3 * pic.com_error.norm()));
   const std::string solver =
-      preset.distribution == control::Distribution::kPseudoInverse
+      preset.distribution.method == control::Distribution::kPseudoInverse
           ? std::string("pinv")
           : fmt::format("{}, {} it", qp::ToString(cmd.distribution.qp_status),
                         cmd.distribution.qp_iterations);

@@ -12,7 +12,7 @@
 #include "poise/control/balance_controller.h"
 #include "poise/control/preset.h"
 
-namespace poise::mujoco {
+namespace poise::config {
 
 // A bad robot config; the message names the file and the key.
 class ConfigError : public std::runtime_error {
@@ -40,7 +40,9 @@ struct RobotConfig {
   std::vector<std::string> actuators;      // torque actuators to drive; empty = all
   std::vector<ContactConfig> contacts;     // foot contacts
   control::SettleConfig settle;            // without a settle section: duration 0
-  std::vector<control::Preset> presets;    // the built-in presets with this robot's overrides
+  // the built-in presets with this robot's overrides, before the gains derived from the
+  // model (presets.h resolves those)
+  std::vector<control::Preset> presets;
   // per preset name, the fields the config sets (they win over model-derived defaults)
   std::map<std::string, std::set<std::string>> overrides;
   std::string default_preset = control::kDefaultPreset;
@@ -52,8 +54,5 @@ RobotConfig LoadRobotConfig(const std::string& path);
 // The same from YAML text; path names the file in messages and anchors a relative model.
 RobotConfig ParseRobotConfig(const std::string& text, const std::string& path);
 
-// The preset of that name with this robot's overrides; throws ConfigError listing the
-// known names.
-control::Preset FindPreset(const RobotConfig& config, const std::string& name);
 
-}  // namespace poise::mujoco
+}  // namespace poise::config

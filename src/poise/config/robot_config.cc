@@ -1,15 +1,19 @@
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
-namespace poise::mujoco {
+#include "poise/control/preset_fields.h"
+
+namespace poise::config {
 
 namespace fs = std::filesystem;
 
@@ -87,19 +91,6 @@ class Reader {
     return v;
   }
 
-  // A scalar (applied to every axis) or a list of exactly n numbers, all >= 0.
-  Eigen::VectorXd Gains(const YAML::Node& node, const std::string& key, int n) const {
-    Eigen::VectorXd v(n);
-    if (node.IsScalar()) {
-      v.setConstant(NonNegative(node, key));
-    } else if (node.IsSequence() && static_cast<int>(node.size()) == n) {
-      for (int i = 0; i < n; ++i) v(i) = NonNegative(node[i], key + "[" + std::to_string(i) + "]");
-    } else {
-      Fail(key, "expected a number or a list of " + std::to_string(n) + " numbers");
-    }
-    return v;
-  }
-
  private:
   std::string file_;
 };
@@ -134,57 +125,72 @@ std::string ExpandEnv(const Reader& r, const std::string& key, const std::string
   return out;
 }
 
+// One preset field's value from the config, checked against the field's type and range
+// (preset_fields.h); none for an optional field set to off.
+std::optional<Eigen::VectorXd> ParseField(const Reader& r, const control::PresetField& f,
+                                          const YAML::Node& node, const std::string& key) {
+  using control::FieldType;
+  if (f.optional && node.IsScalar() && node.as<std::string>() == "off") return std::nullopt;
+  Eigen::VectorXd v(f.size());
+  switch (f.type) {
+    case FieldType::kFlag:
+      v(0) = r.Bool(node, key) ? 1.0 : 0.0;
+      break;
+    case FieldType::kChoice: {
+      const std::string name = r.String(node, key);
+      const auto it = std::find(f.choices.begin(), f.choices.end(), name);
+      if (it == f.choices.end()) {
+        r.Fail(key, "expected " + control::DescribeRange(f) + ", got '" + name + "'");
+      }
+      v(0) = static_cast<double>(it - f.choices.begin());
+      break;
+    }
+    case FieldType::kVector3:
+    case FieldType::kVector6:
+      // a scalar (applied to every axis) or a list of exactly n numbers
+      if (node.IsScalar()) {
+        v.setConstant(r.Number(node, key));
+      } else if (node.IsSequence() && static_cast<Eigen::Index>(node.size()) == v.size()) {
+        for (Eigen::Index i = 0; i < v.size(); ++i) {
+          v(i) = r.Number(node[i], key + "[" + std::to_string(i) + "]");
+        }
+      } else {
+        r.Fail(key, "expected a number or a list of " + std::to_string(v.size()) + " numbers");
+      }
+      break;
+    case FieldType::kNumber:
+    case FieldType::kCount:
+      v(0) = r.Number(node, key);
+      break;
+  }
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (control::ValueInRange(f, v(i))) continue;
+    const std::string entry = v.size() > 1 ? key + "[" + std::to_string(i) + "]" : key;
+    std::ostringstream got;
+    got << v(i);
+    r.Fail(entry, "must be " + control::DescribeRange(f) + ", got " + got.str() +
+                      (f.optional ? " (off turns it off)" : ""));
+  }
+  return v;
+}
+
+// Applies a config's overrides of one preset, field by field in the table's order.
 void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::string& where,
                           control::Preset* p, std::set<std::string>* set_fields) {
-  r.CheckKeys(node, where,
-              {"K_t", "D_t", "K_r", "D_r", "Q", "alpha", "mu", "friction_margin",
-               "sole_margin", "dcm_gain", "joint_damping", "torque_mapping", "foot_hold_kp",
-               "foot_hold_kd", "posture_kp", "posture_kd", "qp_max_iterations",
-               "push_observer_gain", "torque_limits", "tangential_weight", "hip_reach",
-               "hip_max_tilt"});
-  for (const auto& kv : node) set_fields->insert(kv.first.as<std::string>());
-  if (node["torque_limits"]) p->torque_limits = r.Bool(node["torque_limits"], where + ".torque_limits");
-  if (node["K_t"]) p->K_t = r.Gains(node["K_t"], where + ".K_t", 3);
-  if (node["D_t"]) p->D_t = r.Gains(node["D_t"], where + ".D_t", 3);
-  if (node["K_r"]) p->K_r = r.Gains(node["K_r"], where + ".K_r", 3);
-  if (node["D_r"]) p->D_r = r.Gains(node["D_r"], where + ".D_r", 3);
-  if (node["Q"]) p->Q = r.Gains(node["Q"], where + ".Q", 6);
-  if (node["alpha"]) p->alpha = r.NonNegative(node["alpha"], where + ".alpha");
-  if (node["qp_max_iterations"]) {
-    const std::string key = where + ".qp_max_iterations";
-    const double n = r.NonNegative(node["qp_max_iterations"], key);
-    if (n != std::floor(n) || n > 100000) r.Fail(key, "expected a whole number in [0, 100000]");
-    p->qp_max_iterations = static_cast<int>(n);
-  }
-  if (node["mu"]) p->mu = r.NonNegative(node["mu"], where + ".mu");
-  if (node["friction_margin"]) {
-    p->friction_margin = r.Positive(node["friction_margin"], where + ".friction_margin");
-  }
-  if (node["sole_margin"]) {
-    p->sole_margin = r.Positive(node["sole_margin"], where + ".sole_margin");
-  }
-  if (node["dcm_gain"]) p->dcm_gain = r.NonNegative(node["dcm_gain"], where + ".dcm_gain");
-  if (node["joint_damping"]) {
-    p->joint_damping = r.NonNegative(node["joint_damping"], where + ".joint_damping");
-  }
-  if (node["torque_mapping"]) {
-    const std::string key = where + ".torque_mapping";
-    const std::string v = r.String(node["torque_mapping"], key);
-    if (v == control::ToString(control::TorqueMapping::kJacobianTranspose)) {
-      p->torque_mapping = control::TorqueMapping::kJacobianTranspose;
-    } else if (v == control::ToString(control::TorqueMapping::kInverseDynamics)) {
-      p->torque_mapping = control::TorqueMapping::kInverseDynamics;
-    } else {
-      r.Fail(key, "expected jacobian-transpose or inverse-dynamics, got '" + v + "'");
+  std::set<std::string> allowed;
+  for (const control::PresetField& f : control::PresetFields()) allowed.insert(f.name);
+  r.CheckKeys(node, where, allowed);
+  for (const control::PresetField& f : control::PresetFields()) {
+    const YAML::Node value = node[f.name];
+    if (!value) continue;
+    const std::string key = where + "." + f.name;
+    const std::optional<Eigen::VectorXd> v = ParseField(r, f, value, key);
+    try {
+      f.set(v, p);
+    } catch (const std::invalid_argument& e) {
+      r.Fail(key, e.what());
     }
-  }
-  for (const auto& [name, field] :
-       {std::pair{"foot_hold_kp", &p->foot_hold_kp}, {"foot_hold_kd", &p->foot_hold_kd},
-        {"posture_kp", &p->posture_kp}, {"posture_kd", &p->posture_kd},
-        {"push_observer_gain", &p->push_observer_gain},
-        {"tangential_weight", &p->tangential_weight}, {"hip_reach", &p->hip_reach},
-        {"hip_max_tilt", &p->hip_max_tilt}}) {
-    if (node[name]) *field = r.NonNegative(node[name], where + "." + name);
+    set_fields->insert(f.name);
   }
   try {
     control::ValidatePreset(*p);
@@ -318,10 +324,14 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
   }
   if (root["default_preset"]) {
     c.default_preset = r.String(root["default_preset"], "default_preset");
-    try {
-      FindPreset(c, c.default_preset);
-    } catch (const ConfigError& e) {
-      r.Fail("default_preset", e.what());
+    std::string known;
+    bool found = false;
+    for (const control::Preset& p : c.presets) {
+      found = found || p.name == c.default_preset;
+      known += (known.empty() ? "" : ", ") + p.name;
+    }
+    if (!found) {
+      r.Fail("default_preset", "unknown preset '" + c.default_preset + "' (known: " + known + ")");
     }
   }
   return c;
@@ -329,13 +339,4 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
 
 }  // namespace
 
-control::Preset FindPreset(const RobotConfig& config, const std::string& name) {
-  std::ostringstream known;
-  for (const control::Preset& p : config.presets) {
-    if (p.name == name) return p;
-    known << (known.tellp() > 0 ? ", " : "") << p.name;
-  }
-  throw ConfigError("unknown preset '" + name + "' (known: " + known.str() + ")");
-}
-
-}  // namespace poise::mujoco
+}  // namespace poise::config

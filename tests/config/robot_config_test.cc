@@ -8,11 +8,24 @@
 #include <string>
 
 #include "poise/mujoco/robot.h"
-#include "poise/mujoco/robot_config.h"
+#include "poise/sim/robot_presets.h"
+#include "poise/config/robot_config.h"
 #include "support/paths.h"
 
-namespace poise::mujoco {
+namespace poise::config {
 namespace {
+
+using mujoco::DataPtr;
+using mujoco::Robot;
+
+// A preset as the config gives it: the built-in one with the config's overrides, before
+// the gains derived from the model.
+control::Preset ConfigPreset(const RobotConfig& c, const std::string& name) {
+  for (const control::Preset& p : c.presets) {
+    if (p.name == name) return p;
+  }
+  throw std::invalid_argument("no preset " + name);
+}
 
 // Dodo's config with one text replaced, written to a temp file with an absolute model path.
 std::string DodoVariant(const std::string& name, const std::string& from, const std::string& to) {
@@ -64,18 +77,19 @@ TEST(RobotConfig, DodoLoadsAndResolves) {
 // whatever their order in the file.
 TEST(RobotConfig, OverridesOfTheBasePresetReachThePresetsBuiltOnIt) {
   const RobotConfig dodo = LoadRobotConfig(testing::DodoConfig());
-  const control::Preset qp = FindPreset(dodo, "qp");
-  const control::Preset hip = FindPreset(dodo, "qp-hip");
-  EXPECT_EQ(hip.K_r, qp.K_r);      // Dodo's qp override (20), not the built-in 60
-  EXPECT_EQ(hip.dcm_gain, qp.dcm_gain);
-  EXPECT_GT(hip.hip_reach, 0.0);
-  EXPECT_EQ(qp.hip_reach, 0.0);
+  const control::Preset qp = ConfigPreset(dodo, "qp");
+  const control::Preset hip = ConfigPreset(dodo, "qp-hip");
+  EXPECT_EQ(hip.wrench.K_r, qp.wrench.K_r);      // Dodo's qp override (20), not the built-in 60
+  EXPECT_EQ(hip.capture_point->gain, qp.capture_point->gain);
+  ASSERT_TRUE(hip.capture_point->hip.has_value());
+  EXPECT_GT(hip.capture_point->hip->reach, 0.0);
+  EXPECT_FALSE(qp.capture_point->hip.has_value());
   // its own override first in the file, qp's after: its own still wins
   const std::string path = DodoVariant("hip_first", "presets:\n", "presets:\n  qp-hip: {K_r: 7}\n");
   const RobotConfig c = LoadRobotConfig(path);
-  EXPECT_EQ(FindPreset(c, "qp-hip").K_r, Eigen::Vector3d::Constant(7.0));
-  EXPECT_EQ(FindPreset(c, "qp-hip").dcm_gain, qp.dcm_gain);
-  EXPECT_EQ(FindPreset(c, "qp").K_r, qp.K_r);
+  EXPECT_EQ(ConfigPreset(c, "qp-hip").wrench.K_r, Eigen::Vector3d::Constant(7.0));
+  EXPECT_EQ(ConfigPreset(c, "qp-hip").capture_point->gain, qp.capture_point->gain);
+  EXPECT_EQ(ConfigPreset(c, "qp").wrench.K_r, qp.wrench.K_r);
 }
 
 TEST(RobotConfig, MissingFiles) {
@@ -137,6 +151,21 @@ TEST(RobotConfig, EveryBadEditIsRefusedNamingTheKey) {
       {"margin_above_one", "sole_margin: 0.9", "sole_margin: 1.5", {"presets.qp", "sole_margin"}},
       {"negative_settle", "kp: 50", "kp: -5", {"settle.kp", ">= 0"}},
       {"bad_mapping", "    dcm_gain: 40", "    torque_mapping: magic", {"presets.qp.torque_mapping", "magic"}},
+      // optional features: off turns them off; a zero is not a way to say off
+      {"zero_for_off", "dcm_gain: 40", "dcm_gain: 0", {"presets.qp.dcm_gain", "> 0", "off"}},
+      {"zero_mu", "dcm_gain: 40", "dcm_gain: 40\n    mu: 0", {"presets.qp.mu", "> 0"}},
+      {"capture_point_off", "dcm_gain: 40", "dcm_gain: off", {}},  // accepted
+      {"observer_off", "push_observer_gain: 100", "push_observer_gain: off", {}},  // accepted
+      {"off_not_optional", "sole_margin: 0.95", "sole_margin: off", {"presets.qp.sole_margin", "number"}},
+      {"hip_without_capture_point", "  qp:\n", "  report-pinv: {hip_reach: 0.02}\n  qp:\n",
+       {"presets.report-pinv.hip_reach", "capture-point law"}},
+      {"hip_tilt_without_hip", "dcm_gain: 40", "dcm_gain: 40\n    hip_max_tilt: 0.3",
+       {"presets.qp.hip_max_tilt", "hip strategy is off"}},
+      {"fractional_count", "dcm_gain: 40", "dcm_gain: 40\n    qp_max_iterations: 2.5",
+       {"presets.qp.qp_max_iterations", "whole number"}},
+      {"bad_distribution", "dcm_gain: 40", "dcm_gain: 40\n    distribution: lp",
+       {"presets.qp.distribution", "one of pinv, report-qp, sole-qp"}},
+      {"flag_not_bool", "dcm_gain: 40", "dcm_gain: 40\n    torque_limits: 1", {"presets.qp.torque_limits", "true or false"}},
       {"unset_env", "model: /", "model: ${POISE_NO_SUCH_VARIABLE}/", {"model", "POISE_NO_SUCH_VARIABLE"}},
       {"empty_env_name", "model: /", "model: ${:-x}/", {"model", "empty variable name"}},
       // contacts by body
@@ -214,7 +243,7 @@ TEST(RobotConfig, ContactsByBodyDeriveFrameAndSoleFromTheGeoms) {
   EXPECT_LT((robot.p_FootContact()[0] - kDodoSoleSite).norm(), kGeometryTolerance);
   EXPECT_LT((robot.R_FootContact()[0] - Eigen::Matrix3d::Identity()).norm(), kGeometryTolerance);
   // and it moves with the foot as the site does
-  DataPtr d = MakeData(robot.model());
+  DataPtr d = mujoco::MakeData(robot.model());
   robot.ResetToKeyframe(d.get());
   const int site = mj_name2id(robot.model(), mjOBJ_SITE, "l_sole");
   const Eigen::Vector3d p_site(d->site_xpos + 3 * site);
@@ -251,23 +280,23 @@ TEST(RobotConfig, DerivedGainsKeepDodosTunedOnes) {
   std::string text = testing::ReadTextFile(DodoVariant("no_presets", "", ""));
   text = text.substr(0, text.find("presets:"));
   const Robot derived(LoadRobotConfig(testing::WriteTempFile("no_presets2.yaml", text)));
-  const control::Preset a = FindPreset(tuned.config(), "qp");
-  const control::Preset b = FindPreset(derived.config(), "qp");
-  EXPECT_EQ(a.K_t, b.K_t);
-  EXPECT_EQ(a.D_t, b.D_t);
-  EXPECT_EQ(a.K_r, b.K_r);
-  EXPECT_EQ(a.D_r, b.D_r);
-  EXPECT_EQ(a.dcm_gain, b.dcm_gain);
+  const control::Preset a = sim::FindPreset(tuned, "qp");
+  const control::Preset b = sim::FindPreset(derived, "qp");
+  EXPECT_EQ(a.wrench.K_t, b.wrench.K_t);
+  EXPECT_EQ(a.wrench.D_t, b.wrench.D_t);
+  EXPECT_EQ(a.wrench.K_r, b.wrench.K_r);
+  EXPECT_EQ(a.wrench.D_r, b.wrench.D_r);
+  EXPECT_EQ(a.capture_point->gain, b.capture_point->gain);
   EXPECT_EQ(a.push_observer_gain, b.push_observer_gain);
-  EXPECT_EQ(a.joint_damping, b.joint_damping);
-  EXPECT_EQ(a.foot_hold_kp, b.foot_hold_kp);
-  EXPECT_EQ(a.posture_kd, b.posture_kd);
+  EXPECT_EQ(a.torques.joint_damping, b.torques.joint_damping);
+  EXPECT_EQ(a.torques.inverse_dynamics.foot_hold_kp, b.torques.inverse_dynamics.foot_hold_kp);
+  EXPECT_EQ(a.torques.inverse_dynamics.posture_kd, b.torques.inverse_dynamics.posture_kd);
   // the only difference is the sole margin, which is not a derived gain
-  EXPECT_EQ(a.sole_margin, 0.95);
-  EXPECT_EQ(b.sole_margin, control::FindBuiltinPreset("qp").sole_margin);
+  EXPECT_EQ(a.distribution.sole_margin, 0.95);
+  EXPECT_EQ(b.distribution.sole_margin, control::FindBuiltinPreset("qp").distribution.sole_margin);
   // what was derived and what was set
-  EXPECT_EQ(derived.derived_fields().size(), control::DerivedGainFields().size());
-  EXPECT_EQ(tuned.derived_fields(),
+  EXPECT_EQ(sim::ResolvePresets(derived).derived_fields.size(), control::DerivedGainFields().size());
+  EXPECT_EQ(sim::ResolvePresets(tuned).derived_fields,
             (std::vector<std::string>{"foot_hold_kp", "foot_hold_kd", "posture_kp", "posture_kd"}));
   // Dodo's scale is the derivation's reference (to its 6 printed digits)
   EXPECT_NEAR(tuned.scale().mass, control::DodoScale().mass, 1e-6 * control::DodoScale().mass);
@@ -275,4 +304,4 @@ TEST(RobotConfig, DerivedGainsKeepDodosTunedOnes) {
 }
 
 }  // namespace
-}  // namespace poise::mujoco
+}  // namespace poise::config

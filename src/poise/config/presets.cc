@@ -1,0 +1,48 @@
+#include "poise/config/presets.h"
+
+#include <set>
+#include <stdexcept>
+
+namespace poise::config {
+
+const control::Preset& RobotPresets::Find(const std::string& name) const {
+  const std::string wanted = name.empty() ? default_preset : name;
+  std::string known;
+  for (const control::Preset& p : presets) {
+    if (p.name == wanted) return p;
+    known += (known.empty() ? "" : ", ") + p.name;
+  }
+  throw ConfigError("unknown preset '" + wanted + "' (known: " + known + ")");
+}
+
+RobotPresets ResolvePresets(const RobotConfig& config, const control::ModelScale& s) {
+  RobotPresets r;
+  r.presets = config.presets;
+  r.default_preset = config.default_preset;
+  const auto set_by = [&](const std::string& preset) {
+    const auto it = config.overrides.find(preset);
+    return it != config.overrides.end() ? it->second : std::set<std::string>{};
+  };
+  const std::set<std::string> qp_set = set_by(control::kDefaultPreset);
+  r.set_fields.assign(qp_set.begin(), qp_set.end());
+  for (control::Preset& p : r.presets) {
+    // qp, and the presets built on it (whose override sets include qp's)
+    const bool default_preset = p.name == control::kDefaultPreset;
+    if (!default_preset && p.base != control::kDefaultPreset) continue;
+    const std::set<std::string> set_by_config = set_by(p.name);
+    std::vector<std::string> derived;
+    for (const std::string& f : control::DerivedGainFields()) {
+      if (!set_by_config.count(f)) derived.push_back(f);
+    }
+    if (default_preset) r.derived_fields = derived;
+    try {
+      control::CopyGainFields(control::DeriveGains(s, p), derived, &p);
+      control::ValidatePreset(p);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(config.config_path + ": presets." + p.name + ": " + e.what());
+    }
+  }
+  return r;
+}
+
+}  // namespace poise::config
