@@ -1,4 +1,4 @@
-add_executable(poise main.cc run_command.cc push_limit_command.cc sweep_command.cc plot_command.cc
+add_executable(poise main.cc cli.cc exit_codes.cc run_command.cc push_limit_command.cc sweep_command.cc plot_command.cc
   fault_command.cc robot_command.cc gnuplot.cc view_command.cc record_command.cc)
 target_compile_options(poise PRIVATE ${POISE_WARNINGS})
 target_compile_definitions(poise PRIVATE POISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "cli.h"
 #include "commands.h"
+#include "exit_codes.h"
 #include "poise/mujoco/robot.h"
 #include "poise/sim/faults.h"
 #include "poise/sim/push_sweep.h"
@@ -104,8 +106,8 @@ int RunFaultMatrix(const MatrixArgs& a) {
       config.name, preset.name, duration, stats.simulations, stats.wall_s, stats.workers);
   std::fputs(md.c_str(), stdout);
   if (!a.out.empty()) {
-    WriteTextFile(a.out, md);
-    WriteTextFile(a.out + ".json", sim::SweepJson(results, stats) + "\n");
+    WriteOutputFile(a.out, md);
+    WriteOutputFile(a.out + ".json", sim::SweepJson(results, stats) + "\n");
   }
   return kExitOk;
 }

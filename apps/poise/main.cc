@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "commands.h"
+#include "exit_codes.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -40,7 +41,6 @@ int main(int argc, char** argv) {
   try {
     return action();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "poise: error: %s\n", e.what());
-    return poise::app::kExitBadInput;
+    return poise::app::ReportError(e);
   }
 }

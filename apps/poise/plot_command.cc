@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "cli.h"
 #include "commands.h"
+#include "exit_codes.h"
 #include "gnuplot.h"
 
 namespace poise::app {

@@ -8,7 +8,9 @@
 #include <memory>
 #include <string>
 
+#include "cli.h"
 #include "commands.h"
+#include "exit_codes.h"
 #include "poise/viewer/recorder.h"
 #include "poise/viewer/render_error.h"
 

@@ -6,7 +6,9 @@
 #include <memory>
 #include <string>
 
+#include "cli.h"
 #include "commands.h"
+#include "exit_codes.h"
 #include "poise/mujoco/robot_check.h"
 #include "poise/config/robot_config.h"
 
@@ -55,7 +57,7 @@ int Init(const InitArgs& a) {
   if (fs::exists(a.out) && !a.force) {
     throw std::runtime_error("'" + a.out + "' exists (use --force to overwrite)");
   }
-  WriteTextFile(a.out, yaml);
+  WriteOutputFile(a.out, yaml);
   fmt::print("wrote {}; check it with: poise robot check {}\n", a.out, a.out);
   return kExitOk;
 }

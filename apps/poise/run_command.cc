@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "cli.h"
 #include "commands.h"
+#include "exit_codes.h"
 #include "poise/control/preset_fields.h"
 #include "poise/mujoco/robot.h"
 #include "poise/config/robot_config.h"
@@ -18,19 +20,6 @@
 #include "poise/sim/runner.h"
 
 namespace poise::app {
-
-std::string DefaultRobotConfig() {
-  // from the repository root, or wherever the sources were built from
-  const std::string local = "models/dodo/dodo.yaml";
-  if (std::filesystem::exists(local)) return local;
-  return std::string(POISE_SOURCE_DIR) + "/" + local;
-}
-
-void WriteTextFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  out << text;
-}
 
 namespace {
 
@@ -53,8 +42,9 @@ int Run(const RunArgs& a) {
   const sim::RunSummary summary = runner.Run([&](const sim::Runner& r) {
     if (log) log->Write(r);
   });
+  if (log) log->Close();  // a failed flush (a full disk) is an error, not a log
   const std::string json = sim::ToJson(summary);
-  if (!a.summary.empty()) WriteTextFile(a.summary, json + "\n");
+  if (!a.summary.empty()) WriteOutputFile(a.summary, json + "\n");
   if (!a.quiet) {
     std::fputs(sim::ToText(summary).c_str(), stdout);
     if (options.faults.Any()) std::printf("faults: %s\n", sim::ToString(options.faults).c_str());
@@ -65,45 +55,6 @@ int Run(const RunArgs& a) {
 }
 
 }  // namespace
-
-void AddScenarioOptions(CLI::App* cmd, ScenarioArgs* args) {
-  cmd->add_option("--robot,-r", args->robot, "robot config (YAML)")
-      ->default_str(DefaultRobotConfig());
-  cmd->add_option("--preset,-p", args->preset,
-                  "controller preset: qp (default), qp-hip, report-pinv, report-qp; see `poise presets`");
-  cmd->add_option("--duration,-t", args->duration, "simulated time, s (> 0)")
-      ->default_val(args->duration);
-  cmd->add_option(
-      "--push", args->pushes,
-      "a push, repeatable: KIND,dir=D,mag=M,start=S,dur=T[,body=B]. KIND force (N) or "
-      "torque (N m); D one of x, -x, y, -y, z, -z, an angle in the horizontal plane "
-      "(30deg) or a vector ax:ay:az; S start time, s; T duration, s; B a body name "
-      "(default: the whole-body COM for a force, the base for a torque). "
-      "Example: --push force,dir=y,mag=40,start=1,dur=0.1");
-  AddFaultOption(cmd, &args->faults);
-  cmd->add_option("--one-foot", args->one_foot,
-                  "stand on one foot and back: FOOT[,start=S][,shift=S][,ramp=S][,lift=M]"
-                  "[,lift-time=S][,hold=S][,return=yes|no]. FOOT a contact name (left, right "
-                  "for Dodo). The COM target moves over FOOT's sole (shift, 1.5 s), the other "
-                  "foot's load ramps to zero (ramp, 0.5 s), it rises by lift (0.03 m) in "
-                  "lift-time (0.5 s), the robot stands on FOOT for hold (5 s), then the same "
-                  "backwards unless return=no. start defaults to 0.5 s after the settle phase. "
-                  "Example: --one-foot left,hold=30 -t 36");
-}
-
-Scenario LoadScenario(const ScenarioArgs& a) {
-  const config::RobotConfig config =
-      config::LoadRobotConfig(a.robot.empty() ? DefaultRobotConfig() : a.robot);
-  Scenario s;
-  s.robot = std::make_unique<mujoco::Robot>(config);
-  // the robot's presets: the config's, with the gains derived from the model
-  s.preset = sim::FindPreset(*s.robot, a.preset);
-  s.options.duration = a.duration;
-  for (const std::string& spec : a.pushes) s.options.pushes.push_back(sim::ParsePush(spec));
-  s.options.faults = ParseFaults(a.faults);
-  if (!a.one_foot.empty()) s.options.one_foot = sim::ParseOneFootStance(a.one_foot);
-  return s;
-}
 
 void AddRunCommand(CLI::App& app, std::function<int()>* action) {
   auto args = std::make_shared<RunArgs>();

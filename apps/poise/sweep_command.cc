@@ -11,30 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "cli.h"
 #include "commands.h"
+#include "exit_codes.h"
 #include "gnuplot.h"
 #include "poise/mujoco/robot.h"
 #include "poise/sim/push_sweep.h"
 
 namespace poise::app {
 
-void PrintProgress(int done, int total) {
-  const int width = 30;
-  const int filled = total > 0 ? width * done / total : width;
-  std::fprintf(stderr, "\r  [%s%s] %d/%d", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done, total);
-  if (done == total) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
-}
-
 namespace {
-
-// Writes the file, creating its folder first (outputs default to out/).
-void WriteText(const std::string& path, const std::string& text) {
-  const std::filesystem::path p(path);
-  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  WriteTextFile(path, text);
-}
 
 std::string DurationLabel(double T) {
   return std::isinf(T) ? std::string("sustained") : fmt::format("{:g}", T);
@@ -83,7 +69,7 @@ void DrawPolar(const std::vector<sim::PushLimitResult>& results,
     }
     table += "\n\n";
   }
-  WriteText(data, table);
+  WriteOutputFile(data, table);
   std::string plots;
   for (size_t p = 0; p <= presets.size(); ++p) {
     const bool bound = p == presets.size();
@@ -169,8 +155,8 @@ int RunPushSweep(const SweepArgs& a) {
   sim::SweepStats stats;
   const std::vector<sim::PushLimitResult> results =
       sim::RunSweep(robot, presets, jobs, a.limit.options, a.jobs, PrintProgress, &stats);
-  WriteText(a.out + ".csv", sim::SweepCsv(results));
-  WriteText(a.out + ".json", sim::SweepJson(results, stats) + "\n");
+  WriteOutputFile(a.out + ".csv", sim::SweepCsv(results));
+  WriteOutputFile(a.out + ".json", sim::SweepJson(results, stats) + "\n");
   std::printf("%d simulations in %.1f s on %d workers: %.1f simulations/s\n", stats.simulations,
               stats.wall_s, stats.workers, stats.simulations_per_s);
   // per preset and duration: the smallest and mean share of the bound
@@ -267,8 +253,8 @@ int RunReportTable(const TableArgs& a) {
       setup.config.name, stats.simulations, stats.wall_s, stats.workers);
   std::fputs(md.c_str(), stdout);
   if (!a.out.empty()) {
-    WriteText(a.out, md);
-    WriteText(a.out + ".json", sim::SweepJson(results, stats) + "\n");
+    WriteOutputFile(a.out, md);
+    WriteOutputFile(a.out + ".json", sim::SweepJson(results, stats) + "\n");
   }
   return kExitOk;
 }

@@ -6,7 +6,9 @@
 #include <memory>
 #include <string>
 
+#include "cli.h"
 #include "commands.h"
+#include "exit_codes.h"
 #include "poise/config/robot_config.h"
 #include "poise/viewer/render_error.h"
 #include "poise/viewer/viewer.h"

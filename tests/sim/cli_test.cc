@@ -1,4 +1,5 @@
-// The `poise` binary refuses bad input with a message naming it and exit code 2.
+// The `poise` binary refuses bad input with a message naming it and exit code 2, and a
+// file it cannot read or write with a message naming it and the reason and exit code 5.
 
 #include <gtest/gtest.h>
 
@@ -27,6 +28,28 @@ void ExpectBadInput(const std::string& args, const std::string& needle) {
   EXPECT_NE(o.output.find(needle), std::string::npos) << args << "\n" << o.output;
 }
 
+void ExpectFileError(const std::string& args, const std::string& needle) {
+  const Outcome o = RunPoise(args);
+  EXPECT_EQ(o.code, 5) << args << "\n" << o.output;
+  EXPECT_NE(o.output.find(needle), std::string::npos) << args << "\n" << o.output;
+  EXPECT_NE(o.output.find("file error"), std::string::npos) << args << "\n" << o.output;
+}
+
+// Outputs that cannot be written (a full device, a directory, a missing folder) and inputs
+// that cannot be read (a directory) are file errors, not bad input, and never "done".
+TEST(Cli, FilesThatCannotBeWrittenOrReadAreFileErrors) {
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  ExpectFileError("run -q -t 0.2 --log /dev/full", "cannot write '/dev/full': No space left");
+  ExpectFileError("run -q -t 0.2 --summary /dev/full", "cannot write '/dev/full'");
+  ExpectFileError("run -q -t 0.2 --log " + dir, "is a directory");
+  ExpectFileError("run -q -t 0.2 --log /proc/no-such-folder/x.csv", "/proc/no-such-folder/x.csv");
+  ExpectFileError("push-limit -T 0.1 --max-factor 0.2 --step 0.1 --json /dev/full",
+                  "cannot write '/dev/full'");
+  ExpectFileError("run -q -t 0.2 -r " + dir, "is a directory");
+  // a config that is not there is bad input: the path names nothing
+  ExpectBadInput("run -q -t 0.2 -r /no/such/robot.yaml", "does not exist");
+}
+
 TEST(Cli, RunPrintsASummary) {
   const std::string robot = poise::testing::DodoConfig();
   const Outcome o = RunPoise("run -r " + robot + " -t 1");
@@ -52,7 +75,7 @@ TEST(Cli, RefusesBadInput) {
   ExpectBadInput("run" + robot + " --push force,dir=x,mag=-3,start=1,dur=0.1", "magnitude");
   ExpectBadInput("run" + robot + " --push force,dir=x,mag=3,start=1,dur=0.1,body=wing",
                  "no body named 'wing'");
-  ExpectBadInput("run" + robot + " --log /no/such/dir/log.csv -t 1", "/no/such/dir/log.csv");
+  ExpectFileError("run" + robot + " --log /no/such/dir/log.csv -t 1", "/no/such/dir/log.csv");
   ExpectBadInput("fly", "fly");
   ExpectBadInput("run" + robot + " --one-foot middle -t 1", "no contact named 'middle'");
   ExpectBadInput("run" + robot + " --one-foot left,hold=-2 -t 1", "hold");

@@ -231,13 +231,16 @@ TEST(RecordCli, RefusesBadInput) {
            {" -o /tmp/x.mp4 --fps 0", "--fps 0"},
            {" -o /tmp/x.mp4 --camera drone", "--camera 'drone'"},
            {" -o /tmp/x.mp4 --hide text,fog", "--hide 'fog'"},
-           {" -o /no/such/dir/x.mp4", "/no/such/dir/x.mp4"},
            {" -o /tmp/x.mp4 -t -1", "duration"},
            {" -o /tmp/x.mp4 --push force,dir=x,mag=-3,start=1,dur=0.1", "magnitude"}}) {
     const Outcome o = Shell(Poise() + "record" + Robot() + args);
     EXPECT_EQ(o.code, 2) << args << "\n" << o.output;
     EXPECT_NE(o.output.find(needle), std::string::npos) << args << "\n" << o.output;
   }
+  // an output that cannot be written is a file error
+  const Outcome o = Shell(Poise() + "record" + Robot() + " -o /no/such/dir/x.mp4");
+  EXPECT_EQ(o.code, 5) << o.output;
+  EXPECT_NE(o.output.find("/no/such/dir/x.mp4"), std::string::npos) << o.output;
 }
 
 }  // namespace

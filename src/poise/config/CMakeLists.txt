@@ -1,3 +1,3 @@
 poise_layer(config
   SOURCES robot_config.cc presets.cc
-  DEPS poise::control yaml-cpp)
+  DEPS poise::control poise::io yaml-cpp)

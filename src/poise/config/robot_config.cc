@@ -6,12 +6,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <set>
 #include <sstream>
 
 #include "poise/control/preset_fields.h"
+#include "poise/io/files.h"
 
 namespace poise::config {
 
@@ -202,15 +202,10 @@ void ApplyPresetOverrides(const Reader& r, const YAML::Node& node, const std::st
 }  // namespace
 
 RobotConfig LoadRobotConfig(const std::string& path) {
+  // a path that names nothing is bad input; a file that cannot be read, a file error
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    throw ConfigError("robot config '" + path + "' does not exist or is not a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in.good() && !in.eof()) throw ConfigError("robot config '" + path + "' cannot be read");
-  return ParseRobotConfig(text.str(), path);
+  if (!fs::exists(path, ec)) throw ConfigError("robot config '" + path + "' does not exist");
+  return ParseRobotConfig(io::ReadTextFile(path, "robot config"), path);
 }
 
 namespace {

@@ -13,8 +13,7 @@ const char* kAxes[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
 }  // namespace
 
 CsvLog::CsvLog(const std::string& path, const Runner& runner, int every_n, bool timing)
-    : out_(path), path_(path), every_n_(every_n), timing_(timing) {
-  if (!out_) throw std::runtime_error("cannot write log file '" + path + "'");
+    : out_(path), every_n_(every_n), timing_(timing) {
   if (every_n_ < 1) throw std::invalid_argument("log decimation must be >= 1");
   const control::RobotInfo& info = runner.robot().info();
   std::string h = "t,phase,com_x,com_y,com_z,com_err_x,com_err_y,com_err_z";
@@ -30,7 +29,8 @@ CsvLog::CsvLog(const std::string& path, const Runner& runner, int every_n, bool 
   h += ",saturated,status,qp_status,qp_iterations,force_residual,moment_residual";
   if (timing_) h += ",control_us";
   h += ",push_fx,push_fy,push_fz,push_tx,push_ty,push_tz";
-  out_ << h << '\n';
+  h += '\n';
+  out_.Write(h);
 }
 
 void CsvLog::Write(const Runner& r) {
@@ -67,7 +67,7 @@ void CsvLog::Write(const Runner& r) {
   for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", r.push_force()(k));
   for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", r.push_torque()(k));
   b.push_back('\n');
-  out_.write(b.data(), static_cast<std::streamsize>(b.size()));
+  out_.Write(std::string_view(b.data(), b.size()));
 }
 
 }  // namespace poise::sim

@@ -6,4 +6,4 @@ find_package(PNG REQUIRED)
 poise_layer(viewer
   SOURCES offscreen.cc png_writer.cc video_writer.cc overlays.cc figures.cc hud.cc camera.cc
           scene_renderer.cc recorder.cc script.cc window.cc viewer.cc
-  DEPS poise::sim PkgConfig::GLFW3 OpenGL::OpenGL OpenGL::EGL OpenGL::GLX PNG::PNG fmt::fmt)
+  DEPS poise::sim poise::io PkgConfig::GLFW3 OpenGL::OpenGL OpenGL::EGL OpenGL::GLX PNG::PNG fmt::fmt)

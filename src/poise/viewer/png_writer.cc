@@ -2,16 +2,20 @@
 
 #include <png.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <vector>
 
+#include "poise/io/files.h"
+
 namespace poise::viewer {
 
 void WritePng(const std::string& path, const unsigned char* rgb, int width, int height) {
   std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!file) throw std::runtime_error("cannot write '" + path + "'");
+  errno = 0;
+  if (!file) throw io::ErrorOf("cannot write", path);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
@@ -24,7 +28,7 @@ void WritePng(const std::string& path, const unsigned char* rgb, int width, int 
   // libpng reports errors by longjmp; nothing with a destructor is created past this point
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw std::runtime_error("cannot write '" + path + "': libpng error");
+    throw io::ErrorOf("cannot write", path);
   }
   png_init_io(png, file.get());
   png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
@@ -34,7 +38,8 @@ void WritePng(const std::string& path, const unsigned char* rgb, int width, int 
   png_write_rows(png, const_cast<png_bytepp>(rows.data()), height);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fflush(file.get()) != 0) throw std::runtime_error("cannot write '" + path + "'");
+  errno = 0;
+  if (std::fflush(file.get()) != 0) throw io::ErrorOf("cannot write", path);
 }
 
 }  // namespace poise::viewer

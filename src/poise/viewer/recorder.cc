@@ -8,6 +8,7 @@
 #include <system_error>
 #include <vector>
 
+#include "poise/io/files.h"
 #include "poise/sim/balance_picture.h"
 #include "poise/viewer/offscreen.h"
 #include "poise/viewer/png_writer.h"
@@ -39,7 +40,7 @@ void ValidateRecordOptions(const RecordOptions& o) {
   if (!o.video.empty()) {
     const std::filesystem::path dir = std::filesystem::absolute(o.video).parent_path();
     if (!std::filesystem::is_directory(dir)) {
-      throw std::invalid_argument("cannot write '" + o.video + "': no folder '" + dir.string() + "'");
+      throw io::FileError("cannot write '" + o.video + "': no folder '" + dir.string() + "'");
     }
   }
   if (o.fps < 1 || o.fps > 240) {
@@ -54,7 +55,8 @@ RecordResult Record(sim::Runner& runner, const RecordOptions& o) {
     std::error_code ec;
     std::filesystem::create_directories(o.frames_dir, ec);
     if (ec || !std::filesystem::is_directory(o.frames_dir)) {
-      throw std::invalid_argument("--frames-dir '" + o.frames_dir + "': cannot create it");
+      throw io::FileError("--frames-dir '" + o.frames_dir + "': cannot create it" +
+                          (ec ? ": " + ec.message() : std::string()));
     }
   }
   // ffmpeg before the GL context: the cheaper failure first

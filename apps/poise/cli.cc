@@ -1,0 +1,140 @@
+// The options and helpers the `poise` subcommands share (cli.h).
+
+#include "cli.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+namespace poise::app {
+
+std::string DefaultRobotConfig() {
+  // from the repository root, or wherever the sources were built from
+  const std::string local = "models/dodo/dodo.yaml";
+  if (std::filesystem::exists(local)) return local;
+  return std::string(POISE_SOURCE_DIR) + "/" + local;
+}
+
+void WriteOutputFile(const std::string& path, const std::string& text) {
+  const std::filesystem::path p(path);
+  std::error_code ec;
+  if (p.has_parent_path() && !std::filesystem::exists(p.parent_path(), ec)) {
+    std::filesystem::create_directories(p.parent_path(), ec);
+    if (ec) {
+      throw io::FileError("cannot create the folder of '" + path + "': " + ec.message());
+    }
+  }
+  io::WriteTextFile(path, text);
+}
+
+void PrintProgress(int done, int total) {
+  const int width = 30;
+  const int filled = total > 0 ? width * done / total : width;
+  std::fprintf(stderr, "\r  [%s%s] %d/%d", std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), done, total);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+void AddScenarioOptions(CLI::App* cmd, ScenarioArgs* args) {
+  cmd->add_option("--robot,-r", args->robot, "robot config (YAML)")
+      ->default_str(DefaultRobotConfig());
+  cmd->add_option("--preset,-p", args->preset,
+                  "controller preset: qp (default), qp-hip, report-pinv, report-qp; see `poise presets`");
+  cmd->add_option("--duration,-t", args->duration, "simulated time, s (> 0)")
+      ->default_val(args->duration);
+  cmd->add_option(
+      "--push", args->pushes,
+      "a push, repeatable: KIND,dir=D,mag=M,start=S,dur=T[,body=B]. KIND force (N) or "
+      "torque (N m); D one of x, -x, y, -y, z, -z, an angle in the horizontal plane "
+      "(30deg) or a vector ax:ay:az; S start time, s; T duration, s; B a body name "
+      "(default: the whole-body COM for a force, the base for a torque). "
+      "Example: --push force,dir=y,mag=40,start=1,dur=0.1");
+  AddFaultOption(cmd, &args->faults);
+  cmd->add_option("--one-foot", args->one_foot,
+                  "stand on one foot and back: FOOT[,start=S][,shift=S][,ramp=S][,lift=M]"
+                  "[,lift-time=S][,hold=S][,return=yes|no]. FOOT a contact name (left, right "
+                  "for Dodo). The COM target moves over FOOT's sole (shift, 1.5 s), the other "
+                  "foot's load ramps to zero (ramp, 0.5 s), it rises by lift (0.03 m) in "
+                  "lift-time (0.5 s), the robot stands on FOOT for hold (5 s), then the same "
+                  "backwards unless return=no. start defaults to 0.5 s after the settle phase. "
+                  "Example: --one-foot left,hold=30 -t 36");
+}
+
+Scenario LoadScenario(const ScenarioArgs& a) {
+  const config::RobotConfig config =
+      config::LoadRobotConfig(a.robot.empty() ? DefaultRobotConfig() : a.robot);
+  Scenario s;
+  s.robot = std::make_unique<mujoco::Robot>(config);
+  // the robot's presets: the config's, with the gains derived from the model
+  s.preset = sim::FindPreset(*s.robot, a.preset);
+  s.options.duration = a.duration;
+  for (const std::string& spec : a.pushes) s.options.pushes.push_back(sim::ParsePush(spec));
+  s.options.faults = ParseFaults(a.faults);
+  if (!a.one_foot.empty()) s.options.one_foot = sim::ParseOneFootStance(a.one_foot);
+  return s;
+}
+
+double ParseDuration(const std::string& text) {
+  if (text == "sustained" || text == "inf") return math::kSustained;
+  const std::string what = "duration '" + text + "'";
+  const double v = sim::ParseNumber(text, what);
+  if (!std::isfinite(v) || v <= 0) {
+    throw std::invalid_argument("duration '" + text + "': expected seconds > 0 or 'sustained'");
+  }
+  return v;
+}
+
+void AddLimitOptions(CLI::App* cmd, LimitArgs* a) {
+  cmd->add_option("--robot,-r", a->robot, "robot config (YAML)")->default_str(DefaultRobotConfig());
+  cmd->add_option("--step", a->options.step_fraction,
+                  "scan step as a share of the physical bound")
+      ->default_val(0.05);
+  cmd->add_option("--resolution", a->options.resolution_fraction,
+                  "search resolution as a share of the physical bound")
+      ->default_val(0.01);
+  cmd->add_option("--max-factor", a->options.max_factor,
+                  "scan up to this multiple of the physical bound")
+      ->default_val(3.0);
+  AddFaultOption(cmd, &a->faults);
+  cmd->add_option("--one-foot", a->one_foot,
+                  "push while standing on one foot: FOOT[,shift=S][,ramp=S][,lift=M]"
+                  "[,lift-time=S] as for `poise run --one-foot`; the push comes 0.5 s into the "
+                  "one-foot hold, and the bound is that of the one-foot support polygon");
+}
+
+void FillTrialScenario(const LimitArgs& a, sim::PushTrial* trial) {
+  trial->faults = ParseFaults(a.faults);
+  if (!a.one_foot.empty()) trial->one_foot = sim::ParseOneFootStance(a.one_foot);
+}
+
+void AddFaultOption(CLI::App* cmd, std::vector<std::string>* specs) {
+  cmd->add_option("--fault", *specs,
+                  std::string("a fault of the simulated world, repeatable: NAME=VALUE with ") +
+                      sim::FaultHelp());
+}
+
+sim::Faults ParseFaults(const std::vector<std::string>& specs) {
+  sim::Faults f;
+  for (const std::string& s : specs) sim::ParseFault(s, &f);
+  return f;
+}
+
+void ValidateLimitOptions(const sim::PushLimitOptions& o) {
+  if (!(o.step_fraction > 0) || !(o.resolution_fraction > 0) ||
+      o.resolution_fraction > o.step_fraction || !(o.max_factor > o.step_fraction) ||
+      !std::isfinite(o.step_fraction + o.resolution_fraction + o.max_factor)) {
+    throw std::invalid_argument(
+        "--step, --resolution, --max-factor: need 0 < resolution <= step < max-factor");
+  }
+}
+
+const char* kRecoveryHelp =
+    "Recovered means: no fall (base below 60% of its standing height or tilted past 45 "
+    "deg), no foot slid or lifted more than 1 cm, and within 3 s of the push's end the COM "
+    "back within 2 cm of its target and the base within 5 deg of upright (a sustained push "
+    "is held 4 s and the COM may lean into it). Each trial settles, balances 0.5 s, then "
+    "pushes.";
+
+}  // namespace poise::app

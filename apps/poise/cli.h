@@ -1,0 +1,76 @@
+#pragma once
+// What the `poise` subcommands share: the scenario options of run, view and record, the
+// push-limit options of push-limit, push-sweep, report-table and fault-matrix, their
+// parsers, the default robot config, the progress bar and the recovery criteria's help.
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "poise/control/preset.h"
+#include "poise/io/files.h"
+#include "poise/mujoco/robot.h"
+#include "poise/sim/faults.h"
+#include "poise/sim/push.h"
+#include "poise/sim/push_limit.h"
+#include "poise/sim/robot_presets.h"
+#include "poise/sim/runner.h"
+
+namespace poise::app {
+
+// The robot config used when --robot is not given.
+std::string DefaultRobotConfig();
+
+// The scenario options shared by run, view and record: --robot, --preset, --duration,
+// --push (repeatable), --fault (repeatable), --one-foot.
+struct ScenarioArgs {
+  std::string robot;
+  std::string preset;
+  double duration = 5.0;
+  std::vector<std::string> pushes;
+  std::vector<std::string> faults;
+  std::string one_foot;  // --one-foot spec, or empty
+};
+void AddScenarioOptions(CLI::App* cmd, ScenarioArgs* args);
+// A loaded scenario: the robot (on the heap, so runners may keep a reference), the preset
+// and the run options.
+struct Scenario {
+  std::unique_ptr<mujoco::Robot> robot;
+  control::Preset preset;
+  sim::RunOptions options;
+};
+// Loads the robot config (the default one when --robot is empty), the preset and parses
+// the pushes and faults; throws naming the bad input.
+Scenario LoadScenario(const ScenarioArgs& args);
+
+// The options shared by push-limit, push-sweep, report-table and fault-matrix.
+struct LimitArgs {
+  std::string robot;
+  sim::PushLimitOptions options;
+  std::vector<std::string> faults;
+  std::string one_foot;  // --one-foot spec, or empty
+};
+void AddLimitOptions(CLI::App* cmd, LimitArgs* args);
+void ValidateLimitOptions(const sim::PushLimitOptions& options);
+// The trial fields of those commands (faults, one foot); throws std::invalid_argument
+// naming a bad spec.
+void FillTrialScenario(const LimitArgs& args, sim::PushTrial* trial);
+// Registers --fault (repeatable) on a command.
+void AddFaultOption(CLI::App* cmd, std::vector<std::string>* specs);
+// Parses --fault specs; throws std::invalid_argument naming the bad one.
+sim::Faults ParseFaults(const std::vector<std::string>& specs);
+// "0.1" -> 0.1 s, "sustained" -> infinity; throws std::invalid_argument.
+double ParseDuration(const std::string& text);
+
+// A progress bar on stderr: [####....] done/total.
+void PrintProgress(int done, int total);
+// Writes the file, creating its folder first (outputs default to out/); throws
+// io::FileError naming it and the reason when it cannot be written.
+void WriteOutputFile(const std::string& path, const std::string& text);
+
+// What "recovered" means, for the --help texts of the push commands.
+extern const char* kRecoveryHelp;
+
+}  // namespace poise::app

@@ -1,0 +1,1 @@
+poise_layer(io SOURCES files.cc)

@@ -1,0 +1,77 @@
+#include "poise/io/files.h"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+namespace poise::io {
+
+FileError ErrorOf(const std::string& action, const std::string& path) {
+  const int e = errno;
+  return FileError(action + " '" + path + "': " + (e != 0 ? std::strerror(e) : "I/O error"));
+}
+
+std::string ReadTextFile(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw FileError(what + " '" + path + "' does not exist");
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    throw FileError(what + " '" + path + "' is a directory, not a file");
+  }
+  errno = 0;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) throw ErrorOf("cannot read " + what, path);
+  std::string text;
+  char buffer[65536];
+  size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
+  const bool failed = std::ferror(f) != 0;
+  std::fclose(f);
+  if (failed) throw ErrorOf("cannot read " + what, path);
+  return text;
+}
+
+void WriteTextFile(const std::string& path, const std::string& text) {
+  OutputFile out(path);
+  out.Write(text);
+  out.Close();
+}
+
+OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path_, ec)) {
+    throw FileError("cannot write '" + path_ + "': it is a directory");
+  }
+  errno = 0;
+  file_ = std::fopen(path_.c_str(), "wb");
+  if (file_ == nullptr) throw ErrorOf("cannot write", path_);
+}
+
+OutputFile::~OutputFile() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void OutputFile::Write(std::string_view bytes) {
+  if (file_ == nullptr) throw FileError("cannot write '" + path_ + "': already closed");
+  errno = 0;
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+    throw ErrorOf("cannot write", path_);
+  }
+}
+
+void OutputFile::Close() {
+  if (file_ == nullptr) return;
+  std::FILE* f = file_;
+  file_ = nullptr;
+  errno = 0;
+  const bool flushed = std::fflush(f) == 0;
+  const int flush_errno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!flushed || !closed) {
+    if (!flushed) errno = flush_errno;
+    throw ErrorOf("cannot write", path_);
+  }
+}
+
+}  // namespace poise::io

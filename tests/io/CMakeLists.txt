@@ -1,0 +1,1 @@
+poise_test(io_test SOURCES files_test.cc DEPS poise::io)
