@@ -11,6 +11,7 @@ poise_test(fault_test SOURCES fault_test.cc DEPS poise::sim LABELS sim)
 poise_test(robustness_test SOURCES robustness_test.cc DEPS poise::sim LABELS sim)
 poise_test(one_foot_test SOURCES one_foot_test.cc DEPS poise::sim LABELS sim)
 poise_test(shared_robots_test SOURCES shared_robots_test.cc DEPS poise::sim LABELS sim)
-poise_test(runner_parts_test SOURCES sensor_model_test.cc DEPS poise::sim LABELS sim)
+poise_test(runner_parts_test SOURCES sensor_model_test.cc disturbances_test.cc DEPS poise::sim
+           LABELS sim)
 # replaces the global allocation functions, so it gets an executable of its own
 poise_test(runner_alloc_test SOURCES runner_alloc_test.cc DEPS poise::sim LABELS sim)
