@@ -1,5 +1,5 @@
 poise_test(sim_unit_test
-  SOURCES push_test.cc stance_schedule_test.cc control_delay_test.cc
+  SOURCES push_test.cc stance_schedule_test.cc control_delay_test.cc contact_scheduler_test.cc
   DEPS poise::sim)
 poise_test(balance_picture_test SOURCES balance_picture_test.cc DEPS poise::sim LABELS sim)
 poise_test(sim_test SOURCES stance_test.cc DEPS poise::sim LABELS sim)

@@ -1,0 +1,62 @@
+#pragma once
+// The one-foot contact schedule (sim/stance_schedule.h) applied tick by tick: which feet
+// carry load and how much (RobotState::ContactState active and max_normal_force), where
+// the COM goes (the controller's COM offset) and where the other feet go (their foot
+// references).
+//
+// The COM shift is captured at the first scheduled tick on which the controller balances:
+// the horizontal vector from its captured COM target to the stance sole's centre (W, m).
+// Until then, and without a schedule, every foot is a contact with no load limit, the COM
+// offset is zero and the foot references are the captured poses. The other feet's load
+// limit is load_share times the weight m g (N, infinite at a share of 1).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "poise/control/balance_controller.h"
+#include "poise/control/robot_state.h"
+#include "poise/sim/stance_schedule.h"
+
+namespace poise::sim {
+
+class ContactScheduler {
+ public:
+  // For a robot with these contacts; its controller's settle phase lasts settle_duration
+  // s. An empty schedule.foot means no schedule. Otherwise validates the schedule, resolves
+  // its start (ResolveStart) and finds its stance foot by contact name; throws
+  // std::invalid_argument naming the bad field or the unknown foot (with the known ones).
+  ContactScheduler(const control::RobotInfo& info, double settle_duration, OneFootStance schedule);
+
+  // Back to double support before the schedule: every foot planted, the shift to be
+  // captured again, the controller's COM offset and foot references cleared.
+  void Reset(control::BalanceController* controller);
+  // This tick's part of the schedule at state->time: sets the other contacts' active flag
+  // and load limit in *state, and the COM offset and the other feet's references in
+  // *controller (its targets captured when it balances). Does nothing without a schedule.
+  // Does not allocate.
+  void Apply(control::RobotState* state, control::BalanceController* controller);
+
+  // The schedule with its start resolved.
+  const OneFootStance& schedule() const { return schedule_; }
+  // The stance contact's index, or -1 without a schedule.
+  int stance_contact() const { return stance_contact_; }
+  // (m) whether each foot is kept on the ground by the schedule at the last tick.
+  const std::vector<bool>& planted() const { return planted_; }
+  // Whether the COM shift has been captured, and the shift (W, m: x, y).
+  bool shift_captured() const { return shift_captured_; }
+  const Eigen::Vector2d& stance_shift() const { return stance_shift_; }
+  // The other feet's reference of the last tick (their captured pose plus the rise).
+  const control::FootReference& swing_reference() const { return swing_reference_; }
+
+ private:
+  OneFootStance schedule_;
+  int stance_contact_ = -1;
+  double weight_ = 0;          // m g, N
+  std::vector<bool> planted_;  // (m)
+  bool shift_captured_ = false;
+  Eigen::Vector2d stance_shift_ = Eigen::Vector2d::Zero();
+  control::FootReference swing_reference_;
+};
+
+}  // namespace poise::sim
