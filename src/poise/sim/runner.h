@@ -1,9 +1,10 @@
 #pragma once
 // The simulation loop shared by the CLI, the tests, the experiments and the viewer:
-// extract state -> control -> apply -> push -> step physics -> measure.
+// sense -> schedule the contacts -> control -> actuate -> push -> step physics -> measure.
+// Its parts: the sensors and the control delay (sensor_model.h), the pushes and the
+// perturbation (disturbances.h), the one-foot contact schedule (contact_scheduler.h) and
+// the metrics of the true state (metrics.h).
 
-#include <random>
-#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -11,9 +12,12 @@
 #include "poise/control/balance_controller.h"
 #include "poise/mujoco/model.h"
 #include "poise/mujoco/robot.h"
+#include "poise/sim/contact_scheduler.h"
+#include "poise/sim/disturbances.h"
 #include "poise/sim/faults.h"
 #include "poise/sim/metrics.h"
 #include "poise/sim/push.h"
+#include "poise/sim/sensor_model.h"
 #include "poise/sim/stance_schedule.h"
 
 namespace poise::sim {
@@ -82,52 +86,37 @@ class Runner {
   const control::Command& command() const { return command_; }
   const Eigen::VectorXd& measured_wrenches() const { return measured_; }
   const Eigen::VectorXi& contact_points() const { return contact_points_; }
-  const Eigen::Vector3d& push_force() const { return push_force_; }
-  const Eigen::Vector3d& push_torque() const { return push_torque_; }
+  const Eigen::Vector3d& push_force() const { return disturbances_.force_W(); }
+  const Eigen::Vector3d& push_torque() const { return disturbances_.torque_W(); }
   // The one-foot schedule's stance contact index, or -1.
-  int stance_contact() const { return stance_contact_; }
+  int stance_contact() const { return scheduler_.stance_contact(); }
   const MetricsTracker& metrics() const { return metrics_; }
 
  private:
-  void ApplyPushes();
-  // The body id a push acts on (-1 = the whole-body COM); throws naming `what`.
-  int PushBody(const Push& push, const std::string& what) const;
-  // The controller's view of data_: noisy sensors on the robot's own (nominal) model.
-  void Estimate();
-  // The contact schedule's part of this tick: which feet carry load, and the references.
-  void ApplySchedule();
-  // The control to apply this tick: the command's, or the one of control_delay ticks ago.
-  const Eigen::VectorXd& DelayedControl();
+  // The options with their duration and faults checked (throws std::invalid_argument).
+  static RunOptions Validated(RunOptions options);
+  // This tick's state of the simulation (not the controller's estimate) for the metrics;
+  // captures the true targets when balancing starts.
   MetricsTracker::Tick TrueTick();
 
+  // built in this order, which is the order of the constructor's checks: the preset, the
+  // duration and the faults, the pushes, the one-foot schedule
   const mujoco::Robot& robot_;
-  RunOptions options_;
+  control::BalanceController controller_;
+  RunOptions options_;          // pushes: the scenario's and AddPush's, as disturbances_'
   mujoco::ModelPtr sim_model_;  // the faulty copy, or null
   mujoco::DataPtr data_;
-  mujoco::DataPtr estimate_;    // the controller's data when faults change what it sees
-  std::mt19937 rng_;
-  std::vector<Eigen::VectorXd> delay_line_;
-  int delay_next_ = 0;
-  int delay_filled_ = 0;
-  bool targets_captured_ = false;
-  Eigen::Vector3d true_com_target_ = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond true_base_target_ = Eigen::Quaterniond::Identity();
-  control::BalanceController controller_;
+  SensorModel sensors_;
+  Disturbances disturbances_;
+  ContactScheduler scheduler_;
   control::RobotState state_;
   control::Command command_;
   Eigen::VectorXd measured_;
   Eigen::VectorXi contact_points_;
-  Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d push_torque_ = Eigen::Vector3d::Zero();
-  std::vector<int> push_bodies_;  // body id per push (-1 = whole-body COM)
-  size_t scenario_pushes_ = 0;    // pushes given at construction (AddPush adds after them)
-  int perturbation_body_ = 0;     // SetPerturbation's body (0: none)
-  Eigen::Matrix<double, 6, 1> perturbation_ = Eigen::Matrix<double, 6, 1>::Zero();
+  bool targets_captured_ = false;
+  Eigen::Vector3d true_com_target_ = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond true_base_target_ = Eigen::Quaterniond::Identity();
   std::vector<Eigen::Vector3d> contact_positions_;  // (m) for the metrics
-  std::vector<bool> planted_;     // (m) feet the schedule keeps on the ground
-  int stance_contact_ = -1;       // the one-foot schedule's stance foot, or -1
-  bool stance_captured_ = false;
-  Eigen::Vector2d stance_shift_ = Eigen::Vector2d::Zero();  // COM target to stance sole, W
   MetricsTracker metrics_;
 };
 
