@@ -49,10 +49,12 @@ TEST(AllocationCounterTest, SeesOperatorNewAndEigenMalloc) {
   }
 }
 
-RobotState Perturbed(const RobotState& base, std::mt19937& rng) {
+// The state `ticks` control ticks (1 ms) after base, perturbed: consecutive ticks, so the
+// inverse dynamics differences its Jacobians as in a run.
+RobotState Perturbed(const RobotState& base, std::mt19937& rng, int ticks) {
   RobotState s = base;
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  s.time += 0.01;
+  s.time += 0.001 * ticks;
   s.p_WCom += Eigen::Vector3d(0.03 * u(rng), 0.03 * u(rng), 0.02 * u(rng));
   s.v_WCom = Eigen::Vector3d(u(rng), u(rng), u(rng));
   s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * u(rng), Eigen::Vector3d::UnitX()));
@@ -75,8 +77,8 @@ TEST_P(ComputeAllocationTest, SecondBalanceTickDoesNotAllocate) {
   BalanceController controller(info_, GetParam(), settle_);
   Command cmd = controller.MakeCommand();
   const RobotState first = testing::MakeBipedState(info_, rng_);
-  const RobotState second = Perturbed(first, rng_);
-  const RobotState third = Perturbed(first, rng_);
+  const RobotState second = Perturbed(first, rng_, 1);
+  const RobotState third = Perturbed(first, rng_, 2);
   controller.Compute(first, &cmd);
   ASSERT_EQ(cmd.phase, Phase::kBalance);
   long count = 0;
@@ -120,8 +122,9 @@ TEST_P(ComputeAllocationTest, ChangingActiveContactsDoesNotAllocate) {
   const RobotState first = testing::MakeBipedState(info_, rng_);
   controller.Compute(first, &cmd);
   std::vector<RobotState> ticks;
+  int tick = 0;
   for (int pattern : {1, 2, 0, 3, 1}) {  // bit i: contact i active
-    RobotState s = Perturbed(first, rng_);
+    RobotState s = Perturbed(first, rng_, ++tick);
     s.contacts[0].active = (pattern & 1) != 0;
     s.contacts[1].active = (pattern & 2) != 0;
     // a one-foot schedule's load limit on a foot that is still active

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "poise/mujoco/robot_config.h"
+#include "poise/config/robot_config.h"
 #include "poise/sim/runner.h"
 #include "support/allocation_counter.h"
 #include "support/dodo.h"
@@ -18,12 +18,10 @@ namespace {
 using testing::AllocationCounter;
 using testing::Dodo;
 
-// The runner's parts are what is counted here, so the preset is one whose Compute() does
-// not allocate on Dodo: report-qp (the QP distribution, Jacobian-transpose torques). The
-// qp preset's inverse-dynamics mapping allocates in InverseDynamics::Prepare on Dodo (once
-// a tick), which is the control layer's to fix and its allocation test's to catch.
-const control::Preset& ReportQp() {
-  static const control::Preset preset = mujoco::FindPreset(Dodo().config(), "report-qp");
+// The default preset: its QP, inverse dynamics (with the Jacobians differenced between
+// ticks) and torque map, on top of the runner's parts.
+const control::Preset& DefaultPreset() {
+  static const control::Preset preset = sim::FindPreset(Dodo(), "qp");
   return preset;
 }
 
@@ -50,7 +48,7 @@ TEST(RunnerAllocations, StepWithFaultsPushesAndAPerturbationDoesNotAllocate) {
   push.start = 0.6;
   push.duration = 0.1;
   o.pushes = {push};
-  Runner runner(Dodo(), ReportQp(), o);
+  Runner runner(Dodo(), DefaultPreset(), o);
   runner.SetPerturbation(Dodo().base_body(), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d::Zero());
   EXPECT_EQ(AllocationsOfSteps(&runner, 0.5), 0);
   EXPECT_FALSE(runner.metrics().fell());
@@ -66,7 +64,7 @@ TEST(RunnerAllocations, StepOnTheOneFootScheduleDoesNotAllocate) {
   o.one_foot.ramp = 0.3;
   o.one_foot.lift_time = 0.3;
   o.one_foot.hold = 0.3;
-  Runner runner(Dodo(), ReportQp(), o);
+  Runner runner(Dodo(), DefaultPreset(), o);
   // through every phase of the schedule, back to double support
   EXPECT_EQ(AllocationsOfSteps(&runner, runner.options().one_foot.End() - 0.5 + 0.1), 0);
 }

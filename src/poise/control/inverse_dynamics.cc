@@ -85,7 +85,12 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
       a_.tail<3>() = gains.foot_hold_kp * rotation.angle() * rotation.axis() -
                      gains.foot_hold_kd * velocity.tail<3>();
       if (difference) {
-        jdot_v_.noalias() = (cs.J_WC - J_previous_[c]) * state.v / dt;
+        // row by row: as one product of the difference, Eigen would hold the result in
+        // a heap temporary (the difference has no fixed row count)
+        const auto dJ = cs.J_WC - J_previous_[c];
+        for (int i = 0; i < 6; ++i) {
+          jdot_v_(i) = dJ.row(i).cwiseProduct(state.v.transpose()).sum() / dt;
+        }
       } else {
         jdot_v_.setZero();
       }
