@@ -25,9 +25,9 @@ struct InitArgs {
 int Check(const std::string& path) {
   const config::RobotConfig config = config::LoadRobotConfig(path);
   const mujoco::RobotReport report = mujoco::CheckRobot(config);
-  std::fputs(report.text.c_str(), stdout);
-  for (const std::string& n : report.notes) fmt::print("note: {}\n", n);
-  for (const std::string& p : report.problems) fmt::print("problem: {}\n", p);
+  for (const mujoco::ReportLine& l : report.derived) fmt::print("{}: {}\n", l.label, l.value);
+  for (const mujoco::Finding& n : report.notes) fmt::print("note: {}\n", n.message);
+  for (const mujoco::Finding& p : report.problems) fmt::print("problem: {}\n", p.message);
   if (!report.problems.empty()) {
     fmt::print("refused: poise cannot balance this robot ({} problem{})\n", report.problems.size(),
                report.problems.size() == 1 ? "" : "s");

@@ -37,7 +37,9 @@ TEST(PresetFields, NamesAreUniqueAndEveryRowSaysWhereItLives) {
     EXPECT_FALSE(f.help.empty()) << f.name;
     EXPECT_TRUE(f.get && f.set) << f.name;
     EXPECT_EQ(FindPresetField(f.name), &f);
-    if (f.type == FieldType::kChoice) EXPECT_GE(f.choices.size(), 2u) << f.name;
+    if (f.type == FieldType::kChoice) {
+      EXPECT_GE(f.choices.size(), 2u) << f.name;
+    }
   }
   EXPECT_EQ(FindPresetField("no_such_field"), nullptr);
 }
@@ -140,7 +142,9 @@ TEST(PresetFields, EveryBuiltinPresetIsInsideEveryRange) {
     SCOPED_TRACE(p.name);
     for (const PresetField& f : PresetFields()) {
       const auto v = f.get(p);
-      if (v) EXPECT_EQ(CheckFieldValue(f, *v), "") << f.name;
+      if (v) {
+        EXPECT_EQ(CheckFieldValue(f, *v), "") << f.name;
+      }
     }
     EXPECT_NO_THROW(ValidatePreset(p));
   }

@@ -33,16 +33,24 @@ config::RobotConfig DodoWithModel(const std::string& name, const std::string& fr
   return config::LoadRobotConfig(testing::WriteTempFile(name + ".yaml", yaml));
 }
 
-bool HasProblem(const RobotReport& r, const std::string& needle) {
-  for (const std::string& p : r.problems) {
-    if (p.find(needle) != std::string::npos) return true;
+// A problem of that kind whose message says needle.
+bool HasProblem(const RobotReport& r, CheckItem item, const std::string& needle) {
+  for (const Finding& p : r.problems) {
+    if (p.item == item && p.message.find(needle) != std::string::npos) return true;
   }
   return false;
 }
 
 std::string Problems(const RobotReport& r) {
   std::string s;
-  for (const std::string& p : r.problems) s += p + "\n";
+  for (const Finding& p : r.problems) s += std::string(ToString(p.item)) + ": " + p.message + "\n";
+  return s;
+}
+
+// The derived lines as `robot check` prints them.
+std::string Text(const RobotReport& r) {
+  std::string s;
+  for (const ReportLine& l : r.derived) s += l.label + ": " + l.value + "\n";
   return s;
 }
 
@@ -51,21 +59,21 @@ TEST(RobotCheck, DodoHasNoProblem) {
   EXPECT_TRUE(r.problems.empty()) << Problems(r);
   for (const char* item : {"mass: 4.02 kg", "sole 0.15 x 0.075 m (given)", "support polygon",
                            "static stance", "l_ankle_pitch 9", "derived from the model"}) {
-    EXPECT_NE(r.text.find(item), std::string::npos) << item << "\n" << r.text;
+    EXPECT_NE(Text(r).find(item), std::string::npos) << item << "\n" << Text(r);
   }
 }
 
 TEST(RobotCheck, WeakMotorsCannotHoldTheKeyframe) {
   // Dodo's knees hold about 0.9 N m at the keyframe (3.4% of 27 N m): 0.5 N m is too little
   const RobotReport r = CheckRobot(DodoWithModel("weak", "ctrlrange=\"-27 27\"", "ctrlrange=\"-0.5 0.5\""));
-  EXPECT_TRUE(HasProblem(r, "too weak to stand")) << Problems(r);
+  EXPECT_TRUE(HasProblem(r, CheckItem::kTorqueTooWeak, "too weak to stand")) << Problems(r);
 }
 
 TEST(RobotCheck, AKeyframeInTheAirIsStoodOnTheFloor) {
   // 0.1 m up: lowered onto the floor, and then standing
   const RobotReport r = CheckRobot(DodoWithModel("air", "qpos=\"0 0 0.5221346", "qpos=\"0 0 0.6221346"));
   EXPECT_TRUE(r.problems.empty()) << Problems(r);
-  EXPECT_NE(r.text.find("lowered 0.1 m"), std::string::npos) << r.text;
+  EXPECT_NE(Text(r).find("lowered 0.1 m"), std::string::npos) << Text(r);
 }
 
 TEST(RobotCheck, AKeyframeWithALiftedFootIsNotStanding) {
@@ -74,20 +82,20 @@ TEST(RobotCheck, AKeyframeWithALiftedFootIsNotStanding) {
   const RobotReport r = CheckRobot(DodoWithModel(
       "lifted", "0 0 -0.3 0.6 -0.3 0\n               0 0 -0.3 0.6 -0.3 0",
       "0 0 -0.5 1.0 -0.5 0\n               0 0 -0.3 0.6 -0.3 0"));
-  EXPECT_TRUE(HasProblem(r, "foot 'left' is 0.0311 m above the floor")) << Problems(r);
+  EXPECT_TRUE(HasProblem(r, CheckItem::kFootOffFloor, "foot 'left' is 0.0311 m above the floor")) << Problems(r);
 }
 
 TEST(RobotCheck, PositionServosAreNamed) {
   const RobotReport r = CheckRobot(DodoWithModel("servos", "<motor ", "<position kp=\"50\" "));
-  EXPECT_TRUE(HasProblem(r, "servos, not torque motors")) << Problems(r);
-  EXPECT_TRUE(HasProblem(r, "l_hip_yaw")) << Problems(r);
+  EXPECT_TRUE(HasProblem(r, CheckItem::kServoActuators, "servos, not torque motors")) << Problems(r);
+  EXPECT_TRUE(HasProblem(r, CheckItem::kServoActuators, "l_hip_yaw")) << Problems(r);
 }
 
 TEST(RobotCheck, CoupledLegJointsAreRefused) {
   const RobotReport r = CheckRobot(DodoWithModel(
       "coupled", "  <keyframe>",
       "  <equality><joint joint1=\"l_knee\" joint2=\"r_knee\"/></equality>\n  <keyframe>"));
-  EXPECT_TRUE(HasProblem(r, "couple leg joints")) << Problems(r);
+  EXPECT_TRUE(HasProblem(r, CheckItem::kLegConstraints, "couple leg joints")) << Problems(r);
 }
 
 TEST(RobotCheck, AFootWithoutCollisionGeometryIsRefusedByName) {
@@ -130,12 +138,12 @@ TEST(RobotCheck, SharedRobotsWithCoupledJointsOrLineFeetAreRefused) {
   if (!std::filesystem::exists(shared)) GTEST_SKIP() << "shared robots absent: " << shared;
   const RobotReport toddlerbot =
       CheckRobot(config::LoadRobotConfig(testing::SourcePath("models/toddlerbot/toddlerbot.yaml")));
-  EXPECT_TRUE(HasProblem(toddlerbot, "couple leg joints or close kinematic chains"))
+  EXPECT_TRUE(HasProblem(toddlerbot, CheckItem::kLegConstraints, "close kinematic chains"))
       << Problems(toddlerbot);
   const RobotReport cassie =
       CheckRobot(config::LoadRobotConfig(testing::SourcePath("models/agility_cassie/agility_cassie.yaml")));
-  EXPECT_TRUE(HasProblem(cassie, "not an area")) << Problems(cassie);
-  EXPECT_TRUE(HasProblem(cassie, "equality constraints")) << Problems(cassie);
+  EXPECT_TRUE(HasProblem(cassie, CheckItem::kFootNotAnArea, "not an area")) << Problems(cassie);
+  EXPECT_TRUE(HasProblem(cassie, CheckItem::kLegConstraints, "equality constraints")) << Problems(cassie);
 }
 
 TEST(RobotInit, AModelWithoutAFreeJointIsRefused) {

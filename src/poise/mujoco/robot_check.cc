@@ -53,6 +53,31 @@ const char* EqualityType(int t) {
   }
 }
 
+// Builds the report's lines: line("mass") << value starts a line; the next call (or the
+// end) closes it.
+class LineWriter {
+ public:
+  explicit LineWriter(std::vector<ReportLine>* lines) : lines_(lines) {}
+  ~LineWriter() { Close(); }
+  std::ostringstream& operator()(std::string label) {
+    Close();
+    label_ = std::move(label);
+    value_.str("");
+    open_ = true;
+    return value_;
+  }
+  void Close() {
+    if (open_) lines_->push_back({label_, value_.str()});
+    open_ = false;
+  }
+
+ private:
+  std::vector<ReportLine>* lines_;
+  std::string label_;
+  std::ostringstream value_;
+  bool open_ = false;
+};
+
 std::string Fmt(double v, int digits = 3) {
   std::ostringstream s;
   s.precision(digits);
@@ -62,9 +87,33 @@ std::string Fmt(double v, int digits = 3) {
 
 }  // namespace
 
+const char* ToString(CheckItem item) {
+  switch (item) {
+    case CheckItem::kServoActuators: return "servo actuators";
+    case CheckItem::kFootNotAnArea: return "foot not an area";
+    case CheckItem::kLegConstraints: return "leg constraints";
+    case CheckItem::kOtherConstraints: return "other constraints";
+    case CheckItem::kSprings: return "springs";
+    case CheckItem::kFootOffFloor: return "foot off the floor";
+    case CheckItem::kSoleTilted: return "sole tilted";
+    case CheckItem::kComOutsidePolygon: return "COM outside the support polygon";
+    case CheckItem::kPassiveJoints: return "passive joints";
+    case CheckItem::kTorqueTooWeak: return "torque limits too weak";
+    case CheckItem::kStaticResidual: return "static residual";
+  }
+  return "?";
+}
+
+bool RobotReport::HasProblem(CheckItem item) const {
+  for (const Finding& f : problems) {
+    if (f.item == item) return true;
+  }
+  return false;
+}
+
 RobotReport CheckRobot(const config::RobotConfig& config) {
   RobotReport r;
-  std::ostringstream out;
+  LineWriter line(&r.derived);
   // servos first: Robot refuses them, check names them all
   {
     const ModelPtr model = LoadModel(config.model_path);
@@ -81,12 +130,11 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
       std::string list;
       for (size_t i = 0; i < servos.size() && i < 4; ++i) list += (i ? ", " : "") + servos[i];
       if (servos.size() > 4) list += ", ...";
-      r.problems.push_back(std::to_string(servos.size()) +
+      r.problems.push_back({CheckItem::kServoActuators, list, std::to_string(servos.size()) +
                            " actuators are position or velocity servos, not torque motors (" +
                            list + "): poise drives joint torques; use a model with <motor> "
-                           "actuators (the *_torque variants)");
-      out << "model: " << config.model_path << "\n";
-      r.text = out.str();
+                           "actuators (the *_torque variants)"});
+      line("model") << config.model_path;
       return r;
     }
   }
@@ -98,19 +146,20 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   } catch (const FootNotAnArea& e) {
     const ModelPtr model = LoadModel(config.model_path);
     const mjModel* m = model.get();
-    out << "model: " << config.model_path << "\n";
-    r.problems.push_back(std::string(e.what()) +
-                         ": poise's feet need a sole area (a support polygon in both directions)");
+    line("model") << config.model_path;
+    r.problems.push_back({CheckItem::kFootNotAnArea, "", std::string(e.what()) +
+                         ": poise's feet need a sole area (a support polygon in both directions)"});
     if (m->neq > 0) {
-      r.problems.push_back(std::to_string(m->neq) + " equality constraints (closed chains or "
-                           "coupled joints) that poise's inverse dynamics does not model");
+      r.problems.push_back({CheckItem::kLegConstraints, "",
+                            std::to_string(m->neq) + " equality constraints (closed chains or "
+                            "coupled joints) that poise's inverse dynamics does not model"});
     }
     int springs = 0;
     for (int j = 0; j < m->njnt; ++j) springs += m->jnt_stiffness[j] > 0;
     if (springs > 0) {
-      r.notes.push_back(std::to_string(springs) + " joints have springs (passive stiffness)");
+      r.notes.push_back({CheckItem::kSprings, "",
+                         std::to_string(springs) + " joints have springs (passive stiffness)"});
     }
-    r.text = out.str();
     return r;
   }
   const Robot& robot = *loaded;
@@ -121,26 +170,25 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   robot.ResetToKeyframe(d);
   const control::ModelScale& s = robot.scale();
 
-  out << "robot: " << robot.config().name << "  (" << config.config_path << ")\n";
-  out << "model: " << config.model_path << "\n";
-  out << "sizes: nq " << m->nq << "  nv " << m->nv << "  nu " << m->nu << " (" << info.nu
-      << " driven)  bodies " << m->nbody - 1 << "  timestep " << m->opt.timestep << " s\n";
-  out << "base: " << robot.config().base_body << "  keyframe: "
+  line("robot") << robot.config().name << "  (" << config.config_path << ")";
+  line("model") << config.model_path;
+  line("sizes") << "nq " << m->nq << "  nv " << m->nv << "  nu " << m->nu << " (" << info.nu
+      << " driven)  bodies " << m->nbody - 1 << "  timestep " << m->opt.timestep << " s";
+  line("base") << robot.config().base_body << "  keyframe: "
       << (robot.keyframe() >= 0 ? Name(m, mjOBJ_KEY, robot.keyframe())
                                 : std::string("none (qpos0 set on the floor)"))
       << (robot.floor_offset() != 0
               ? std::string(robot.floor_offset() > 0 ? "  (lowered " : "  (raised ") +
                     Fmt(std::abs(robot.floor_offset())) +
                     " m to stand its lowest sole centre on the floor)"
-              : std::string())
-      << "\n";
-  out << "mass: " << Fmt(s.mass, 6) << " kg  COM height: " << Fmt(s.com_height, 6)
-      << " m  w = sqrt(g/h): " << Fmt(s.NaturalFrequency(), 4) << " 1/s\n";
-  out << "rotational inertia about the COM (roll/pitch mean): " << Fmt(s.rotational_inertia, 6)
-      << " kg m^2  leg joint inertia (mean M_ii): " << Fmt(s.leg_inertia, 6) << " kg m^2\n";
+              : std::string());
+  line("mass") << Fmt(s.mass, 6) << " kg  COM height: " << Fmt(s.com_height, 6)
+               << " m  w = sqrt(g/h): " << Fmt(s.NaturalFrequency(), 4) << " 1/s";
+  line("rotational inertia about the COM (roll/pitch mean)")
+      << Fmt(s.rotational_inertia, 6) << " kg m^2  leg joint inertia (mean M_ii): "
+      << Fmt(s.leg_inertia, 6) << " kg m^2";
 
   // contacts and the support polygon
-  out << "contacts:\n";
   std::vector<Eigen::Vector2d> corners;
   for (size_t i = 0; i < info.contacts.size(); ++i) {
     const config::ContactConfig& cc = config.contacts[i];
@@ -151,25 +199,25 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
     const SoleGeometry g = SoleAroundFrame(m, d, foot, p, R);
     const double tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
     const bool given = cc.length > 0;
-    out << "  " << cc.name << ": "
+    line("contact " + cc.name)
         << (cc.site.empty() ? "body " + cc.body
                             : "site " + cc.site + " on " + Name(m, mjOBJ_BODY, foot))
         << "  frame at (" << Fmt(p.x()) << ", "
         << Fmt(p.y()) << ", " << Fmt(p.z()) << ") m  sole " << Fmt(2 * sole.half_length)
         << " x " << Fmt(2 * sole.half_width) << " m (" << (given ? "given" : "derived from "
         + std::to_string(g.points) + " support points") << ")  mu " << sole.mu
-        << "  lowest point z " << Fmt(g.lowest_z) << " m  tilt " << Fmt(tilt, 2) << " deg\n";
+        << "  lowest point z " << Fmt(g.lowest_z) << " m  tilt " << Fmt(tilt, 2) << " deg";
     if (std::abs(g.lowest_z) > kMaxFootGap) {
-      r.problems.push_back("foot '" + cc.name + "' is " + Fmt(g.lowest_z) +
+      r.problems.push_back({CheckItem::kFootOffFloor, cc.name, "foot '" + cc.name + "' is " + Fmt(g.lowest_z) +
                            " m above the floor at the keyframe (stood on its lowest sole centre): the "
-                           "keyframe is not a double-support stance");
+                           "keyframe is not a double-support stance"});
     }
     if (tilt > kMaxSoleTilt) {
-      r.problems.push_back("the sole of '" + cc.name + "' is tilted " + Fmt(tilt, 2) +
-                           " deg from the floor at the keyframe");
+      r.problems.push_back({CheckItem::kSoleTilted, cc.name, "the sole of '" + cc.name + "' is tilted " + Fmt(tilt, 2) +
+                           " deg from the floor at the keyframe"});
     } else if (tilt > 1.0) {
-      r.notes.push_back("the sole of '" + cc.name + "' is tilted " + Fmt(tilt, 2) +
-                        " deg at the keyframe; it settles flat");
+      r.notes.push_back({CheckItem::kSoleTilted, cc.name, "the sole of '" + cc.name + "' is tilted " + Fmt(tilt, 2) +
+                        " deg at the keyframe; it settles flat"});
     }
     for (int c = 0; c < 4; ++c) {
       const Eigen::Vector3d corner = p + R * Eigen::Vector3d((c & 1 ? 1 : -1) * sole.half_length,
@@ -179,28 +227,31 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   }
   const std::vector<Eigen::Vector2d> hull = math::ConvexHull(corners);
   const Eigen::Vector2d com(d->subtree_com[3 * robot.base_body()], d->subtree_com[3 * robot.base_body() + 1]);
-  out << "support polygon (W, m):";
-  for (const Eigen::Vector2d& v : hull) out << " (" << Fmt(v.x()) << ", " << Fmt(v.y()) << ")";
-  out << "\n";
+  std::ostringstream& polygon = line("support polygon (W, m)");
+  for (size_t i = 0; i < hull.size(); ++i) {
+    polygon << (i ? " (" : "(") << Fmt(hull[i].x()) << ", " << Fmt(hull[i].y()) << ")";
+  }
   double margin = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector2d& dir : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0),
                                     Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1)}) {
     margin = std::min(margin, math::DistanceToEdge(hull, com, dir));
   }
-  out << "COM ground projection (" << Fmt(com.x()) << ", " << Fmt(com.y())
-      << ") m, nearest edge along +-x, +-y: " << Fmt(margin) << " m\n";
+  line("COM ground projection") << "(" << Fmt(com.x()) << ", " << Fmt(com.y())
+      << ") m, nearest edge along +-x, +-y: " << Fmt(margin) << " m";
   if (hull.size() < 3 || margin <= 0) {
-    r.problems.push_back("the COM's ground projection is not inside the support polygon "
-                         "(or the feet give no area)");
+    r.problems.push_back({CheckItem::kComOutsidePolygon, "",
+                          "the COM's ground projection is not inside the support polygon "
+                          "(or the feet give no area)"});
   }
 
   // joints: actuated, passive, coupled
   std::vector<bool> actuated(m->nv, false);
   for (const int dof : info.actuated_dof) actuated[dof] = true;
-  out << "actuated joints (" << info.nu << "), torque limit = ctrlrange x gear:\n ";
+  std::ostringstream& limits = line("actuated joints (" + std::to_string(info.nu) +
+                                    "), torque limit = ctrlrange x gear");
   for (int k = 0; k < info.nu; ++k) {
     const double lim = std::max(std::abs(info.ctrl_min(k)), std::abs(info.ctrl_max(k))) * std::abs(info.gear(k));
-    out << " " << info.actuator_names[k] << " " << Fmt(lim) << (k + 1 < info.nu ? "," : "\n");
+    limits << (k ? ", " : "") << info.actuator_names[k] << " " << Fmt(lim);
   }
   std::vector<std::string> passive, springs;
   for (int j = 0; j < m->njnt; ++j) {
@@ -208,13 +259,13 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
     if (!actuated[m->jnt_dofadr[j]]) passive.push_back(Name(m, mjOBJ_JOINT, j));
     if (m->jnt_stiffness[j] > 0) springs.push_back(Name(m, mjOBJ_JOINT, j));
   }
-  out << "joints without an actuator (" << passive.size() << "):";
-  for (const std::string& n : passive) out << " " << n;
-  out << "\n";
+  std::ostringstream& unactuated =
+      line("joints without an actuator (" + std::to_string(passive.size()) + ")");
+  for (size_t i = 0; i < passive.size(); ++i) unactuated << (i ? " " : "") << passive[i];
+  if (passive.empty()) unactuated << "none";
   if (!springs.empty()) {
-    out << "joints with springs (" << springs.size() << "):";
-    for (const std::string& n : springs) out << " " << n;
-    out << "\n";
+    std::ostringstream& sprung = line("joints with springs (" + std::to_string(springs.size()) + ")");
+    for (size_t i = 0; i < springs.size(); ++i) sprung << (i ? " " : "") << springs[i];
   }
   if (m->neq > 0) {
     // a constraint on a leg (between the base and a foot) changes the dynamics the
@@ -230,11 +281,11 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
       return false;
     };
     int on_legs = 0;
-    out << "equality constraints (" << m->neq << "):";
+    std::ostringstream& equalities = line("equality constraints (" + std::to_string(m->neq) + ")");
     for (int e = 0; e < m->neq; ++e) {
       const bool joints = m->eq_type[e] == mjEQ_JOINT;
       const mjtObj obj = joints ? mjOBJ_JOINT : m->eq_type[e] == mjEQ_TENDON ? mjOBJ_TENDON : mjOBJ_BODY;
-      out << " " << EqualityType(m->eq_type[e]) << "(" << Name(m, obj, m->eq_obj1id[e]) << ", "
+      equalities << (e ? " " : "") << EqualityType(m->eq_type[e]) << "(" << Name(m, obj, m->eq_obj1id[e]) << ", "
           << (m->eq_obj2id[e] >= 0 ? Name(m, obj, m->eq_obj2id[e]) : std::string("world")) << ")";
       bool leg = m->eq_type[e] == mjEQ_TENDON;  // a tendon coupling: assume it may be
       for (const int id : {m->eq_obj1id[e], m->eq_obj2id[e]}) {
@@ -244,23 +295,22 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
       }
       on_legs += leg;
     }
-    out << "\n";
     if (on_legs > 0) {
-      r.problems.push_back(std::to_string(on_legs) +
+      r.problems.push_back({CheckItem::kLegConstraints, "", std::to_string(on_legs) +
                            " equality constraints couple leg joints or close kinematic chains "
                            "in the legs: poise's whole-body inverse dynamics treats the joints "
-                           "as an open tree and knows no constraint forces but the feet's");
+                           "as an open tree and knows no constraint forces but the feet's"});
     }
     if (on_legs < m->neq) {
-      r.notes.push_back(std::to_string(m->neq - on_legs) +
+      r.notes.push_back({CheckItem::kOtherConstraints, "", std::to_string(m->neq - on_legs) +
                         " equality constraints away from the legs: poise neglects their "
-                        "forces (the parts they couple are held by the posture term)");
+                        "forces (the parts they couple are held by the posture term)"});
     }
   }
   if (!passive.empty()) {
-    r.notes.push_back(std::to_string(passive.size()) +
+    r.notes.push_back({CheckItem::kPassiveJoints, "", std::to_string(passive.size()) +
                       " joints have no actuator; the inverse dynamics keeps them as "
-                      "unactuated rows");
+                      "unactuated rows"});
   }
 
   // static feasibility: hold the keyframe at rest on both feet
@@ -268,30 +318,33 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   state.Resize(info);
   robot.ExtractState(d, &state);
   const control::StaticStance st = control::SolveStaticStance(info, state);
-  out << "static stance at the keyframe: worst joint " << info.actuator_names[st.worst] << " at "
+  std::ostringstream& stance = line("static stance at the keyframe");
+  stance << "worst joint " << info.actuator_names[st.worst] << " at "
       << Fmt(100 * st.worst_share) << "% of its limit (|tau| " << Fmt(std::abs(st.tau(st.worst)))
       << "); unactuated residual " << Fmt(st.residual) << " N; foot normal forces";
-  for (size_t i = 0; i < info.contacts.size(); ++i) out << " " << Fmt(st.wrenches(6 * i + 2)) << " N";
-  out << "\n";
+  for (size_t i = 0; i < info.contacts.size(); ++i) stance << " " << Fmt(st.wrenches(6 * i + 2)) << " N";
   if (st.worst_share > kMaxStaticShare) {
-    r.problems.push_back("torque limits too weak to stand: holding the keyframe needs " +
+    r.problems.push_back({CheckItem::kTorqueTooWeak, info.actuator_names[st.worst],
+                          "torque limits too weak to stand: holding the keyframe needs " +
                          Fmt(100 * st.worst_share) + "% of the limit of " +
-                         info.actuator_names[st.worst]);
+                         info.actuator_names[st.worst]});
   }
   // the unactuated rows: the base (balanced by the feet) and passive joints, which only
   // their own constraints or springs can hold
   if (st.residual > kMaxStaticResidual * s.mass * s.gravity) {
-    r.problems.push_back("the feet and motors cannot hold the keyframe statically (residual " +
-                         Fmt(st.residual) + " N on the unactuated rows)");
+    r.problems.push_back({CheckItem::kStaticResidual, "",
+                          "the feet and motors cannot hold the keyframe statically (residual " +
+                          Fmt(st.residual) + " N on the unactuated rows)"});
   } else if (st.residual > 1e-9 * s.mass * s.gravity) {
-    r.notes.push_back("the passive joints' static load is " + Fmt(st.residual) +
-                      " (N or N m), which neither the feet nor the motors hold");
+    r.notes.push_back({CheckItem::kStaticResidual, "",
+                       "the passive joints' static load is " + Fmt(st.residual) +
+                       " (N or N m), which neither the feet nor the motors hold"});
   }
 
   // the default preset's gains: derived or set by the config
   const config::RobotPresets presets = config::ResolvePresets(robot.config(), s);
   const control::Preset& p = presets.Find(control::kDefaultPreset);
-  out << "qp gains: K_t [" << p.wrench.K_t.transpose() << "]  D_t [" << p.wrench.D_t.transpose()
+  line("qp gains") << "K_t [" << p.wrench.K_t.transpose() << "]  D_t [" << p.wrench.D_t.transpose()
       << "]  K_r [" << p.wrench.K_r.transpose() << "]  D_r [" << p.wrench.D_r.transpose()
       << "]  dcm_gain "
       << (p.capture_point ? Fmt(p.capture_point->gain, 6) : std::string("off"))
@@ -300,13 +353,14 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
       << "  joint_damping " << p.torques.joint_damping << "  foot hold "
       << p.torques.inverse_dynamics.foot_hold_kp << " / " << p.torques.inverse_dynamics.foot_hold_kd
       << "  posture " << p.torques.inverse_dynamics.posture_kp << " / "
-      << p.torques.inverse_dynamics.posture_kd << "\n";
-  out << "  derived from the model:";
-  for (const std::string& f : presets.derived_fields) out << " " << f;
-  out << "\n  set by the config:";
-  for (const std::string& f : presets.set_fields) out << " " << f;
-  out << "\n";
-  r.text = out.str();
+      << p.torques.inverse_dynamics.posture_kd;
+  std::ostringstream& derived = line("derived from the model");
+  for (size_t i = 0; i < presets.derived_fields.size(); ++i) {
+    derived << (i ? " " : "") << presets.derived_fields[i];
+  }
+  std::ostringstream& set = line("set by the config");
+  for (size_t i = 0; i < presets.set_fields.size(); ++i) set << (i ? " " : "") << presets.set_fields[i];
+  line.Close();
   return r;
 }
 

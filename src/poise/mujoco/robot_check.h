@@ -10,10 +10,40 @@
 
 namespace poise::mujoco {
 
+// What a problem or a note of `robot check` is about.
+enum class CheckItem {
+  kServoActuators,     // actuators that are position or velocity servos
+  kFootNotAnArea,      // a point or line foot
+  kLegConstraints,     // equality constraints on the legs (coupled joints, closed chains)
+  kOtherConstraints,   // equality constraints away from the legs
+  kSprings,            // joints with passive springs
+  kFootOffFloor,       // a foot above the floor at the keyframe
+  kSoleTilted,         // a sole tilted from the floor at the keyframe
+  kComOutsidePolygon,  // the COM's ground projection outside the support polygon
+  kPassiveJoints,      // joints without an actuator
+  kTorqueTooWeak,      // the torque limits cannot hold the keyframe
+  kStaticResidual,     // a static load on the unactuated rows that nothing holds
+};
+const char* ToString(CheckItem item);
+
+struct Finding {
+  CheckItem item;
+  std::string subject;  // the foot, actuator or list of names it concerns, or empty
+  std::string message;  // one sentence, for people
+};
+
+// One item of what poise derived: "mass" and "4.02 kg  COM height: ...".
+struct ReportLine {
+  std::string label;
+  std::string value;
+};
+
 struct RobotReport {
-  std::string text;                   // what was derived, one item a line
-  std::vector<std::string> problems;  // each makes balancing impossible
-  std::vector<std::string> notes;     // worth a look, but poise can balance the robot
+  std::vector<ReportLine> derived;  // what was derived, in order
+  std::vector<Finding> problems;    // each makes balancing impossible
+  std::vector<Finding> notes;       // worth a look, but poise can balance the robot
+  // Whether a problem of that kind was found.
+  bool HasProblem(CheckItem item) const;
 };
 
 // Loads the model and resolves the config (throws config::ConfigError or std::runtime_error for a
