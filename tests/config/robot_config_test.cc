@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "poise/control/preset_fields.h"
 #include "poise/mujoco/robot.h"
 #include "poise/sim/robot_presets.h"
 #include "poise/config/robot_config.h"
@@ -301,6 +302,16 @@ TEST(RobotConfig, DerivedGainsKeepDodosTunedOnes) {
   // Dodo's scale is the derivation's reference (to its 6 printed digits)
   EXPECT_NEAR(tuned.scale().mass, control::DodoScale().mass, 1e-6 * control::DodoScale().mass);
   EXPECT_NEAR(tuned.scale().com_height, control::DodoScale().com_height, 1e-5 * 0.378);
+}
+
+// docs/robots.md lists every field of the table, so the config format's documentation
+// cannot fall behind the parser.
+TEST(RobotConfig, DocsListEveryPresetField) {
+  const std::string text = testing::ReadTextFile(testing::SourcePath("docs/robots.md"));
+  for (const control::PresetField& f : control::PresetFields()) {
+    EXPECT_NE(text.find("| `" + f.name + "` |"), std::string::npos)
+        << "docs/robots.md lacks the row of preset field " << f.name;
+  }
 }
 
 }  // namespace
