@@ -14,6 +14,7 @@
 #include <string>
 
 #include "control/fictitious_biped.h"
+#include "support/one_foot.h"
 #include "poise/control/balance_controller.h"
 
 namespace poise::sim {
@@ -26,17 +27,7 @@ constexpr double kSettle = 0.2;  // s
 constexpr int kLeft = 0;         // the biped's contacts: left (+y), right (-y)
 constexpr int kRight = 1;
 
-OneFootStance OnTheLeftFoot() {
-  OneFootStance s;
-  s.foot = "left";
-  s.start = 1.0;
-  s.shift = 1.5;
-  s.ramp = 0.5;
-  s.lift = 0.03;
-  s.lift_time = 0.5;
-  s.hold = 2.0;
-  return s;
-}
+OneFootStance OnTheLeftFoot() { return testing::LeftFootSchedule(); }
 
 class ContactSchedulerTest : public ::testing::Test {
  protected:

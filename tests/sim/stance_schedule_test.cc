@@ -7,21 +7,12 @@
 #include <string>
 
 #include "poise/sim/stance_schedule.h"
+#include "support/one_foot.h"
 
 namespace poise::sim {
 namespace {
 
-OneFootStance Schedule() {
-  OneFootStance s;
-  s.foot = "left";
-  s.start = 1.0;
-  s.shift = 1.5;
-  s.ramp = 0.5;
-  s.lift = 0.03;
-  s.lift_time = 0.5;
-  s.hold = 2.0;
-  return s;
-}
+OneFootStance Schedule() { return testing::LeftFootSchedule(); }
 
 TEST(StanceSchedule, PhasesInOrder) {
   const OneFootStance s = Schedule();

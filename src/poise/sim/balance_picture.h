@@ -34,7 +34,7 @@ struct BalancePicture {
   std::vector<Eigen::Vector2d> support_polygon;
   std::vector<FootPicture> feet;                         // (m) in the robot's contact order
   // capture point xi = x + v / w, w = sqrt(g / z), on the ground; only for presets whose
-  // controller feeds it back (dcm_gain > 0)
+  // controller feeds it back (a preset with the capture-point law)
   bool has_capture_point = false;
   Eigen::Vector3d p_WCapture = Eigen::Vector3d::Zero();
   // the centre of pressure the capture-point law commanded (same condition)
