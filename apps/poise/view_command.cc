@@ -28,7 +28,7 @@ int View(ViewArgs& a) {
   // the viewer shows falls too: the run goes on to its duration (and then stays put)
   scenario.options.stop_on_fall = false;
   sim::Runner runner(*scenario.robot, scenario.preset, scenario.options);
-  a.view.presets = scenario.robot->config().presets;
+  a.view.presets = sim::ResolvePresets(*scenario.robot).presets;  // with the derived gains
   if (!a.script.empty()) {
     a.view.script = viewer::LoadScript(a.script);
     a.view.scripted = true;

@@ -22,7 +22,7 @@ using mujoco::Robot;
 // A preset as the config gives it: the built-in one with the config's overrides, before
 // the gains derived from the model.
 control::Preset ConfigPreset(const RobotConfig& c, const std::string& name) {
-  for (const control::Preset& p : c.presets) {
+  for (const control::Preset& p : c.unresolved_presets) {
     if (p.name == name) return p;
   }
   throw std::invalid_argument("no preset " + name);

@@ -17,7 +17,7 @@ const control::Preset& RobotPresets::Find(const std::string& name) const {
 
 RobotPresets ResolvePresets(const RobotConfig& config, const control::ModelScale& s) {
   RobotPresets r;
-  r.presets = config.presets;
+  r.presets = config.unresolved_presets;
   r.default_preset = config.default_preset;
   const auto set_by = [&](const std::string& preset) {
     const auto it = config.overrides.find(preset);

@@ -296,7 +296,7 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
     if (s["kd"]) c.settle.kd = r.NonNegative(s["kd"], "settle.kd");
   }
 
-  c.presets = control::BuiltinPresets();
+  c.unresolved_presets = control::BuiltinPresets();
   if (const YAML::Node ps = root["presets"]) {
     if (!ps.IsMap()) r.Fail("presets", "expected a mapping of preset name to overrides");
     // a base preset's overrides first reach the presets built on it, then each preset
@@ -306,7 +306,7 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
         if (!kv.first.IsScalar()) r.Fail("presets", "a preset name is not a plain name");
         const std::string name = kv.first.as<std::string>();
         control::Preset* target = nullptr;
-        for (control::Preset& p : c.presets) {
+        for (control::Preset& p : c.unresolved_presets) {
           if (p.name == name) target = &p;
           if (derived && p.base == name) {
             ApplyPresetOverrides(r, kv.second, "presets." + name, &p, &c.overrides[p.name]);
@@ -321,7 +321,7 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
     c.default_preset = r.String(root["default_preset"], "default_preset");
     std::string known;
     bool found = false;
-    for (const control::Preset& p : c.presets) {
+    for (const control::Preset& p : c.unresolved_presets) {
       found = found || p.name == c.default_preset;
       known += (known.empty() ? "" : ", ") + p.name;
     }

@@ -41,8 +41,9 @@ struct RobotConfig {
   std::vector<ContactConfig> contacts;     // foot contacts
   control::SettleConfig settle;            // without a settle section: duration 0
   // the built-in presets with this robot's overrides, before the gains derived from the
-  // model (presets.h resolves those)
-  std::vector<control::Preset> presets;
+  // model: not the presets to run (config/presets.h resolves those, sim::ResolvePresets
+  // for a loaded robot)
+  std::vector<control::Preset> unresolved_presets;
   // per preset name, the fields the config sets (they win over model-derived defaults)
   std::map<std::string, std::set<std::string>> overrides;
   std::string default_preset = control::kDefaultPreset;
