@@ -13,8 +13,9 @@
 //
 // with m the total mass, I the whole-body rotational inertia about the COM (mean of its
 // roll and pitch moments, at the keyframe) and L the mean joint-space inertia M_ii of the
-// leg joints at the keyframe. Every derived value is rounded to 3 significant digits, so
-// Dodo's own quantities give back exactly its tuned gains.
+// leg joints at the keyframe. Which field scales how is its row's GainScaling in the table
+// of preset fields (preset_fields.h). Every derived value is rounded to 3 significant
+// digits, so Dodo's own quantities give back exactly its tuned gains.
 
 #include <string>
 #include <vector>
@@ -37,10 +38,11 @@ struct ModelScale {
 // Dodo's quantities (models/dodo, keyframe stand), the reference of the scaling.
 ModelScale DodoScale();
 
-// The qp preset's gains as tuned on Dodo (models/dodo/dodo.yaml).
+// The qp preset's gains as tuned on Dodo (models/dodo/dodo.yaml): the built-in qp preset.
 Preset DodoTunedGains();
 
-// The names (as in a robot config's presets section) of the fields DeriveGains() sets.
+// The names (as in a robot config's presets section) of the fields DeriveGains() sets: the
+// table's rows with a scaling, in its order.
 const std::vector<std::string>& DerivedGainFields();
 
 // The preset with the fields of DerivedGainFields() replaced by their values scaled from
