@@ -275,9 +275,9 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
       if (!sole.IsSequence() || sole.size() != 2) {
         r.Fail(where + ".sole", "expected [length, width] in metres");
       }
-      cc.length = r.Positive(sole[0], where + ".sole[0] (length)");
-      cc.width = r.Positive(sole[1], where + ".sole[1] (width)");
-      if (cc.length > kLargestSole || cc.width > kLargestSole) {
+      cc.sole = Eigen::Vector2d(r.Positive(sole[0], where + ".sole[0] (length)"),
+                                r.Positive(sole[1], where + ".sole[1] (width)"));
+      if (cc.sole->x() > kLargestSole || cc.sole->y() > kLargestSole) {
         r.Fail(where + ".sole", "a sole side above 2 m (sizes are in metres)");
       }
     }

@@ -4,10 +4,13 @@
 // gains. Nothing about a particular robot is compiled into poise.
 
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "poise/control/balance_controller.h"
 #include "poise/control/preset.h"
@@ -26,8 +29,9 @@ struct ContactConfig {
   std::string name;     // contact name, e.g. "left"
   std::string site;     // MJCF site at the sole centre, z axis along the sole normal, or
   std::string body;     // the foot body (exactly one of site and body is set)
-  double length = 0;    // sole size along the frame's x axis, m (0 = derived from the geoms)
-  double width = 0;     // sole size along the frame's y axis, m (0 = derived from the geoms)
+  // the sole's size along the frame's x and y axes (length, width), m; none: derived
+  // from the foot's collision geoms
+  std::optional<Eigen::Vector2d> sole;
 };
 
 struct RobotConfig {

@@ -180,12 +180,13 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
       foot_of_body_[b] = static_cast<int>(i);
     }
     // the contact frame in the foot frame, and the sole: given or derived from the geoms
-    double length = cc.length, width = cc.width;
+    double length = cc.sole ? cc.sole->x() : 0.0;
+    double width = cc.sole ? cc.sole->y() : 0.0;
     if (by_site) {
       p_FC_.emplace_back(Eigen::Map<const Eigen::Vector3d>(m->site_pos + 3 * site));
       const mjtNum* q = m->site_quat + 4 * site;
       R_FC_.push_back(Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix());
-      if (length <= 0) {
+      if (!cc.sole) {
         const Eigen::Vector3d p_WC(data->site_xpos + 3 * site);
         const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_WC(data->site_xmat + 9 * site);
         const SoleGeometry sole = SoleAroundFrame(m, data.get(), foot, p_WC, R_WC);
@@ -196,7 +197,7 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
       const SoleGeometry sole = DeriveSole(m, data.get(), foot, R_WB.col(0));
       p_FC_.push_back(sole.p_FC);
       R_FC_.push_back(sole.R_FC);
-      if (length <= 0) {
+      if (!cc.sole) {
         length = sole.length;
         width = sole.width;
       }

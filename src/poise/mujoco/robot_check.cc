@@ -198,7 +198,7 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
     const math::SoleLimits& sole = info.contacts[i].sole;
     const SoleGeometry g = SoleAroundFrame(m, d, foot, p, R);
     const double tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
-    const bool given = cc.length > 0;
+    const bool given = cc.sole.has_value();
     line("contact " + cc.name)
         << (cc.site.empty() ? "body " + cc.body
                             : "site " + cc.site + " on " + Name(m, mjOBJ_BODY, foot))
