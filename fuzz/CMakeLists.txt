@@ -9,8 +9,10 @@ endif()
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 add_executable(poise_parsers_fuzz
   parsers_fuzz.cc
-  ${PROJECT_SOURCE_DIR}/src/poise/mujoco/robot_config.cc
+  ${PROJECT_SOURCE_DIR}/src/poise/config/robot_config.cc
   ${PROJECT_SOURCE_DIR}/src/poise/control/preset.cc
+  ${PROJECT_SOURCE_DIR}/src/poise/control/preset_fields.cc
+  ${PROJECT_SOURCE_DIR}/src/poise/io/files.cc
   ${PROJECT_SOURCE_DIR}/src/poise/sim/push.cc
   ${PROJECT_SOURCE_DIR}/src/poise/sim/faults.cc)
 target_include_directories(poise_parsers_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)

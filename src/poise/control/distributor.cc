@@ -8,14 +8,6 @@
 
 namespace poise::control {
 
-const char* ToString(Distribution d) {
-  switch (d) {
-    case Distribution::kPseudoInverse: return "pinv";
-    case Distribution::kReportQp: return "report-qp";
-    case Distribution::kSoleQp: return "sole-qp";
-  }
-  return "?";
-}
 
 const char* ToString(DistributionStatus s) {
   switch (s) {

@@ -19,7 +19,14 @@ enum class Distribution {
   kReportQp,       // report eq. 11 with the constraint matrix exactly as in its Fig. 13
   kSoleQp,         // eq. 11 with a per-contact friction pyramid and the CoP inside each sole
 };
-const char* ToString(Distribution d);
+inline const char* ToString(Distribution d) {
+  switch (d) {
+    case Distribution::kPseudoInverse: return "pinv";
+    case Distribution::kReportQp: return "report-qp";
+    case Distribution::kSoleQp: return "sole-qp";
+  }
+  return "?";
+}
 
 // Step 2's method, weights and margins.
 struct DistributionParams {

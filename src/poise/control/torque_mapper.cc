@@ -4,13 +4,6 @@
 
 namespace poise::control {
 
-const char* ToString(TorqueMapping t) {
-  switch (t) {
-    case TorqueMapping::kJacobianTranspose: return "jacobian-transpose";
-    case TorqueMapping::kInverseDynamics: return "inverse-dynamics";
-  }
-  return "?";
-}
 
 void ContactWrenchesToTorques(const RobotState& state, const Eigen::VectorXd& wrenches,
                               Eigen::VectorXd* tau) {

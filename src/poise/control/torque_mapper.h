@@ -13,7 +13,13 @@ enum class TorqueMapping {
   kJacobianTranspose,  // tau = -sum_i J_i^T F_i with COM-relative Jacobians (report eq. 14)
   kInverseDynamics,    // whole-body inverse dynamics with held feet (inverse_dynamics.h)
 };
-const char* ToString(TorqueMapping t);
+inline const char* ToString(TorqueMapping t) {
+  switch (t) {
+    case TorqueMapping::kJacobianTranspose: return "jacobian-transpose";
+    case TorqueMapping::kInverseDynamics: return "inverse-dynamics";
+  }
+  return "?";
+}
 
 // Step 3's method and gains.
 struct TorqueMappingParams {
