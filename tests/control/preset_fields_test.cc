@@ -1,6 +1,8 @@
 // The table of preset fields (preset_fields.h): every row reaches its own parameter and
 // only it, off is off, and the checks and formats say what the rows declare.
 
+#include "poise/control/preset_fields.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 
 #include "poise/control/model_gains.h"
 #include "poise/control/preset.h"
-#include "poise/control/preset_fields.h"
 
 namespace poise::control {
 namespace {
@@ -20,9 +21,15 @@ namespace {
 Eigen::VectorXd Probe(const PresetField& f) {
   Eigen::VectorXd v(f.size());
   switch (f.type) {
-    case FieldType::kFlag: v.setConstant(0); break;
-    case FieldType::kChoice: v.setConstant(static_cast<double>(f.choices.size() - 1)); break;
-    case FieldType::kCount: v.setConstant(7); break;
+    case FieldType::kFlag:
+      v.setConstant(0);
+      break;
+    case FieldType::kChoice:
+      v.setConstant(static_cast<double>(f.choices.size() - 1));
+      break;
+    case FieldType::kCount:
+      v.setConstant(7);
+      break;
     default:
       for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = 0.123 + 0.01 * static_cast<double>(i);
   }
@@ -119,9 +126,9 @@ TEST(PresetFields, ValuesFormatAsAConfigWritesThem) {
   EXPECT_EQ(FormatFieldValue(*FindPresetField("torque_limits"),
                              FindPresetField("torque_limits")->get(qp)),
             "true");
-  EXPECT_EQ(FormatFieldValue(*FindPresetField("distribution"),
-                             FindPresetField("distribution")->get(qp)),
-            "sole-qp");
+  EXPECT_EQ(
+      FormatFieldValue(*FindPresetField("distribution"), FindPresetField("distribution")->get(qp)),
+      "sole-qp");
 }
 
 // The derived gains are exactly the rows that scale with the model.
@@ -132,9 +139,8 @@ TEST(PresetFields, DerivedGainsAreTheScaledRows) {
   }
   EXPECT_EQ(DerivedGainFields(), scaled);
   EXPECT_EQ(scaled, (std::vector<std::string>{"K_t", "D_t", "K_r", "D_r", "dcm_gain",
-                                              "push_observer_gain", "joint_damping",
-                                              "foot_hold_kp", "foot_hold_kd", "posture_kp",
-                                              "posture_kd"}));
+                                              "push_observer_gain", "joint_damping", "foot_hold_kp",
+                                              "foot_hold_kd", "posture_kp", "posture_kd"}));
 }
 
 TEST(PresetFields, EveryBuiltinPresetIsInsideEveryRange) {

@@ -65,8 +65,7 @@ TEST(Files, DirectoriesAndMissingFoldersAreNamed) {
             std::string::npos);
   const std::string missing = dir + "/poise-no-such-folder/x.csv";
   EXPECT_NE(FileErrorOf([&] { OutputFile out(missing); }).find(missing), std::string::npos);
-  EXPECT_NE(FileErrorOf([&] { ReadTextFile(missing); }).find("does not exist"),
-            std::string::npos);
+  EXPECT_NE(FileErrorOf([&] { ReadTextFile(missing); }).find("does not exist"), std::string::npos);
 }
 
 TEST(Files, AClosedFileTakesNoMoreWrites) {

@@ -65,9 +65,9 @@ PresetField OptionalReal(std::string name, std::string unit, std::string compone
 template <int n, typename Access>
 PresetField Vector(std::string name, std::string unit, std::string component, std::string help,
                    GainScaling scaling, Access access) {
-  PresetField f = Row(std::move(name), std::move(unit), std::move(component), std::move(help),
-                      n == 3 ? FieldType::kVector3 : FieldType::kVector6,
-                      FieldRange::kNonNegative, scaling);
+  PresetField f =
+      Row(std::move(name), std::move(unit), std::move(component), std::move(help),
+          n == 3 ? FieldType::kVector3 : FieldType::kVector6, FieldRange::kNonNegative, scaling);
   f.get = [access](const Preset& p) -> Value { return Eigen::VectorXd(access(p)); };
   f.set = [access](const Value& v, Preset* p) { access(*p) = *v; };
   return f;
@@ -76,8 +76,8 @@ PresetField Vector(std::string name, std::string unit, std::string component, st
 // access(preset) -> bool&
 template <typename Access>
 PresetField Flag(std::string name, std::string component, std::string help, Access access) {
-  PresetField f = Row(std::move(name), "", std::move(component), std::move(help),
-                      FieldType::kFlag, FieldRange::kNonNegative, GainScaling::kNone);
+  PresetField f = Row(std::move(name), "", std::move(component), std::move(help), FieldType::kFlag,
+                      FieldRange::kNonNegative, GainScaling::kNone);
   f.get = [access](const Preset& p) -> Value { return One(access(p) ? 1.0 : 0.0); };
   f.set = [access](const Value& v, Preset* p) { access(*p) = (*v)(0) != 0; };
   return f;
@@ -148,9 +148,8 @@ PresetField HipMaxTilt() {
                       "is left",
                       FieldType::kNumber, FieldRange::kPositive, GainScaling::kNone);
   f.get = [](const Preset& p) -> Value {
-    return p.capture_point && p.capture_point->hip
-               ? Value(One(p.capture_point->hip->max_tilt))
-               : std::nullopt;
+    return p.capture_point && p.capture_point->hip ? Value(One(p.capture_point->hip->max_tilt))
+                                                   : std::nullopt;
   };
   f.set = [](const Value& v, Preset* p) {
     if (!p->capture_point || !p->capture_point->hip) {
@@ -181,72 +180,85 @@ std::vector<PresetField> MakeFields() {
   std::vector<PresetField> t;
   // step 1: the COM wrench law (report eq. 3-5)
   const std::string law = "wrench law";
-  t.push_back(Vector<3>("K_t", "N/m", law, "COM position stiffness (eq. 3), world axes",
-                        GainScaling::kMassStiffness, [](auto& p) -> auto& { return p.wrench.K_t; }));
-  t.push_back(Vector<3>("D_t", "N s/m", law, "COM velocity damping (eq. 3)",
-                        GainScaling::kMassDamping, [](auto& p) -> auto& { return p.wrench.D_t; }));
-  t.push_back(Vector<3>("K_r", "N m", law, "orientation spring per unit of quaternion error (eq. 4)",
-                        GainScaling::kInertiaStiffness, [](auto& p) -> auto& { return p.wrench.K_r; }));
-  t.push_back(Vector<3>("D_r", "N m s/rad", law, "angular velocity damping (eq. 5)",
-                        GainScaling::kInertiaDamping, [](auto& p) -> auto& { return p.wrench.D_r; }));
+  t.push_back(Vector<3>(
+      "K_t", "N/m", law, "COM position stiffness (eq. 3), world axes", GainScaling::kMassStiffness,
+      [](auto& p) -> auto& { return p.wrench.K_t; }));
+  t.push_back(Vector<3>(
+      "D_t", "N s/m", law, "COM velocity damping (eq. 3)", GainScaling::kMassDamping,
+      [](auto& p) -> auto& { return p.wrench.D_t; }));
+  t.push_back(Vector<3>(
+      "K_r", "N m", law, "orientation spring per unit of quaternion error (eq. 4)",
+      GainScaling::kInertiaStiffness, [](auto& p) -> auto& { return p.wrench.K_r; }));
+  t.push_back(Vector<3>(
+      "D_r", "N m s/rad", law, "angular velocity damping (eq. 5)", GainScaling::kInertiaDamping,
+      [](auto& p) -> auto& { return p.wrench.D_r; }));
   // the capture-point law and the push observer
   t.push_back(CapturePointGain());
   t.push_back(HipReach());
   t.push_back(HipMaxTilt());
-  t.push_back(OptionalReal("push_observer_gain", "1/s", "push observer",
-                           "bandwidth of the external force estimate the CoP meets; off: none",
-                           FieldRange::kPositive, GainScaling::kRate,
-                           [](auto& p) -> auto& { return p.push_observer_gain; }));
+  t.push_back(OptionalReal(
+      "push_observer_gain", "1/s", "push observer",
+      "bandwidth of the external force estimate the CoP meets; off: none", FieldRange::kPositive,
+      GainScaling::kRate, [](auto& p) -> auto& { return p.push_observer_gain; }));
   // step 2: the distribution (eq. 9-13)
   const std::string dist = "distribution";
-  t.push_back(Choice<Distribution>("distribution", dist, "how the COM wrench is distributed",
-                                   {ToString(Distribution::kPseudoInverse),
-                                    ToString(Distribution::kReportQp),
-                                    ToString(Distribution::kSoleQp)},
-                                   [](auto& p) -> auto& { return p.distribution.method; }));
-  t.push_back(Vector<6>("Q", "", dist, "weight of the wrench error (eq. 11), force then moment",
-                        GainScaling::kNone, [](auto& p) -> auto& { return p.distribution.Q; }));
-  t.push_back(Real("alpha", "", dist, "weight of |F_c|^2 (eq. 11)", FieldRange::kNonNegative,
-                   GainScaling::kNone, [](auto& p) -> auto& { return p.distribution.alpha; }));
-  t.push_back(OptionalReal("mu", "", dist,
-                           "a fixed friction coefficient; off: the model's x friction_margin",
-                           FieldRange::kPositive, GainScaling::kNone,
-                           [](auto& p) -> auto& { return p.distribution.fixed_mu; }));
-  t.push_back(Real("friction_margin", "", dist, "share of the model's friction the plan uses",
-                   FieldRange::kShare, GainScaling::kNone,
-                   [](auto& p) -> auto& { return p.distribution.friction_margin; }));
-  t.push_back(Real("sole_margin", "", dist,
-                   "share of each sole's half sizes the centre of pressure may use",
-                   FieldRange::kShare, GainScaling::kNone,
-                   [](auto& p) -> auto& { return p.distribution.sole_margin; }));
-  t.push_back(OptionalReal("tangential_weight", "1/N", dist,
-                           "load-aware split of the horizontal force, w |f_t|^2 / f_z; off: none",
-                           FieldRange::kPositive, GainScaling::kNone,
-                           [](auto& p) -> auto& { return p.distribution.tangential_weight; }));
-  t.push_back(Flag("torque_limits", dist, "keep every planned joint torque in its actuator's range",
-                   [](auto& p) -> auto& { return p.distribution.torque_limits; }));
+  t.push_back(Choice<Distribution>(
+      "distribution", dist, "how the COM wrench is distributed",
+      {ToString(Distribution::kPseudoInverse), ToString(Distribution::kReportQp),
+       ToString(Distribution::kSoleQp)},
+      [](auto& p) -> auto& { return p.distribution.method; }));
+  t.push_back(Vector<6>(
+      "Q", "", dist, "weight of the wrench error (eq. 11), force then moment", GainScaling::kNone,
+      [](auto& p) -> auto& { return p.distribution.Q; }));
+  t.push_back(Real(
+      "alpha", "", dist, "weight of |F_c|^2 (eq. 11)", FieldRange::kNonNegative, GainScaling::kNone,
+      [](auto& p) -> auto& { return p.distribution.alpha; }));
+  t.push_back(OptionalReal(
+      "mu", "", dist, "a fixed friction coefficient; off: the model's x friction_margin",
+      FieldRange::kPositive, GainScaling::kNone,
+      [](auto& p) -> auto& { return p.distribution.fixed_mu; }));
+  t.push_back(Real(
+      "friction_margin", "", dist, "share of the model's friction the plan uses",
+      FieldRange::kShare, GainScaling::kNone,
+      [](auto& p) -> auto& { return p.distribution.friction_margin; }));
+  t.push_back(Real(
+      "sole_margin", "", dist, "share of each sole's half sizes the centre of pressure may use",
+      FieldRange::kShare, GainScaling::kNone,
+      [](auto& p) -> auto& { return p.distribution.sole_margin; }));
+  t.push_back(OptionalReal(
+      "tangential_weight", "1/N", dist,
+      "load-aware split of the horizontal force, w |f_t|^2 / f_z; off: none", FieldRange::kPositive,
+      GainScaling::kNone, [](auto& p) -> auto& { return p.distribution.tangential_weight; }));
+  t.push_back(Flag(
+      "torque_limits", dist, "keep every planned joint torque in its actuator's range",
+      [](auto& p) -> auto& { return p.distribution.torque_limits; }));
   t.push_back(MaxIterations());
   // step 3: the torques (eq. 14, or inverse dynamics)
   const std::string tq = "torques";
-  t.push_back(Choice<TorqueMapping>("torque_mapping", tq, "how the wrenches become torques",
-                                    {ToString(TorqueMapping::kJacobianTranspose),
-                                     ToString(TorqueMapping::kInverseDynamics)},
-                                    [](auto& p) -> auto& { return p.torques.method; }));
-  t.push_back(Real("joint_damping", "N m s/rad", tq, "joint velocity damping added to the torques",
-                   FieldRange::kNonNegative, GainScaling::kLegDamping,
-                   [](auto& p) -> auto& { return p.torques.joint_damping; }));
-  t.push_back(Real("foot_hold_kp", "1/s^2", tq, "inverse dynamics: stiffness of the feet's hold",
-                   FieldRange::kNonNegative, GainScaling::kRateSquared,
-                   [](auto& p) -> auto& { return p.torques.inverse_dynamics.foot_hold_kp; }));
-  t.push_back(Real("foot_hold_kd", "1/s", tq, "inverse dynamics: damping of the feet's hold",
-                   FieldRange::kNonNegative, GainScaling::kRate,
-                   [](auto& p) -> auto& { return p.torques.inverse_dynamics.foot_hold_kd; }));
-  t.push_back(Real("posture_kp", "1/s^2", tq, "inverse dynamics: stiffness of the joint posture",
-                   FieldRange::kNonNegative, GainScaling::kRateSquared,
-                   [](auto& p) -> auto& { return p.torques.inverse_dynamics.posture_kp; }));
-  t.push_back(Real("posture_kd", "1/s", tq, "inverse dynamics: damping of the joint posture",
-                   FieldRange::kNonNegative, GainScaling::kRate,
-                   [](auto& p) -> auto& { return p.torques.inverse_dynamics.posture_kd; }));
+  t.push_back(Choice<TorqueMapping>(
+      "torque_mapping", tq, "how the wrenches become torques",
+      {ToString(TorqueMapping::kJacobianTranspose), ToString(TorqueMapping::kInverseDynamics)},
+      [](auto& p) -> auto& { return p.torques.method; }));
+  t.push_back(Real(
+      "joint_damping", "N m s/rad", tq, "joint velocity damping added to the torques",
+      FieldRange::kNonNegative, GainScaling::kLegDamping,
+      [](auto& p) -> auto& { return p.torques.joint_damping; }));
+  t.push_back(Real(
+      "foot_hold_kp", "1/s^2", tq, "inverse dynamics: stiffness of the feet's hold",
+      FieldRange::kNonNegative, GainScaling::kRateSquared,
+      [](auto& p) -> auto& { return p.torques.inverse_dynamics.foot_hold_kp; }));
+  t.push_back(Real(
+      "foot_hold_kd", "1/s", tq, "inverse dynamics: damping of the feet's hold",
+      FieldRange::kNonNegative, GainScaling::kRate,
+      [](auto& p) -> auto& { return p.torques.inverse_dynamics.foot_hold_kd; }));
+  t.push_back(Real(
+      "posture_kp", "1/s^2", tq, "inverse dynamics: stiffness of the joint posture",
+      FieldRange::kNonNegative, GainScaling::kRateSquared,
+      [](auto& p) -> auto& { return p.torques.inverse_dynamics.posture_kp; }));
+  t.push_back(Real(
+      "posture_kd", "1/s", tq, "inverse dynamics: damping of the joint posture",
+      FieldRange::kNonNegative, GainScaling::kRate,
+      [](auto& p) -> auto& { return p.torques.inverse_dynamics.posture_kd; }));
   return t;
 }
 
@@ -260,9 +272,12 @@ std::string Number(double x) {
 
 int PresetField::size() const {
   switch (type) {
-    case FieldType::kVector3: return 3;
-    case FieldType::kVector6: return 6;
-    default: return 1;
+    case FieldType::kVector3:
+      return 3;
+    case FieldType::kVector6:
+      return 6;
+    default:
+      return 1;
   }
 }
 
@@ -280,19 +295,25 @@ const PresetField* FindPresetField(const std::string& name) {
 
 std::string DescribeRange(const PresetField& f) {
   switch (f.type) {
-    case FieldType::kFlag: return "true or false";
+    case FieldType::kFlag:
+      return "true or false";
     case FieldType::kChoice: {
       std::string s = "one of ";
       for (size_t i = 0; i < f.choices.size(); ++i) s += (i ? ", " : "") + f.choices[i];
       return s;
     }
-    case FieldType::kCount: return "a whole number in [1, 100000]";
-    default: break;
+    case FieldType::kCount:
+      return "a whole number in [1, 100000]";
+    default:
+      break;
   }
   switch (f.range) {
-    case FieldRange::kNonNegative: return "finite and >= 0";
-    case FieldRange::kPositive: return "finite and > 0";
-    case FieldRange::kShare: return "in (0, 1]";
+    case FieldRange::kNonNegative:
+      return "finite and >= 0";
+    case FieldRange::kPositive:
+      return "finite and > 0";
+    case FieldRange::kShare:
+      return "in (0, 1]";
   }
   return "?";
 }
@@ -300,16 +321,22 @@ std::string DescribeRange(const PresetField& f) {
 bool ValueInRange(const PresetField& f, double x) {
   if (!std::isfinite(x)) return false;
   switch (f.type) {
-    case FieldType::kFlag: return x == 0 || x == 1;
+    case FieldType::kFlag:
+      return x == 0 || x == 1;
     case FieldType::kChoice:
       return x >= 0 && x < static_cast<double>(f.choices.size()) && x == std::floor(x);
-    case FieldType::kCount: return x >= 1 && x <= kLargestCount && x == std::floor(x);
-    default: break;
+    case FieldType::kCount:
+      return x >= 1 && x <= kLargestCount && x == std::floor(x);
+    default:
+      break;
   }
   switch (f.range) {
-    case FieldRange::kNonNegative: return x >= 0;
-    case FieldRange::kPositive: return x > 0;
-    case FieldRange::kShare: return x > 0 && x <= 1;
+    case FieldRange::kNonNegative:
+      return x >= 0;
+    case FieldRange::kPositive:
+      return x > 0;
+    case FieldRange::kShare:
+      return x > 0 && x <= 1;
   }
   return false;
 }
@@ -332,12 +359,14 @@ std::string CheckFieldValue(const PresetField& f, const Eigen::VectorXd& v) {
 std::string FormatFieldValue(const PresetField& f, const std::optional<Eigen::VectorXd>& v) {
   if (!v) return "off";
   switch (f.type) {
-    case FieldType::kFlag: return (*v)(0) != 0 ? "true" : "false";
+    case FieldType::kFlag:
+      return (*v)(0) != 0 ? "true" : "false";
     case FieldType::kChoice: {
       const int i = static_cast<int>((*v)(0));
       return i >= 0 && i < static_cast<int>(f.choices.size()) ? f.choices[i] : "?";
     }
-    default: break;
+    default:
+      break;
   }
   if (v->size() == 1) return Number((*v)(0));
   // a vector whose entries are all equal reads as one number, as a config may write it

@@ -34,14 +34,14 @@ enum class FieldRange {
 // How a gain scales from Dodo's tuned value to a robot of mass m, rotational inertia I, leg
 // joint inertia L and natural frequency w = sqrt(g / h), as ratios to Dodo's (model_gains.h).
 enum class GainScaling {
-  kNone,               // not derived from the model
-  kMassStiffness,      // x m w^2
-  kMassDamping,        // x m w
-  kInertiaStiffness,   // x I w^2
-  kInertiaDamping,     // x I w
-  kRate,               // x w
-  kRateSquared,        // x w^2
-  kLegDamping,         // x L w
+  kNone,              // not derived from the model
+  kMassStiffness,     // x m w^2
+  kMassDamping,       // x m w
+  kInertiaStiffness,  // x I w^2
+  kInertiaDamping,    // x I w
+  kRate,              // x w
+  kRateSquared,       // x w^2
+  kLegDamping,        // x L w
 };
 
 struct PresetField {
