@@ -91,6 +91,21 @@ TEST(RobotCheck, PositionServosAreNamed) {
   EXPECT_TRUE(HasProblem(r, CheckItem::kServoActuators, "l_hip_yaw")) << Problems(r);
 }
 
+// Dry friction is not modelled: robot check says which joints have it, as a note.
+TEST(RobotCheck, DryFrictionIsNamed) {
+  const RobotReport r = CheckRobot(
+      DodoWithModel("friction", "<joint name=\"l_knee\"", "<joint name=\"l_knee\" frictionloss=\"1.5\""));
+  EXPECT_TRUE(r.problems.empty()) << Problems(r);
+  bool named = false;
+  for (const Finding& n : r.notes) {
+    named = named || (n.item == CheckItem::kDryFriction && n.subject == "l_knee" &&
+                      n.message.find("1.5 N m") != std::string::npos);
+  }
+  EXPECT_TRUE(named) << Text(r);
+  EXPECT_NE(Text(r).find("joints with dry friction (1), N m: l_knee 1.5"), std::string::npos)
+      << Text(r);
+}
+
 TEST(RobotCheck, CoupledLegJointsAreRefused) {
   const RobotReport r = CheckRobot(DodoWithModel(
       "coupled", "  <keyframe>",

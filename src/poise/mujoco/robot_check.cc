@@ -94,6 +94,7 @@ const char* ToString(CheckItem item) {
     case CheckItem::kLegConstraints: return "leg constraints";
     case CheckItem::kOtherConstraints: return "other constraints";
     case CheckItem::kSprings: return "springs";
+    case CheckItem::kDryFriction: return "dry friction";
     case CheckItem::kFootOffFloor: return "foot off the floor";
     case CheckItem::kSoleTilted: return "sole tilted";
     case CheckItem::kComOutsidePolygon: return "COM outside the support polygon";
@@ -263,6 +264,30 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
       line("joints without an actuator (" + std::to_string(passive.size()) + ")");
   for (size_t i = 0; i < passive.size(); ++i) unactuated << (i ? " " : "") << passive[i];
   if (passive.empty()) unactuated << "none";
+  // dry friction: a torque against every motion, which the controller does not model
+  std::string friction_list;
+  int friction_joints = 0;
+  double friction_max = 0;
+  std::string friction_worst;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] == mjJNT_FREE) continue;
+    const double loss = m->dof_frictionloss[m->jnt_dofadr[j]];
+    if (!(loss > 0)) continue;
+    ++friction_joints;
+    friction_list += (friction_list.empty() ? "" : ", ") + Name(m, mjOBJ_JOINT, j) + " " + Fmt(loss);
+    if (loss > friction_max) {
+      friction_max = loss;
+      friction_worst = Name(m, mjOBJ_JOINT, j);
+    }
+  }
+  if (friction_joints > 0) {
+    line("joints with dry friction (" + std::to_string(friction_joints) + "), N m") << friction_list;
+    r.notes.push_back({CheckItem::kDryFriction, friction_worst,
+                       std::to_string(friction_joints) + " joints have dry friction (up to " +
+                           Fmt(friction_max) + " N m, at " + friction_worst +
+                           "), which poise does not model: it resists every motion, the "
+                           "recovery from a push included"});
+  }
   if (!springs.empty()) {
     std::ostringstream& sprung = line("joints with springs (" + std::to_string(springs.size()) + ")");
     for (size_t i = 0; i < springs.size(); ++i) sprung << (i ? " " : "") << springs[i];

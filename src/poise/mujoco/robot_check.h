@@ -17,6 +17,7 @@ enum class CheckItem {
   kLegConstraints,     // equality constraints on the legs (coupled joints, closed chains)
   kOtherConstraints,   // equality constraints away from the legs
   kSprings,            // joints with passive springs
+  kDryFriction,        // joints with dry friction (frictionloss), which poise does not model
   kFootOffFloor,       // a foot above the floor at the keyframe
   kSoleTilted,         // a sole tilted from the floor at the keyframe
   kComOutsidePolygon,  // the COM's ground projection outside the support polygon
