@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "poise/config/presets.h"
+#include "poise/control/preset_fields.h"
 #include "poise/control/static_stance.h"
 #include "poise/math/support_polygon.h"
 #include "poise/mujoco/foot_geometry.h"
@@ -369,16 +370,15 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   // the default preset's gains: derived or set by the config
   const config::RobotPresets presets = config::ResolvePresets(robot.config(), s);
   const control::Preset& p = presets.Find(control::kDefaultPreset);
-  line("qp gains") << "K_t [" << p.wrench.K_t.transpose() << "]  D_t [" << p.wrench.D_t.transpose()
-      << "]  K_r [" << p.wrench.K_r.transpose() << "]  D_r [" << p.wrench.D_r.transpose()
-      << "]  dcm_gain "
-      << (p.capture_point ? Fmt(p.capture_point->gain, 6) : std::string("off"))
-      << "  push_observer_gain "
-      << (p.push_observer_gain ? Fmt(*p.push_observer_gain, 6) : std::string("off"))
-      << "  joint_damping " << p.torques.joint_damping << "  foot hold "
-      << p.torques.inverse_dynamics.foot_hold_kp << " / " << p.torques.inverse_dynamics.foot_hold_kd
-      << "  posture " << p.torques.inverse_dynamics.posture_kp << " / "
-      << p.torques.inverse_dynamics.posture_kd;
+  // the gains the model's size sets by default (the table's scaled fields), as a config
+  // would write them
+  std::ostringstream& gains = line("qp gains");
+  bool first = true;
+  for (const control::PresetField& f : control::PresetFields()) {
+    if (f.scaling == control::GainScaling::kNone) continue;
+    gains << (first ? "" : "  ") << f.name << " " << control::FormatFieldValue(f, f.get(p));
+    first = false;
+  }
   std::ostringstream& derived = line("derived from the model");
   for (size_t i = 0; i < presets.derived_fields.size(); ++i) {
     derived << (i ? " " : "") << presets.derived_fields[i];
