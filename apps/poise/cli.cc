@@ -16,18 +16,6 @@ std::string DefaultRobotConfig() {
   return std::string(POISE_SOURCE_DIR) + "/" + local;
 }
 
-void WriteOutputFile(const std::string& path, const std::string& text) {
-  const std::filesystem::path p(path);
-  std::error_code ec;
-  if (p.has_parent_path() && !std::filesystem::exists(p.parent_path(), ec)) {
-    std::filesystem::create_directories(p.parent_path(), ec);
-    if (ec) {
-      throw io::FileError("cannot create the folder of '" + path + "': " + ec.message());
-    }
-  }
-  io::WriteTextFile(path, text);
-}
-
 void PrintProgress(int done, int total) {
   const int width = 30;
   const int filled = total > 0 ? width * done / total : width;

@@ -66,9 +66,6 @@ double ParseDuration(const std::string& text);
 
 // A progress bar on stderr: [####....] done/total.
 void PrintProgress(int done, int total);
-// Writes the file, creating its folder first (outputs default to out/); throws
-// io::FileError naming it and the reason when it cannot be written.
-void WriteOutputFile(const std::string& path, const std::string& text);
 
 // What "recovered" means, for the --help texts of the push commands.
 extern const char* kRecoveryHelp;

@@ -106,8 +106,8 @@ int RunFaultMatrix(const MatrixArgs& a) {
       config.name, preset.name, duration, stats.simulations, stats.wall_s, stats.workers);
   std::fputs(md.c_str(), stdout);
   if (!a.out.empty()) {
-    WriteOutputFile(a.out, md);
-    WriteOutputFile(a.out + ".json", sim::SweepJson(results, stats) + "\n");
+    io::WriteTextFile(a.out, md);
+    io::WriteTextFile(a.out + ".json", sim::SweepJson(results, stats) + "\n");
   }
   return kExitOk;
 }

@@ -46,7 +46,7 @@ int RunPushLimit(const PushLimitArgs& a) {
     if (a.json == "-") {
       std::fputs(text.c_str(), stdout);
     } else {
-      WriteOutputFile(a.json, text);
+      io::WriteTextFile(a.json, text);
     }
   }
   return kExitOk;

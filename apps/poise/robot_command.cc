@@ -57,7 +57,7 @@ int Init(const InitArgs& a) {
   if (fs::exists(a.out) && !a.force) {
     throw std::runtime_error("'" + a.out + "' exists (use --force to overwrite)");
   }
-  WriteOutputFile(a.out, yaml);
+  io::WriteTextFile(a.out, yaml);
   fmt::print("wrote {}; check it with: poise robot check {}\n", a.out, a.out);
   return kExitOk;
 }

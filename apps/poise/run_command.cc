@@ -44,7 +44,7 @@ int Run(const RunArgs& a) {
   });
   if (log) log->Close();  // a failed flush (a full disk) is an error, not a log
   const std::string json = sim::ToJson(summary);
-  if (!a.summary.empty()) WriteOutputFile(a.summary, json + "\n");
+  if (!a.summary.empty()) io::WriteTextFile(a.summary, json + "\n");
   if (!a.quiet) {
     std::fputs(sim::ToText(summary).c_str(), stdout);
     if (options.faults.Any()) std::printf("faults: %s\n", sim::ToString(options.faults).c_str());

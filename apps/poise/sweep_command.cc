@@ -22,6 +22,20 @@ namespace poise::app {
 
 namespace {
 
+// Writes the file, creating its folder first (the sweeps' outputs default to out/); throws
+// io::FileError naming it and the reason when it cannot be written.
+void WriteOutputFile(const std::string& path, const std::string& text) {
+  const std::filesystem::path p(path);
+  std::error_code ec;
+  if (p.has_parent_path() && !std::filesystem::exists(p.parent_path(), ec)) {
+    std::filesystem::create_directories(p.parent_path(), ec);
+    if (ec) {
+      throw io::FileError("cannot create the folder of '" + path + "': " + ec.message());
+    }
+  }
+  io::WriteTextFile(path, text);
+}
+
 std::string DurationLabel(double T) {
   return std::isinf(T) ? std::string("sustained") : fmt::format("{:g}", T);
 }
