@@ -6,13 +6,11 @@
 namespace poise::config {
 
 const control::Preset& RobotPresets::Find(const std::string& name) const {
-  const std::string wanted = name.empty() ? default_preset : name;
-  std::string known;
-  for (const control::Preset& p : presets) {
-    if (p.name == wanted) return p;
-    known += (known.empty() ? "" : ", ") + p.name;
+  try {
+    return control::FindPresetIn(presets, name.empty() ? default_preset : name);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
   }
-  throw ConfigError("unknown preset '" + wanted + "' (known: " + known + ")");
 }
 
 RobotPresets ResolvePresets(const RobotConfig& config, const control::ModelScale& s) {

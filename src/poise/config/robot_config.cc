@@ -319,14 +319,10 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
   }
   if (root["default_preset"]) {
     c.default_preset = r.String(root["default_preset"], "default_preset");
-    std::string known;
-    bool found = false;
-    for (const control::Preset& p : c.unresolved_presets) {
-      found = found || p.name == c.default_preset;
-      known += (known.empty() ? "" : ", ") + p.name;
-    }
-    if (!found) {
-      r.Fail("default_preset", "unknown preset '" + c.default_preset + "' (known: " + known + ")");
+    try {
+      control::FindPresetIn(c.unresolved_presets, c.default_preset);
+    } catch (const std::invalid_argument& e) {
+      r.Fail("default_preset", e.what());
     }
   }
   return c;

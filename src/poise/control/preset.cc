@@ -1,7 +1,6 @@
 #include "poise/control/preset.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "poise/control/preset_fields.h"
@@ -86,14 +85,16 @@ std::vector<Preset> BuiltinPresets() {
   return presets;
 }
 
-Preset FindBuiltinPreset(const std::string& name) {
-  std::ostringstream known;
-  for (const Preset& p : BuiltinPresets()) {
+const Preset& FindPresetIn(const std::vector<Preset>& presets, const std::string& name) {
+  std::string known;
+  for (const Preset& p : presets) {
     if (p.name == name) return p;
-    known << (known.tellp() > 0 ? ", " : "") << p.name;
+    known += (known.empty() ? "" : ", ") + p.name;
   }
-  throw std::invalid_argument("unknown preset '" + name + "' (known: " + known.str() + ")");
+  throw std::invalid_argument("unknown preset '" + name + "' (known: " + known + ")");
 }
+
+Preset FindBuiltinPreset(const std::string& name) { return FindPresetIn(BuiltinPresets(), name); }
 
 void ValidatePreset(const Preset& p) {
   // every field inside its range

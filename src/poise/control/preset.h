@@ -34,7 +34,10 @@ struct Preset {
 // The presets poise ships: report-pinv, report-qp (both the report's values as printed),
 // qp (the default, with the gains tuned on Dodo), and qp-hip (qp with the hip strategy).
 std::vector<Preset> BuiltinPresets();
-// The built-in preset of that name; throws std::invalid_argument listing the known names.
+// The preset of that name in the list; throws std::invalid_argument listing the known names:
+// "unknown preset 'x' (known: a, b)".
+const Preset& FindPresetIn(const std::vector<Preset>& presets, const std::string& name);
+// The built-in preset of that name; throws as FindPresetIn does.
 Preset FindBuiltinPreset(const std::string& name);
 inline constexpr const char* kDefaultPreset = "qp";
 
