@@ -298,7 +298,8 @@ TEST(RobotConfig, DerivedGainsKeepDodosTunedOnes) {
   // what was derived and what was set
   EXPECT_EQ(sim::ResolvePresets(derived).derived_fields.size(), control::DerivedGainFields().size());
   EXPECT_EQ(sim::ResolvePresets(tuned).derived_fields,
-            (std::vector<std::string>{"foot_hold_kp", "foot_hold_kd", "posture_kp", "posture_kd"}));
+            (std::vector<std::string>{"acceleration_weight", "foot_hold_kp", "foot_hold_kd",
+                                      "posture_kp", "posture_kd"}));
   // Dodo's scale is the derivation's reference (to its 6 printed digits)
   EXPECT_NEAR(tuned.scale().mass, control::DodoScale().mass, 1e-6 * control::DodoScale().mass);
   EXPECT_NEAR(tuned.scale().com_height, control::DodoScale().com_height, 1e-5 * 0.378);

@@ -112,8 +112,11 @@ TEST_F(InverseDynamicsTest, OneFootFollowsThePostureReferenceInTheNullSpace) {
   const Eigen::MatrixXd N = Eigen::FullPivLU<Eigen::MatrixXd>(A).kernel();
   ASSERT_EQ(N.cols(), 6);
   const double scale = vdot_ref.norm() + state_.h.norm();
-  EXPECT_LT((N.transpose() * (vdot - vdot_ref)).norm(), kEquationRelTol * scale);
-  EXPECT_LT(tau.head<6>().norm(), kEquationRelTol * scale);
+  // not square: the regularised least squares meets the equations to about eps / sigma^2
+  // of its equilibrated rows (sigma_min^2 > 0.01 on Dodo's legs)
+  const double tol = 100 * kInverseDynamicsRegularisation * scale;
+  EXPECT_LT((N.transpose() * (vdot - vdot_ref)).norm(), tol);
+  EXPECT_LT(tau.head<6>().norm(), tol);
   // and the free leg does move towards the posture: not the zero solution
   EXPECT_GT((N.transpose() * vdot).norm(), 0.1 * (N.transpose() * vdot_ref).norm());
 }

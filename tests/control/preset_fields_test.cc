@@ -139,7 +139,8 @@ TEST(PresetFields, DerivedGainsAreTheScaledRows) {
   }
   EXPECT_EQ(DerivedGainFields(), scaled);
   EXPECT_EQ(scaled, (std::vector<std::string>{"K_t", "D_t", "K_r", "D_r", "dcm_gain",
-                                              "push_observer_gain", "joint_damping", "foot_hold_kp",
+                                              "push_observer_gain", "acceleration_weight",
+                                              "joint_damping", "foot_hold_kp",
                                               "foot_hold_kd", "posture_kp", "posture_kd"}));
 }
 

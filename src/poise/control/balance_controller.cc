@@ -31,6 +31,12 @@ void ValidateInfo(const RobotInfo& info) {
     throw std::invalid_argument("robot mass must be finite and > 0");
   }
   const auto nu = static_cast<size_t>(info.nu);
+  if (info.joint_inertia.size() != 0 && info.joint_inertia.size() != info.nu) {
+    throw std::invalid_argument("robot description: joint_inertia must have nu entries");
+  }
+  if (!std::isfinite(info.timestep) || info.timestep < 0) {
+    throw std::invalid_argument("robot description: timestep must be finite and >= 0");
+  }
   if (info.nu <= 0 || info.actuated_dof.size() != nu || info.gear.size() != info.nu ||
       info.ctrl_min.size() != info.nu || info.ctrl_max.size() != info.nu ||
       info.q_home.size() != info.nu) {
@@ -53,6 +59,11 @@ void ValidateInfo(const RobotInfo& info) {
     if (info.actuated_dof[k] < 6 || info.actuated_dof[k] >= info.nv) {
       throw std::invalid_argument("actuator '" + name +
                                   "': its joint must be a velocity index in [6, nv)");
+    }
+    if (info.joint_inertia.size() != 0 &&
+        (!std::isfinite(info.joint_inertia(k)) || !(info.joint_inertia(k) > 0))) {
+      throw std::invalid_argument("actuator '" + name +
+                                  "': joint inertia must be finite and > 0");
     }
     if (!std::isfinite(info.q_home(k))) {
       throw std::invalid_argument("actuator '" + name + "': home position is not finite");
@@ -110,11 +121,12 @@ void BalanceController::SetPreset(const Preset& preset) {
 }
 
 void BalanceController::Settle(const RobotState& state, Command* cmd) const {
-  // tau = kp (q_home - q) - kd v   (report Fig. 3)
+  // tau = kp (q_home - q) - kd v   (report Fig. 3), within what a light joint tolerates
   cmd->tau.setZero();
   for (int k = 0; k < info_.nu; ++k) {
     const double tau_k =
-        settle_.kp * (info_.q_home(k) - state.q_joint(k)) - settle_.kd * state.v_joint(k);
+        StableStiffness(info_, k, settle_.kp) * (info_.q_home(k) - state.q_joint(k)) -
+        StableDamping(info_, k, settle_.kd) * state.v_joint(k);
     cmd->tau(info_.actuated_dof[k]) = tau_k;
   }
   cmd->saturated = TorquesToControls(info_, cmd->tau, &cmd->ctrl_unclamped, &cmd->ctrl);
@@ -179,6 +191,8 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
                                 state);
       map.T = &inverse_dynamics_.T();
       map.t0 = &inverse_dynamics_.t0();
+      map.K = &inverse_dynamics_.K();
+      map.k = &inverse_dynamics_.k();
     }
     distributor_->Distribute(cmd->wrench_desired, G_, state, inverse_dynamics ? &map : nullptr,
                              &cmd->distribution);
@@ -203,7 +217,8 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
     } else {
       ContactWrenchesToTorques(state, cmd->distribution.wrenches, &cmd->tau);
       for (int k = 0; k < info_.nu; ++k) {
-        cmd->tau(info_.actuated_dof[k]) -= preset_.torques.joint_damping * state.v_joint(k);
+        cmd->tau(info_.actuated_dof[k]) -=
+            StableDamping(info_, k, preset_.torques.joint_damping) * state.v_joint(k);
       }
     }
     cmd->saturated = TorquesToControls(info_, cmd->tau, &cmd->ctrl_unclamped, &cmd->ctrl);

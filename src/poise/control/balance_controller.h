@@ -24,6 +24,7 @@ namespace poise::control {
 
 struct SettleConfig {
   double duration = 0.2;  // s of joint PD before balancing starts (report: 200 steps)
+  // capped per joint by StableStiffness / StableDamping (robot_state.h)
   double kp = 50.0;       // N m/rad
   double kd = 1.0;        // N m s/rad
 };

@@ -206,6 +206,22 @@ class QpDistributor final : public WrenchDistributor {
     }
     w.QF = -params_.Q.cwiseProduct(F_d);
     w.g.noalias() = w.G.transpose() * w.QF;
+    if (torques && torques->K && params_.acceleration_weight) {
+      // + w (1/2 F^T K F + k^T F) on the active contacts' blocks
+      const double weight = *params_.acceleration_weight;
+      int a = 0;
+      for (int i = 0; i < m_; ++i) {
+        if (!state.contacts[i].active) continue;
+        int b = 0;
+        for (int l = 0; l < m_; ++l) {
+          if (!state.contacts[l].active) continue;
+          w.H.block<6, 6>(6 * a, 6 * b) += weight * torques->K->block<6, 6>(6 * i, 6 * l);
+          ++b;
+        }
+        w.g.segment<6>(6 * a) += weight * torques->k->segment<6>(6 * i);
+        ++a;
+      }
+    }
     return w.solver.Solve(w.H, w.g, w.A, w.b, w.C, w.d, &w.x);
   }
 

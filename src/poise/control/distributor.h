@@ -44,6 +44,12 @@ struct DistributionParams {
   // QP distributions with inverse dynamics: keep every planned joint torque inside its
   // actuator's range (rows of the QP), rather than clamping downstream
   bool torque_limits = false;
+  // QP distributions with inverse dynamics: weight w of the accelerations the wrenches
+  // imply, w/2 |vdot(F) - vdot_ref|^2 with vdot_ref the posture reference, and of the
+  // equations of motion they would leave unmet (inverse_dynamics.h): the QP then plans only
+  // wrenches the robot's joints can deliver, at the smallest cost in accelerations (N^2 s^4;
+  // none: the plan ignores the accelerations)
+  std::optional<double> acceleration_weight;
   // friction: a fixed coefficient (the report's mu = 0.1), or, when none, the model's
   // coefficient times friction_margin
   std::optional<double> fixed_mu;
@@ -79,6 +85,9 @@ struct DistributionResult {
 struct TorqueMap {
   const Eigen::MatrixXd* T = nullptr;   // (nv x 6m)
   const Eigen::VectorXd* t0 = nullptr;  // (nv)
+  // the accelerations' cost, 1/2 F^T K F + k^T F (+ a constant), or null
+  const Eigen::MatrixXd* K = nullptr;   // (6m x 6m)
+  const Eigen::VectorXd* k = nullptr;   // (6m)
 };
 
 // One interface, one implementation per Distribution. Distribute() does not allocate

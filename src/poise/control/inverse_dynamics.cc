@@ -1,19 +1,22 @@
 #include "poise/control/inverse_dynamics.h"
 
+#include <algorithm>
+#include <limits>
+
 #include <Eigen/Geometry>
 
 namespace poise::control {
 
 namespace {
-// Regularisation of the least-squares system A A^T, relative to its mean diagonal: keeps
-// the factorisation defined if contact rows are dependent (two contacts on one foot), far
-// below anything that would bend an exactly determined solution.
-constexpr double kRelativeRegularisation = 1e-10;
 // Jacobians older than this are not differenced (a reset, or a paused simulation).
 constexpr double kMaxDifferencingStep = 0.01;  // s
 }  // namespace
 
 InverseDynamics::InverseDynamics(const RobotInfo& info) : nv_(info.nv), q_home_(info.q_home) {
+  damping_cap_.resize(info.nu);
+  for (int k = 0; k < info.nu; ++k) {
+    damping_cap_(k) = StableDamping(info, k, std::numeric_limits<double>::infinity());
+  }
   joint_of_dof_.assign(nv_, -1);
   for (int k = 0; k < info.nu; ++k) joint_of_dof_[info.actuated_dof[k]] = k;
   for (int i = 0; i < nv_; ++i) {
@@ -35,6 +38,11 @@ InverseDynamics::InverseDynamics(const RobotInfo& info) : nv_(info.nv), q_home_(
   AtX_ = &work_[0].AtX;
   T_.setZero(nv_, 6 * m);
   t0_.setZero(nv_);
+  XU_.setZero(nU, nU);
+  XJ_.setZero(nU, 6 * m);
+  K_.setZero(6 * m, 6 * m);
+  k_.setZero(6 * m);
+  lambdaU_.setZero(nU);
 }
 
 void InverseDynamics::Capture(const RobotState& state) {
@@ -64,6 +72,7 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
     const int i = unactuated_[r];
     w.A.row(r) = state.M.row(i);
     w.b(r) = -state.h(i);
+    w.b_held(r) = w.b(r);
     for (int c = 0; c < m; ++c) {
       if (state.contacts[c].active) {
         JU_.block<1, 6>(r, 6 * c) = state.contacts[c].J_WC.col(i).transpose();
@@ -96,12 +105,37 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
       }
       w.A.middleRows<6>(row) = cs.J_WC;
       w.b.segment<6>(row) = a_ - jdot_v_;
+      // the accelerations' cost reads a loaded foot as held by the ground (J_i vdot =
+      // -Jdot_i v), not as the hold asks: a hold correction that the joints cannot make (a
+      // foot rolled on a leg without ankle roll) is no reason for any wrench
+      w.b_held.segment<6>(row) = cs.active ? Vector6d(-jdot_v_) : w.b.segment<6>(row);
       row += 6;
     }
     J_previous_[c] = cs.J_WC;
   }
   t_previous_ = state.time;
   have_previous_ = true;
+
+  // rows equilibrated by kind: the unactuated rows are forces (N), the foot rows
+  // accelerations (m/s^2, rad/s^2); each kind is scaled so that its largest row has unit
+  // norm, and the regularisation weighs both kinds alike whatever the robot's mass (within
+  // a kind, rows keep their proportions: a light passive finger's row stays light). E
+  // carries the unactuated rows' scale (b(F) scales with them), so the solution of the
+  // square case is unchanged.
+  double largest_u = 0, largest_c = 0;
+  for (int r = 0; r < w.A.rows(); ++r) {
+    double& largest = r < nU ? largest_u : largest_c;
+    largest = std::max(largest, w.A.row(r).norm());
+  }
+  const double scale_u = largest_u > 0 ? 1.0 / largest_u : 1.0;
+  const double scale_c = largest_c > 0 ? 1.0 / largest_c : 1.0;
+  for (int r = 0; r < w.A.rows(); ++r) {
+    const double s = r < nU ? scale_u : scale_c;
+    w.A.row(r) *= s;
+    w.b(r) *= s;
+    w.b_held(r) *= s;
+    if (r < nU) w.E(r, r) = s;
+  }
 
   // posture reference on the joints, none on the unactuated dofs
   for (int i = 0; i < nv_; ++i) {
@@ -121,10 +155,17 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
     w.AtX = w.lu.solve(w.E);
     // a singular A (a straight knee, a foot on a singular leg) gives no finite solution
     solved = vdot0_.allFinite() && w.AtX.allFinite();
+    if (solved) {
+      // A square and regular: S^-1 = A^-T A^-1, so (S^-1)_UU = AtX^T AtX and
+      // (S^-1 b0)_U = AtX^T A^-1 b0, with b0 the held feet's right-hand side
+      XU_.noalias() = w.AtX.transpose() * w.AtX;
+      vdot_ = w.lu.solve(w.b_held);  // scratch until Torques()
+      lambdaU_.noalias() = w.AtX.transpose() * vdot_;
+    }
   }
   if (!solved) {
     w.S.noalias() = w.A * w.A.transpose();
-    const double eps = kRelativeRegularisation * w.S.diagonal().mean();
+    const double eps = kInverseDynamicsRegularisation;
     w.S.diagonal().array() += eps;
     w.llt.compute(w.S);
     w.b.noalias() -= w.A * vdot_ref_;
@@ -133,6 +174,10 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
     vdot0_.noalias() += w.A.transpose() * w.lambda;
     w.X = w.llt.solve(w.E);
     w.AtX.noalias() = w.A.transpose() * w.X;
+    // the cost, in the unscaled rows: (S^-1)_UU -> E^T S^-1 E, (S^-1 b0)_U -> E^T S^-1 b0
+    w.lambda_held = w.llt.solve(w.b_held);
+    lambdaU_ = w.lambda_held.head(nU).cwiseProduct(w.E.diagonal());
+    for (int r = 0; r < nU; ++r) XU_.row(r) = w.E(r, r) * w.X.row(r);
   }
   MAtX_.noalias() = state.M * w.AtX;
   AtX_ = &w.AtX;
@@ -142,8 +187,12 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
   t0_ += state.h;
   for (int i = 0; i < nv_; ++i) {
     const int j = joint_of_dof_[i];
-    if (j >= 0) t0_(i) -= joint_damping * state.v_joint(j);
+    if (j >= 0) t0_(i) -= std::min(joint_damping, damping_cap_(j)) * state.v_joint(j);
   }
+  // the accelerations' cost: K = J_U (S^-1)_UU J_U^T, k = J_U (S^-1 b0)_U
+  XJ_.noalias() = XU_ * JU_;
+  K_.noalias() = JU_.transpose() * XJ_;
+  k_.noalias() = JU_.transpose() * lambdaU_;
   T_.noalias() = MAtX_ * JU_;
   for (int c = 0; c < m; ++c) {
     T_.middleCols<6>(6 * c) -= state.contacts[c].J_WC.transpose();

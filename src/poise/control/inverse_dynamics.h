@@ -24,6 +24,23 @@
 // Only the unactuated rows' right-hand side depends on F, so vdot = vdot0 + P F and
 // tau = M vdot + h - J^T F = t0 + T F with P = A^T S^-1 E_U J_U^T, T = M P - J^T (formed
 // as (M A^T S^-1 E_U) J_U^T, the cheaper order).
+//
+// What the wrenches cost in accelerations. Written as one QP over (vdot, F), the contact
+// rows and the unactuated rows are equalities A vdot = b(F) = b0 + E_U J_U^T F and the
+// accelerations a cost |vdot|^2. Eliminating vdot leaves a QP over F alone (6m variables
+// instead of nv + 6m) whose cost holds, besides the wrench task, the least cost any vdot
+// meeting the equations has:
+//     min_vdot |vdot|^2 + |A vdot - b(F)|^2 / eps  =  b(F)^T (A A^T + eps I)^-1 b(F)
+// (eps: the regularisation of S, kInverseDynamicsRegularisation). Where A has full row rank
+// this is |vdot(F)|^2: a wrench that light links would have to spin fast to supply costs
+// much, so the arms are not flailed to make up for a leg's missing joint. Where its rows
+// are dependent (a leg with fewer than six joints, a passive joint) the part of b(F)
+// outside A's range cannot be met by any acceleration and costs 1/eps: the QP plans only
+// wrenches the joints can deliver. For the cost a loaded foot is held by the ground
+// (J_i vdot = -Jdot_i v, not the hold's correction) and the posture reference is left out
+// (it would bias the wrenches at rest). The cost is
+//     1/2 F^T K F + k^T F + const,  K = J_U (S^-1)_UU J_U^T,  k = J_U (S^-1 b0)_U
+// (x 2, the convention of the QP's 1/2 x^T H x + g^T x).
 
 #include <vector>
 
@@ -35,6 +52,15 @@
 #include "poise/math/types.h"
 
 namespace poise::control {
+
+// Regularisation of the least-squares system S = A A^T, its rows equilibrated by kind (the
+// largest row of each has unit norm): keeps the factorisation defined where rows are
+// dependent (a leg with fewer than six joints, two contacts on one foot), bends an exactly
+// determined solution by about eps / sigma_min^2 of A (relative), and 1/eps is the weight
+// of the equations a plan leaves unmet, relative to its accelerations', in the
+// accelerations' cost. 1e-5: plans stay within ~1e-3 of the equations on the shared robots,
+// and the QP's Hessian stays well conditioned.
+inline constexpr double kInverseDynamicsRegularisation = 1e-5;
 
 // The inverse dynamics' acceleration gains: the hold on each active foot's pose (1/s^2,
 // 1/s) and the joint posture reference in the null space of the contacts (1/s^2, 1/s).
@@ -73,6 +99,10 @@ class InverseDynamics {
   // (nv) and (nv x 6m); the columns of inactive contacts are zero.
   const Eigen::VectorXd& t0() const { return t0_; }
   const Eigen::MatrixXd& T() const { return T_; }
+  // The accelerations' cost of the wrenches, 1/2 F^T K F + k^T F: (6m x 6m) and (6m);
+  // zero on inactive contacts.
+  const Eigen::MatrixXd& K() const { return K_; }
+  const Eigen::VectorXd& k() const { return k_; }
 
   // Writes tau = t0 + T F (nv): joint torques on the actuated rows; on the unactuated rows
   // the residual of their equations (zero up to rounding). wrenches: (6m) ground
@@ -94,6 +124,8 @@ class InverseDynamics {
         : A(Eigen::MatrixXd::Zero(rows, nv)),
           lu(rows == nv ? rows : 0),
           b(Eigen::VectorXd::Zero(rows)),
+          b_held(Eigen::VectorXd::Zero(rows)),
+          lambda_held(Eigen::VectorXd::Zero(rows)),
           S(Eigen::MatrixXd::Zero(rows, rows)),
           lambda(Eigen::VectorXd::Zero(rows)),
           E(Eigen::MatrixXd::Identity(rows, nU)),
@@ -103,6 +135,8 @@ class InverseDynamics {
     Eigen::MatrixXd A;
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // used when A is square
     Eigen::VectorXd b;
+    Eigen::VectorXd b_held;       // b with each loaded foot held by the ground
+    Eigen::VectorXd lambda_held;  // S^-1 (b_held - A vdot_ref)
     Eigen::MatrixXd S;
     Eigen::VectorXd lambda;
     Eigen::MatrixXd E;    // the first nU columns of the identity
@@ -113,6 +147,7 @@ class InverseDynamics {
 
   int nv_;
   Eigen::VectorXd q_home_;            // (nu)
+  Eigen::VectorXd damping_cap_;       // (nu) StableDamping's cap per joint (inf: none)
   std::vector<int> unactuated_;        // velocity indices without an actuator
   std::vector<int> joint_of_dof_;      // (nv) actuator index of each dof, or -1
   std::vector<Eigen::Vector3d> p_hold_;
@@ -128,6 +163,10 @@ class InverseDynamics {
   const Eigen::MatrixXd* AtX_;         // this tick's workspace's A^T X
   Eigen::VectorXd uF_;                 // (nU) J_U^T F
   Eigen::MatrixXd T_;                  // (nv x 6m)
+  Eigen::MatrixXd XU_;                 // (nU x nU) (S^-1)_UU
+  Eigen::MatrixXd XJ_;                 // (nU x 6m) (S^-1)_UU J_U^T
+  Eigen::MatrixXd K_;                  // (6m x 6m)
+  Eigen::VectorXd k_, lambdaU_;        // (6m), (nU)
   Eigen::VectorXd t0_;                 // (nv)
   Vector6d a_, jdot_v_;
 };

@@ -90,6 +90,7 @@ Preset DeriveGains(const ModelScale& s, Preset p) {
       case GainScaling::kRate: return x * rw;
       case GainScaling::kRateSquared: return x * rw * rw;
       case GainScaling::kLegDamping: return x * rL * rw;
+      case GainScaling::kInertiaSquared: return x * rI * rI;
       case GainScaling::kNone: break;
     }
     return x;

@@ -10,6 +10,7 @@
 //   foot_hold_kp, posture_kp            x (w / w_Dodo)^2         (accelerations per error)
 //   foot_hold_kd, posture_kd            x (w / w_Dodo)
 //   joint_damping = joint_damping,Dodo (L / L_Dodo) (w / w_Dodo) (a torque per velocity)
+//   acceleration_weight                 x (I / I_Dodo)^2         (moment^2 per acceleration^2)
 //
 // with m the total mass, I the whole-body rotational inertia about the COM (mean of its
 // roll and pitch moments, at the keyframe) and L the mean joint-space inertia M_ii of the

@@ -66,6 +66,7 @@ std::vector<Preset> BuiltinPresets() {
   qp.distribution.friction_margin = 0.8;
   qp.distribution.torque_limits = true;
   qp.distribution.tangential_weight = 1.0;
+  qp.distribution.acceleration_weight = 0.1;
   qp.torques.method = TorqueMapping::kInverseDynamics;
   qp.torques.joint_damping = 0.1;
   qp.torques.inverse_dynamics = InverseDynamicsGains{400.0, 40.0, 100.0, 20.0};

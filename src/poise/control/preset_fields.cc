@@ -232,6 +232,11 @@ std::vector<PresetField> MakeFields() {
   t.push_back(Flag(
       "torque_limits", dist, "keep every planned joint torque in its actuator's range",
       [](auto& p) -> auto& { return p.distribution.torque_limits; }));
+  t.push_back(OptionalReal(
+      "acceleration_weight", "N^2 s^4", dist,
+      "with inverse dynamics: weight of the accelerations the wrenches imply; off: none",
+      FieldRange::kPositive, GainScaling::kInertiaSquared,
+      [](auto& p) -> auto& { return p.distribution.acceleration_weight; }));
   t.push_back(MaxIterations());
   // step 3: the torques (eq. 14, or inverse dynamics)
   const std::string tq = "torques";
@@ -240,7 +245,7 @@ std::vector<PresetField> MakeFields() {
       {ToString(TorqueMapping::kJacobianTranspose), ToString(TorqueMapping::kInverseDynamics)},
       [](auto& p) -> auto& { return p.torques.method; }));
   t.push_back(Real(
-      "joint_damping", "N m s/rad", tq, "joint velocity damping added to the torques",
+      "joint_damping", "N m s/rad", tq, "joint velocity damping (capped per joint so a light joint stays stable)",
       FieldRange::kNonNegative, GainScaling::kLegDamping,
       [](auto& p) -> auto& { return p.torques.joint_damping; }));
   t.push_back(Real(

@@ -42,6 +42,7 @@ enum class GainScaling {
   kRate,              // x w
   kRateSquared,       // x w^2
   kLegDamping,        // x L w
+  kInertiaSquared,    // x I^2
 };
 
 struct PresetField {

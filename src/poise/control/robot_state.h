@@ -4,6 +4,7 @@
 // Frames: W world (z up, gravity along -z), B floating base, C_i contact frame i (origin at
 // the sole centre, z the sole normal). Wrenches are (force; moment), SI units.
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -33,8 +34,26 @@ struct RobotInfo {
   Eigen::VectorXd gear;                    // (nu) joint torque = gear * ctrl
   Eigen::VectorXd ctrl_min, ctrl_max;      // (nu) actuator control range (ctrl units)
   Eigen::VectorXd q_home;                  // (nu) joint positions of the standing keyframe
+  // (nu) each actuated joint's own joint-space inertia M_jj at the keyframe, kg m^2, and
+  // the control period, s (one tick per physics step): the joint damping and the settle
+  // gains are capped per joint so that a light joint (a 50 g wrist) stays stable under
+  // explicit integration (unstable past damping x timestep / M_jj = 2). Empty / 0: no cap.
+  Eigen::VectorXd joint_inertia;
+  double timestep = 0;
   std::vector<ContactInfo> contacts;       // (m) foot contacts
 };
+
+// A joint damping (N m s/rad) or stiffness (N m/rad) for actuated joint k, capped at a
+// quarter of what explicit integration tolerates on that joint alone: damping x dt / M_jj
+// <= 0.5, stiffness x dt^2 / M_jj <= 0.25 (w dt <= 0.5). Heavier joints keep the gain.
+inline double StableDamping(const RobotInfo& info, int k, double damping) {
+  if (info.joint_inertia.size() == 0 || !(info.timestep > 0)) return damping;
+  return std::min(damping, 0.5 * info.joint_inertia(k) / info.timestep);
+}
+inline double StableStiffness(const RobotInfo& info, int k, double stiffness) {
+  if (info.joint_inertia.size() == 0 || !(info.timestep > 0)) return stiffness;
+  return std::min(stiffness, 0.25 * info.joint_inertia(k) / (info.timestep * info.timestep));
+}
 
 // One contact at one tick.
 struct ContactState {

@@ -24,7 +24,8 @@ inline const char* ToString(TorqueMapping t) {
 // Step 3's method and gains.
 struct TorqueMappingParams {
   TorqueMapping method = TorqueMapping::kJacobianTranspose;
-  // joint velocity damping added to the torques, N m s/rad (0 = none, as the report)
+  // joint velocity damping added to the torques, N m s/rad (0 = none, as the report),
+  // capped per joint by StableDamping (robot_state.h)
   double joint_damping = 0;
   InverseDynamicsGains inverse_dynamics;  // used by kInverseDynamics only
 };

@@ -203,6 +203,17 @@ double GeomFriction(const mjModel* m, int g) {
   return mu >= 0 ? mu : m->geom_friction[3 * g];
 }
 
+Eigen::Vector3d BaseHeading(const mjData* d, int base_body) {
+  const Eigen::Matrix3d R = Eigen::Map<const RowMajor3d>(d->xmat + 9 * base_body);
+  // below this horizontal length the axis is taken as vertical
+  constexpr double kMinHorizontal = 0.1;
+  Eigen::Vector3d x(R(0, 0), R(1, 0), 0.0);
+  if (x.norm() >= kMinHorizontal) return x.normalized();
+  const Eigen::Vector3d y(R(0, 1), R(1, 1), 0.0);
+  if (y.norm() >= kMinHorizontal) return Eigen::Vector3d(y.y(), -y.x(), 0.0).normalized();
+  return Eigen::Vector3d::UnitX();
+}
+
 double LowestCollisionPoint(const mjModel* m, const mjData* d) {
   std::vector<Eigen::Vector3d> points;
   for (int g = 0; g < m->ngeom; ++g) {

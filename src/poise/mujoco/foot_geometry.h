@@ -42,6 +42,12 @@ bool IsCollisionGeom(const mjModel* m, int g);
 // geom's own.
 double GeomFriction(const mjModel* m, int g);
 
+// The robot's forward direction on the ground at d: the base body's x axis projected onto
+// the horizontal plane (a base frame that is not z-up, such as y-up, still has x forward
+// in the common conventions); when that axis is (nearly) vertical, its y axis turned by -90
+// degrees about W's z. A unit vector in W with zero z.
+Eigen::Vector3d BaseHeading(const mjData* d, int base_body);
+
 // The height in W of the lowest point of the robot's collision geoms (those of bodies
 // other than the world), at d.
 double LowestCollisionPoint(const mjModel* m, const mjData* d);

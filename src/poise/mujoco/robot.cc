@@ -141,7 +141,6 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
   actuator_ids_ = ids;
 
   // contacts: sites or bodies on feet with collision geometry
-  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_WB(data->xmat + 9 * base_body_);
   foot_of_body_.assign(m->nbody, -1);
   for (size_t i = 0; i < config_.contacts.size(); ++i) {
     const config::ContactConfig& cc = config_.contacts[i];
@@ -194,7 +193,7 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
         width = sole.width;
       }
     } else {
-      const SoleGeometry sole = DeriveSole(m, data.get(), foot, R_WB.col(0));
+      const SoleGeometry sole = DeriveSole(m, data.get(), foot, BaseHeading(data.get(), base_body_));
       p_FC_.push_back(sole.p_FC);
       R_FC_.push_back(sole.R_FC);
       if (!cc.sole) {
@@ -236,6 +235,16 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
 
   // the model's size, which the qp preset's default gains are derived from
   scale_ = MeasureScale(data.get());
+  // each joint's own inertia and the period, for the per-joint gain caps
+  {
+    Eigen::MatrixXd M(m->nv, m->nv);
+    mj_fullM(m, M.data(), data->qM);
+    info_.joint_inertia.resize(info_.nu);
+    for (int k = 0; k < info_.nu; ++k) {
+      info_.joint_inertia(k) = M(info_.actuated_dof[k], info_.actuated_dof[k]);
+    }
+    info_.timestep = m->opt.timestep;
+  }
 }
 
 control::ModelScale Robot::MeasureScale(mjData* d) const {

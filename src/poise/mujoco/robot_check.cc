@@ -444,12 +444,10 @@ std::string InitialConfig(const std::string& model_path, const std::string& mode
     break;
   }
   if (second.body < 0) throw std::runtime_error(model_path + ": found no second foot");
-  // the left foot is on the base's +y side
-  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R_WB(d->xmat + 9 * base);
+  // the left foot is on the left of the robot's heading
+  const Eigen::Vector3d left_W = Eigen::Vector3d::UnitZ().cross(BaseHeading(d, base));
   const Eigen::Vector3d x_WB(d->xpos + 3 * base);
-  const auto side = [&](int b) {
-    return (R_WB.transpose() * (Eigen::Vector3d(d->xpos + 3 * b) - x_WB)).y();
-  };
+  const auto side = [&](int b) { return left_W.dot(Eigen::Vector3d(d->xpos + 3 * b) - x_WB); };
   const int left = side(first.body) > side(second.body) ? first.body : second.body;
   const int right = left == first.body ? second.body : first.body;
 

@@ -63,6 +63,10 @@ void Runner::Reset() {
   options_.pushes.resize(disturbances_.pushes().size());
   // the keyframe, on the (possibly tilted) floor
   robot_.ResetToKeyframe(data_.get(), model());
+  {
+    const double* xq = data_->xquat + 4 * robot_.base_body();
+    keyframe_base_ = Eigen::Quaterniond(xq[0], xq[1], xq[2], xq[3]).normalized();
+  }
   PlaceOnFloor(robot_, options_.faults, model(), data_.get());
   sensors_.Reset();
   targets_captured_ = false;
@@ -98,7 +102,9 @@ MetricsTracker::Tick Runner::TrueTick() {
                     : Eigen::Vector3d::Zero();
   t.tilt_from_target_deg =
       targets_captured_ ? RadToDeg(q.normalized().angularDistance(true_base_target_.normalized())) : 0.0;
-  t.tilt_from_vertical_deg = RadToDeg(math::TiltAngle(q));
+  // the tilt of the base's keyframe up axis, not of its own z axis: a model's base frame
+  // need not be z-up (the product is exact for an identity keyframe orientation)
+  t.tilt_from_vertical_deg = RadToDeg(math::TiltAngle(q * keyframe_base_.conjugate()));
   t.base_height = d->xpos[3 * base + 2];
   for (size_t i = 0; i < robot_.contact_sites().size(); ++i) {
     contact_positions_[i] = robot_.ContactPosition(d, static_cast<int>(i));

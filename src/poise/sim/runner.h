@@ -116,6 +116,8 @@ class Runner {
   bool targets_captured_ = false;
   Eigen::Vector3d true_com_target_ = Eigen::Vector3d::Zero();
   Eigen::Quaterniond true_base_target_ = Eigen::Quaterniond::Identity();
+  // the base's orientation in the standing keyframe: the tilt of the fall test is from it
+  Eigen::Quaterniond keyframe_base_ = Eigen::Quaterniond::Identity();
   std::vector<Eigen::Vector3d> contact_positions_;  // (m) for the metrics
   MetricsTracker metrics_;
 };
