@@ -325,6 +325,13 @@ def long_arms(root, out_dir):
     set_stand_key(root, [0, 0, stand_height()], joints={"l_elbow": -0.3, "r_elbow": -0.3})
 
 
+def arms_no_ankle_roll(root, out_dir):
+    """5-joint legs and two light 7-joint arms: a humanoid whose feet cannot roll, where
+    a controller may try to make up the missing ankle roll with the arms."""
+    no_ankle_roll(root, out_dir)
+    long_arms(root, out_dir)
+
+
 def heavy_torso(root, out_dir):
     """Torso 3x Dodo's (4.8 kg of 7.2 kg) with its COM 5 cm higher: a battery or payload
     on top (a robot whose mass sits high in the trunk)."""
@@ -479,6 +486,8 @@ VARIANTS = [
     ("capsule_feet", "feet from several primitives, one slightly misaligned (URDF exports)",
      capsule_feet),
     ("long_arms", "humanoids: two 7-joint arms with light distal links", long_arms),
+    ("arms_no_ankle_roll", "humanoids with 5-joint legs (no ankle roll) and light 7-joint arms",
+     arms_no_ankle_roll),
     ("heavy_torso", "mass concentrated high in the trunk (payload, big battery)", heavy_torso),
     ("long_legs", "tall robots: legs twice as long, high COM", long_legs),
     ("springs", "passive joint springs and an unactuated (passive) leg joint", springs),

@@ -15,3 +15,5 @@ poise_test(runner_parts_test SOURCES sensor_model_test.cc disturbances_test.cc D
            LABELS sim)
 # replaces the global allocation functions, so it gets an executable of its own
 poise_test(runner_alloc_test SOURCES runner_alloc_test.cc DEPS poise::sim LABELS sim)
+# the robot classes of scripts/make_variants.py, generated at test time
+poise_test(variants_test SOURCES variants_test.cc DEPS poise::sim LABELS sim)
