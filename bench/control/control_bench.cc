@@ -1,9 +1,17 @@
-// The control step on Dodo next to one MuJoCo step: state extraction, the controller's
-// three steps per preset, and mj_step, measured in quiet stance.
+// The control step next to one MuJoCo step, measured in quiet stance: on Dodo the state
+// extraction, the controller's three steps per preset, the whole step and mj_step; on
+// every shared robot found (../shared/robots, or POISE_SHARED) the whole step of `qp` and
+// mj_step, so the ratio is read per robot (ControlStep/<robot> over MjStep/<robot>).
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "poise/mujoco/robot.h"
 #include "poise/sim/robot_presets.h"
@@ -54,26 +62,34 @@ BENCHMARK_CAPTURE(BM_ControlCompute, qp, std::string("qp"));
 BENCHMARK_CAPTURE(BM_ControlCompute, report_qp, std::string("report-qp"));
 BENCHMARK_CAPTURE(BM_ControlCompute, report_pinv, std::string("report-pinv"));
 
+// A robot's runner settled and balanced for a second with qp.
+poise::sim::Runner SettledRunner(const poise::mujoco::Robot& robot) {
+  poise::sim::RunOptions options;
+  options.duration = 1.0;
+  poise::sim::Runner runner(robot, poise::sim::FindPreset(robot, "qp"), options);
+  runner.Run();
+  return runner;
+}
+
 // Whole control step as the runner does it: extract state + compute.
-void BM_ControlStep(benchmark::State& st) {
-  poise::sim::Runner runner = SettledRunner("qp");
+void BM_ControlStep(benchmark::State& st, const poise::mujoco::Robot* robot) {
+  poise::sim::Runner runner = SettledRunner(*robot);
   poise::control::RobotState s;
-  s.Resize(Dodo().info());
+  s.Resize(robot->info());
   poise::control::BalanceController& c = runner.controller();
   poise::control::Command cmd = c.MakeCommand();
   for (auto _ : st) {
-    Dodo().ExtractState(runner.mutable_data(), &s);
+    robot->ExtractState(runner.mutable_data(), &s);
     c.Compute(s, &cmd);
     benchmark::DoNotOptimize(cmd.ctrl.data());
   }
 }
-BENCHMARK(BM_ControlStep);
 
-// One physics step of Dodo standing (the controller's last torques held fixed; the state
-// is restored every 100 steps so the robot never drifts far from stance).
-void BM_MjStep(benchmark::State& st) {
-  poise::sim::Runner runner = SettledRunner("qp");
-  const mjModel* m = Dodo().model();
+// One physics step of the robot standing (the controller's last torques held fixed; the
+// state is restored every 100 steps so the robot never drifts far from stance).
+void BM_MjStep(benchmark::State& st, const poise::mujoco::Robot* robot) {
+  poise::sim::Runner runner = SettledRunner(*robot);
+  const mjModel* m = robot->model();
   mjData* d = runner.mutable_data();
   mjData* saved = mj_copyData(nullptr, m, d);
   int n = 0;
@@ -88,8 +104,34 @@ void BM_MjStep(benchmark::State& st) {
   }
   mj_deleteData(saved);
 }
-BENCHMARK(BM_MjStep);
+
+// Dodo, then each shared robot whose config is in models/ and whose model is present.
+std::vector<std::pair<std::string, const poise::mujoco::Robot*>> Robots() {
+  static std::vector<std::unique_ptr<poise::mujoco::Robot>> owned;
+  std::vector<std::pair<std::string, const poise::mujoco::Robot*>> robots = {{"dodo", &Dodo()}};
+  const char* env = std::getenv("POISE_SHARED");
+  const std::string shared =
+      env && *env ? std::string(env) : std::string(POISE_SOURCE_DIR) + "/../shared";
+  for (const char* name : {"booster_t1", "berkeley_humanoid", "unitree_g1", "robotis_op3",
+                           "pal_talos", "apptronik_apollo"}) {
+    if (!std::filesystem::exists(shared + "/robots/" + name)) continue;
+    owned.push_back(std::make_unique<poise::mujoco::Robot>(poise::config::LoadRobotConfig(
+        std::string(POISE_SOURCE_DIR) + "/models/" + name + "/" + name + ".yaml")));
+    robots.emplace_back(name, owned.back().get());
+  }
+  return robots;
+}
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  for (const auto& [name, robot] : Robots()) {
+    benchmark::RegisterBenchmark(("BM_ControlStep/" + name).c_str(), BM_ControlStep, robot);
+    benchmark::RegisterBenchmark(("BM_MjStep/" + name).c_str(), BM_MjStep, robot);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

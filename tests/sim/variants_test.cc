@@ -105,6 +105,24 @@ TEST_P(Variant, ChecksStandsAndRecoversFromPushes) {
   }
 }
 
+// The class not yet in the list above: robot check says which feet are meshes and why
+// that matters.
+TEST(MeshFeet, RobotCheckNamesEachMeshFoot) {
+  const mujoco::RobotReport report = mujoco::CheckRobot(InitConfig("mesh_feet"));
+  EXPECT_TRUE(report.problems.empty());
+  int named = 0;
+  for (const mujoco::Finding& n : report.notes) {
+    if (n.item != mujoco::CheckItem::kMeshSole) continue;
+    EXPECT_TRUE(n.subject == "left" || n.subject == "right") << n.subject;
+    EXPECT_NE(n.message.find("box"), std::string::npos) << n.message;
+    ++named;
+  }
+  EXPECT_EQ(named, 2);
+  // and Dodo's box feet get no such note
+  const mujoco::RobotReport dodo = mujoco::CheckRobot(InitConfig("dodo"));
+  for (const mujoco::Finding& n : dodo.notes) EXPECT_NE(n.item, mujoco::CheckItem::kMeshSole);
+}
+
 INSTANTIATE_TEST_SUITE_P(Generated, Variant, ::testing::ValuesIn(VariantNames()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 

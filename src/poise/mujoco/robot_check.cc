@@ -96,6 +96,7 @@ const char* ToString(CheckItem item) {
     case CheckItem::kOtherConstraints: return "other constraints";
     case CheckItem::kSprings: return "springs";
     case CheckItem::kDryFriction: return "dry friction";
+    case CheckItem::kMeshSole: return "mesh sole";
     case CheckItem::kFootOffFloor: return "foot off the floor";
     case CheckItem::kSoleTilted: return "sole tilted";
     case CheckItem::kComOutsidePolygon: return "COM outside the support polygon";
@@ -288,6 +289,28 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
                            Fmt(friction_max) + " N m, at " + friction_worst +
                            "), which poise does not model: it resists every motion, the "
                            "recovery from a push included"});
+  }
+  // mesh feet: MuJoCo's mesh-plane collision gives a contact at each of a few vertices
+  // below the floor, so a flat mesh sole rests on about three points that change as the
+  // load moves: the foot rocks between them and creeps at rest
+  for (size_t i = 0; i < robot.foot_bodies().size(); ++i) {
+    std::string meshes;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_type[g] != mjGEOM_MESH || !IsCollisionGeom(m, g) ||
+          !InSubtree(m, m->geom_bodyid[g], robot.foot_bodies()[i])) {
+        continue;
+      }
+      const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+      meshes += (meshes.empty() ? "'" : ", '") + std::string(name ? name : "#" + std::to_string(g)) + "'";
+    }
+    if (meshes.empty()) continue;
+    const std::string foot = config.contacts[i].name;
+    r.notes.push_back({CheckItem::kMeshSole, foot,
+                       "foot " + foot + ": its collision geometry includes the mesh " + meshes +
+                           "; MuJoCo finds only a few contact points between a mesh and the "
+                           "floor, so the foot rests on about three that change as the load "
+                           "moves, and may rock and slide a few mm while standing: a box "
+                           "collision geom under the mesh gives the sole four corners"});
   }
   if (!springs.empty()) {
     std::ostringstream& sprung = line("joints with springs (" + std::to_string(springs.size()) + ")");

@@ -18,6 +18,7 @@ enum class CheckItem {
   kOtherConstraints,   // equality constraints away from the legs
   kSprings,            // joints with passive springs
   kDryFriction,        // joints with dry friction (frictionloss), which poise does not model
+  kMeshSole,           // a foot whose collision geometry includes a mesh: few contact points
   kFootOffFloor,       // a foot above the floor at the keyframe
   kSoleTilted,         // a sole tilted from the floor at the keyframe
   kComOutsidePolygon,  // the COM's ground projection outside the support polygon
