@@ -28,6 +28,7 @@ packages=(
   libpng-dev                      # screenshots and PNG frames
   ffmpeg                          # poise record's MP4 (and ffprobe, used by the tests)
   xvfb xauth                      # a virtual X server: the viewer's tests (xvfb-run)
+  python3                         # scripts/make_variants.py (standard library only), the variants test
 )
 
 missing=()
