@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -130,6 +131,40 @@ void ExpectInitLoadsAndChecks(const std::string& model, const std::string& name)
   const std::string path = testing::WriteTempFile(name + "_init.yaml", yaml);
   const RobotReport r = CheckRobot(config::LoadRobotConfig(path));
   EXPECT_TRUE(r.problems.empty()) << yaml << Problems(r);
+}
+
+// A sole made of two cylinders along the foot, one of them turned 1.6 rad instead of pi/2
+// (its ends 2.2 mm above and below the other's bottom line), as exports from URDF give: the
+// sole is derived from both (the height tolerance is 2% of the foot's 0.15 m, 3 mm), not
+// from the low end alone (a line: refused).
+TEST(RobotCheck, ASoleOfTwoCylindersOneMisalignedIsDerivedWhole) {
+  std::string xml = testing::ReadTextFile(testing::SourcePath("models/dodo/dodo.xml"));
+  xml = Replace(xml,
+                "<geom name=\"l_sole_geom\" class=\"collider\" type=\"box\" size=\"0.075 0.0375 0.004\"\n"
+                "                        pos=\"0.01 0 -0.031\" mass=\"0.10\" material=\"foot\"/>",
+                "<geom name=\"l_sole_a\" class=\"collider\" type=\"cylinder\" size=\"0.008 0.075\" "
+                "pos=\"0.01 0.028 -0.027\" euler=\"0 1.5708 0\" mass=\"0.05\"/>"
+                "<geom name=\"l_sole_b\" class=\"collider\" type=\"cylinder\" size=\"0.008 0.075\" "
+                "pos=\"0.01 -0.028 -0.027\" euler=\"0 1.6 0\" mass=\"0.05\"/>");
+  const std::string model = testing::WriteTempFile("cylinder_sole.xml", xml);
+  std::string yaml = testing::ReadTextFile(testing::DodoConfig());
+  yaml = Replace(yaml, "model: dodo.xml", "model: " + model);
+  yaml = Replace(yaml, "site: l_sole, sole: [0.150, 0.075]", "body: l_foot");
+  const RobotReport r =
+      CheckRobot(config::LoadRobotConfig(testing::WriteTempFile("cylinder_sole.yaml", yaml)));
+  EXPECT_FALSE(r.HasProblem(CheckItem::kFootNotAnArea)) << Problems(r);
+  const std::string text = Text(r);
+  const size_t at = text.find("contact left: body l_foot");
+  ASSERT_NE(at, std::string::npos) << text;
+  const size_t sole = text.find(" sole ", at);
+  ASSERT_NE(sole, std::string::npos) << text;
+  double length = 0, width = 0;
+  ASSERT_EQ(std::sscanf(text.c_str() + sole, " sole %lf x %lf", &length, &width), 2) << text;
+  // the straight cylinder's length (0.15 m), both cylinders' spread across (0.056 m between
+  // their axes, plus the rim points near each bottom line)
+  EXPECT_NEAR(length, 0.15, 0.005) << text;
+  EXPECT_GT(width, 0.05) << text;
+  EXPECT_LT(width, 0.075) << text;
 }
 
 TEST(RobotInit, DodoConfigLoadsAndChecks) {

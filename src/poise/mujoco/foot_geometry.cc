@@ -11,9 +11,18 @@ namespace poise::mujoco {
 
 namespace {
 
-// Support points within this height of the lowest one belong to the sole, m: the spread of
-// a flat sole's points is rounding; a rounded heel or a toe clearly above it is excluded.
-constexpr double kSoleTolerance = 0.002;
+// Support points within this height of the lowest one belong to the sole: 2 mm, or 2% of
+// the foot's extent along the sole if more (a flat sole of several geoms, one of them
+// misaligned by 0.01 rad, spreads by 2 mm over 0.2 m); a rounded heel or a toe clearly
+// above it is excluded.
+constexpr double kSoleTolerance = 0.002;       // m
+constexpr double kSoleToleranceShare = 0.02;   // of the foot's extent
+
+// The sole's height tolerance for support points whose horizontal extent (in the sole
+// frame's x and y) spans lo..hi.
+double SoleTolerance(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  return std::max(kSoleTolerance, kSoleToleranceShare * (hi - lo).maxCoeff());
+}
 // Rim points sampled per cylinder end.
 constexpr int kRimPoints = 16;
 
@@ -136,12 +145,20 @@ SoleGeometry DeriveSole(const mjModel* m, const mjData* d, int foot_body,
   R_WC.col(1) = R_WC.col(2).cross(R_WC.col(0));
   // the lowest points along the normal, and their bounding rectangle
   double h_min = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& p : f.points) h_min = std::min(h_min, R_WC.col(2).dot(p));
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;
+  for (const Eigen::Vector3d& p : f.points) {
+    h_min = std::min(h_min, R_WC.col(2).dot(p));
+    const Eigen::Vector2d xy(R_WC.col(0).dot(p), R_WC.col(1).dot(p));
+    lo = lo.cwiseMin(xy);
+    hi = hi.cwiseMax(xy);
+  }
+  const double tolerance = SoleTolerance(lo, hi);
+  lo.setConstant(std::numeric_limits<double>::infinity());
+  hi = -lo;
   double z_min = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& p : f.points) {
-    if (R_WC.col(2).dot(p) > h_min + kSoleTolerance) continue;
+    if (R_WC.col(2).dot(p) > h_min + tolerance) continue;
     const Eigen::Vector2d xy(R_WC.col(0).dot(p), R_WC.col(1).dot(p));
     lo = lo.cwiseMin(xy);
     hi = hi.cwiseMax(xy);
@@ -167,11 +184,19 @@ SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
   const Eigen::Matrix3d R_WF = Eigen::Map<const RowMajor3d>(d->xmat + 9 * foot_body);
   const Eigen::Vector3d x_WF = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * foot_body);
   double h_min = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& p : f.points) h_min = std::min(h_min, R_WC.col(2).dot(p - p_WC));
   Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector3d& p : f.points) {
+    h_min = std::min(h_min, R_WC.col(2).dot(p - p_WC));
+    const Eigen::Vector2d xy(R_WC.col(0).dot(p - p_WC), R_WC.col(1).dot(p - p_WC));
+    lo = lo.cwiseMin(xy);
+    hi = hi.cwiseMax(xy);
+  }
+  const double tolerance = SoleTolerance(lo, hi);
+  lo.setZero();
+  hi.setZero();
   double z_min = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& p : f.points) {
-    if (R_WC.col(2).dot(p - p_WC) > h_min + kSoleTolerance) continue;
+    if (R_WC.col(2).dot(p - p_WC) > h_min + tolerance) continue;
     const Eigen::Vector2d xy(R_WC.col(0).dot(p - p_WC), R_WC.col(1).dot(p - p_WC));
     lo = lo.cwiseMin(xy);
     hi = hi.cwiseMax(xy);
@@ -185,6 +210,17 @@ SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
   s.lowest_z = z_min;
   s.tilt_deg = std::acos(std::clamp(R_WC(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
   return s;
+}
+
+std::string FootCollisionGeoms(const mjModel* m, int foot_body) {
+  std::string names;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!Collides(m, g) || !InSubtree(m, m->geom_bodyid[g], foot_body)) continue;
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    names += (names.empty() ? "'" : ", '") +
+             (name && *name ? std::string(name) : "#" + std::to_string(g)) + "'";
+  }
+  return names;
 }
 
 bool IsCollisionGeom(const mjModel* m, int g) {

@@ -3,6 +3,8 @@
 // poise uses when a robot config names a foot body instead of a site, or leaves out the
 // sole size.
 
+#include <string>
+
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
@@ -22,9 +24,9 @@ struct SoleGeometry {
 // points at d (boxes: corners; spheres, capsules: their lowest points; cylinders: rim
 // points; meshes: vertices). The sole normal is the axis of the reference frame nearest
 // to W's z at d, where the reference is the lowest geom's frame if it is a box and the
-// foot body's frame otherwise. The support points within 2 mm of the lowest along that
-// normal form the sole; its bounding rectangle, with x the axis nearest to heading (a
-// unit vector in W, normally the base's x axis), gives the frame (origin at the
+// foot body's frame otherwise. The support points within 2 mm (or 2% of the foot's extent,
+// if more) of the lowest along that normal form the sole; its bounding rectangle, with x
+// the axis nearest to heading (a horizontal unit vector in W, BaseHeading), gives the frame (origin at the
 // rectangle's centre, on the sole plane) and the size. d must have current kinematics.
 // Returns points = 0 when the foot has no collision geometry.
 SoleGeometry DeriveSole(const mjModel* m, const mjData* d, int foot_body,
@@ -35,6 +37,10 @@ SoleGeometry DeriveSole(const mjModel* m, const mjData* d, int foot_body,
 // rectangle lies inside the sole.
 SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
                              const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC);
+
+// The names of the collision geoms in the foot body's subtree ('#id' when unnamed), in
+// model order, as one quoted, comma-separated list.
+std::string FootCollisionGeoms(const mjModel* m, int foot_body);
 
 // Whether geom g collides: contype or conaffinity set, or named in an explicit <pair>.
 bool IsCollisionGeom(const mjModel* m, int g);

@@ -204,8 +204,11 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
     if (length <= 0 || width <= 0) {
       throw FootNotAnArea(config_.config_path + ": " + key.substr(0, key.rfind('.')) +
                           ".sole: the sole derived from the collision geoms of " + element +
-                          " is " + std::to_string(length) + " x " + std::to_string(width) +
-                          " m: not an area (a point or line foot); give sole: [length, width]");
+                          " (" + FootCollisionGeoms(m, foot) + ") is " + std::to_string(length) +
+                          " x " + std::to_string(width) +
+                          " m: not an area (a point or line foot); give sole: [length, width] "
+                          "with a site at the sole centre, or add a box collision geom as the "
+                          "sole");
     }
     contact_sites_.push_back(site);
     foot_bodies_.push_back(foot);
