@@ -45,10 +45,10 @@ struct DistributionParams {
   // actuator's range (rows of the QP), rather than clamping downstream
   bool torque_limits = false;
   // QP distributions with inverse dynamics: weight w of the accelerations the wrenches
-  // imply, w/2 |vdot(F) - vdot_ref|^2 with vdot_ref the posture reference, and of the
-  // equations of motion they would leave unmet (inverse_dynamics.h): the QP then plans only
-  // wrenches the robot's joints can deliver, at the smallest cost in accelerations (N^2 s^4;
-  // none: the plan ignores the accelerations)
+  // imply, w/2 |vdot(F)|^2 with the loaded feet held by the ground, and of the equations of
+  // motion they would leave unmet (inverse_dynamics.h, TorqueMap::K and k): the QP then
+  // plans only wrenches the robot's joints can deliver, at the smallest cost in
+  // accelerations (N^2 s^4; none: the plan ignores the accelerations)
   std::optional<double> acceleration_weight;
   // friction: a fixed coefficient (the report's mu = 0.1), or, when none, the model's
   // coefficient times friction_margin

@@ -212,10 +212,11 @@ SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
   return s;
 }
 
-std::string FootCollisionGeoms(const mjModel* m, int foot_body) {
+std::string FootCollisionGeoms(const mjModel* m, int foot_body, int geom_type) {
   std::string names;
   for (int g = 0; g < m->ngeom; ++g) {
     if (!Collides(m, g) || !InSubtree(m, m->geom_bodyid[g], foot_body)) continue;
+    if (geom_type >= 0 && m->geom_type[g] != geom_type) continue;
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
     names += (names.empty() ? "'" : ", '") +
              (name && *name ? std::string(name) : "#" + std::to_string(g)) + "'";

@@ -39,8 +39,9 @@ SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
                              const Eigen::Vector3d& p_WC, const Eigen::Matrix3d& R_WC);
 
 // The names of the collision geoms in the foot body's subtree ('#id' when unnamed), in
-// model order, as one quoted, comma-separated list.
-std::string FootCollisionGeoms(const mjModel* m, int foot_body);
+// model order, as one quoted, comma-separated list; only those of type geom_type (an
+// mjtGeom) when it is not -1. Empty when there are none.
+std::string FootCollisionGeoms(const mjModel* m, int foot_body, int geom_type = -1);
 
 // Whether geom g collides: contype or conaffinity set, or named in an explicit <pair>.
 bool IsCollisionGeom(const mjModel* m, int g);

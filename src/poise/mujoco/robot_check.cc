@@ -294,15 +294,7 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   // below the floor, so a flat mesh sole rests on about three points that change as the
   // load moves: the foot rocks between them and creeps at rest
   for (size_t i = 0; i < robot.foot_bodies().size(); ++i) {
-    std::string meshes;
-    for (int g = 0; g < m->ngeom; ++g) {
-      if (m->geom_type[g] != mjGEOM_MESH || !IsCollisionGeom(m, g) ||
-          !InSubtree(m, m->geom_bodyid[g], robot.foot_bodies()[i])) {
-        continue;
-      }
-      const char* name = mj_id2name(m, mjOBJ_GEOM, g);
-      meshes += (meshes.empty() ? "'" : ", '") + std::string(name ? name : "#" + std::to_string(g)) + "'";
-    }
+    const std::string meshes = FootCollisionGeoms(m, robot.foot_bodies()[i], mjGEOM_MESH);
     if (meshes.empty()) continue;
     const std::string foot = config.contacts[i].name;
     r.notes.push_back({CheckItem::kMeshSole, foot,
