@@ -14,8 +14,8 @@
 namespace poise::control {
 namespace {
 
-// The solve regularises A A^T by 1e-10 of its mean diagonal, and the biped's entries are
-// O(1)-O(100): the equations hold to ~1e-8 of the right-hand side's scale.
+// Double support on the biped is square (an LU solve, exact to rounding), and its entries
+// are O(1)-O(100): the equations hold to ~1e-8 of the right-hand side's scale.
 constexpr double kEquationRelTol = 1e-7;
 
 class InverseDynamicsTest : public ::testing::Test {
@@ -53,12 +53,10 @@ TEST_F(InverseDynamicsTest, TorquesSatisfyTheDynamicsWithTheFeetHeld) {
   id.Compute(preset_.torques.inverse_dynamics, preset_.torques.joint_damping, state_, wrenches_, &tau);
   const Eigen::VectorXd& vdot = id.accelerations();
   const double scale = state_.h.norm() + wrenches_.norm();
-  // the free base is not actuated: its rows of tau (the residual) vanish
-  EXPECT_LT(tau.head<6>().norm(), kEquationRelTol * scale) << tau.head<6>().transpose();
-  // the actuated rows are what the dynamics need, exactly (tau is built from them)
-  Eigen::VectorXd actuated = tau;
-  actuated.head<6>().setZero();
-  EXPECT_LT(DynamicsResidual(vdot, actuated, wrenches_).norm(), kEquationRelTol * scale);
+  // the free base is not actuated: tau is zero there, and the accelerations meet the base's
+  // equations; the actuated rows are what the dynamics need (tau is built from them)
+  EXPECT_EQ(tau.head<6>().norm(), 0.0);
+  EXPECT_LT(DynamicsResidual(vdot, tau, wrenches_).norm(), kEquationRelTol * scale);
   // each held foot accelerates by -kd times its velocity (first tick: no Jdot v term)
   for (int c = 0; c < 2; ++c) {
     const Vector6d v = state_.contacts[c].J_WC * state_.v;
@@ -116,7 +114,7 @@ TEST_F(InverseDynamicsTest, OneFootFollowsThePostureReferenceInTheNullSpace) {
   // of its equilibrated rows (sigma_min^2 > 0.01 on Dodo's legs)
   const double tol = 100 * kInverseDynamicsRegularisation * scale;
   EXPECT_LT((N.transpose() * (vdot - vdot_ref)).norm(), tol);
-  EXPECT_LT(tau.head<6>().norm(), tol);
+  EXPECT_LT(DynamicsResidual(vdot, tau, wrenches_).head<6>().norm(), tol);
   // and the free leg does move towards the posture: not the zero solution
   EXPECT_GT((N.transpose() * vdot).norm(), 0.1 * (N.transpose() * vdot_ref).norm());
 }
@@ -145,7 +143,8 @@ TEST_F(InverseDynamicsTest, SwingFootFollowsItsReferenceWithoutLoad) {
   const double scale = state_.h.norm() + wrenches_.norm() + expected.norm();
   EXPECT_LT((a - expected).norm(), kEquationRelTol * scale) << a.transpose();
   EXPECT_EQ(id.T().middleCols<6>(6).norm(), 0.0);
-  EXPECT_LT(tau.head<6>().norm(), kEquationRelTol * scale);
+  EXPECT_LT(DynamicsResidual(id.accelerations(), tau, wrenches_).head<6>().norm(),
+            kEquationRelTol * scale);
   // and without swing the same foot has no rows: the posture term decides (test above)
   id.SetFootReference(1, FootReference{});
   id.Compute(preset_.torques.inverse_dynamics, preset_.torques.joint_damping, state_, wrenches_, &tau);

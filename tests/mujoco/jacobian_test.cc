@@ -128,6 +128,29 @@ TEST(Jacobian, DerivedContactFramesMatchCentralDifferences) {
   ExpectJacobiansMatchCentralDifferences(DodoByBodyConfig());
 }
 
+// The COM Jacobian is read from the free joint's rows of the mass matrix, less the joint's
+// armature: with armature on the free joint it must still match the differences.
+TEST(Jacobian, ComJacobianIgnoresTheFreeJointsArmature) {
+  std::ifstream in(testing::SourcePath("models/dodo/dodo.xml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  const std::string from = "<freejoint name=\"root\"/>";
+  ASSERT_NE(xml.find(from), std::string::npos);
+  xml.replace(xml.find(from), from.size(), "<joint name=\"root\" type=\"free\" armature=\"0.7\"/>");
+  const std::string model = testing::WriteTempFile("dodo_free_armature.xml", xml);
+  std::ifstream cin(testing::DodoConfig());
+  std::stringstream ctext;
+  ctext << cin.rdbuf();
+  std::string config = ctext.str();
+  const std::string line = "model: dodo.xml";
+  ASSERT_NE(config.find(line), std::string::npos);
+  config.replace(config.find(line), line.size(), "model: " + model);
+  const std::string path = testing::WriteTempFile("dodo_free_armature.yaml", config);
+  ASSERT_EQ(Robot(config::LoadRobotConfig(path)).model()->dof_armature[0], 0.7);
+  ExpectJacobiansMatchCentralDifferences(path);
+}
+
 TEST(Jacobian, StateVelocitiesAreJacobianTimesQvel) {
   Fixture f;
   const mjModel* m = f.robot.model();

@@ -19,6 +19,7 @@ InverseDynamics::InverseDynamics(const RobotInfo& info) : nv_(info.nv), q_home_(
   }
   joint_of_dof_.assign(nv_, -1);
   for (int k = 0; k < info.nu; ++k) joint_of_dof_[info.actuated_dof[k]] = k;
+  actuated_.assign(info.actuated_dof.begin(), info.actuated_dof.end());
   for (int i = 0; i < nv_; ++i) {
     if (joint_of_dof_[i] < 0) unactuated_.push_back(i);
   }
@@ -33,7 +34,10 @@ InverseDynamics::InverseDynamics(const RobotInfo& info) : nv_(info.nv), q_home_(
   vdot0_.setZero(nv_);
   vdot_.setZero(nv_);
   JU_.setZero(nU, 6 * m);
-  MAtX_.setZero(nv_, nU);
+  Ma_.setZero(info.nu, nv_);
+  MAtX_.setZero(info.nu, nU);
+  ta_.setZero(info.nu);
+  Ta_.setZero(info.nu, 6 * m);
   uF_.setZero(nU);
   AtX_ = &work_[0].AtX;
   T_.setZero(nv_, 6 * m);
@@ -61,6 +65,7 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
                               const RobotState& state) {
   const int m = static_cast<int>(state.contacts.size());
   const int nU = static_cast<int>(unactuated_.size());
+  const int nu = static_cast<int>(actuated_.size());
   int k = 0;
   for (int c = 0; c < m; ++c) k += (state.contacts[c].active || feet_[c].swing) ? 1 : 0;
   Workspace& w = work_[k];
@@ -122,20 +127,18 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
   // a kind, rows keep their proportions: a light passive finger's row stays light). E
   // carries the unactuated rows' scale (b(F) scales with them), so the solution of the
   // square case is unchanged.
-  double largest_u = 0, largest_c = 0;
-  for (int r = 0; r < w.A.rows(); ++r) {
-    double& largest = r < nU ? largest_u : largest_c;
-    largest = std::max(largest, w.A.row(r).norm());
-  }
+  const int nC = static_cast<int>(w.A.rows()) - nU;
+  const double largest_u = nU > 0 ? w.A.topRows(nU).rowwise().norm().maxCoeff() : 0.0;
+  const double largest_c = nC > 0 ? w.A.bottomRows(nC).rowwise().norm().maxCoeff() : 0.0;
   const double scale_u = largest_u > 0 ? 1.0 / largest_u : 1.0;
   const double scale_c = largest_c > 0 ? 1.0 / largest_c : 1.0;
-  for (int r = 0; r < w.A.rows(); ++r) {
-    const double s = r < nU ? scale_u : scale_c;
-    w.A.row(r) *= s;
-    w.b(r) *= s;
-    w.b_held(r) *= s;
-    if (r < nU) w.E(r, r) = s;
-  }
+  w.A.topRows(nU) *= scale_u;
+  w.b.head(nU) *= scale_u;
+  w.b_held.head(nU) *= scale_u;
+  w.E.diagonal().head(nU).setConstant(scale_u);
+  w.A.bottomRows(nC) *= scale_c;
+  w.b.tail(nC) *= scale_c;
+  w.b_held.tail(nC) *= scale_c;
 
   // posture reference on the joints, none on the unactuated dofs
   for (int i = 0; i < nv_; ++i) {
@@ -150,17 +153,24 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
   //   vdot0 = vdot_ref + A^T S^-1 (b0 - A vdot_ref),  S = A A^T,  and A^T S^-1 E_U.
   bool solved = false;
   if (w.A.rows() == nv_) {
-    w.lu.compute(w.A);
-    vdot0_ = w.lu.solve(w.b);
-    w.AtX = w.lu.solve(w.E);
+    // one solve for every right-hand side: [E_U | b | b_held]
+    w.rhs.leftCols(nU) = w.E;
+    w.rhs.col(nU) = w.b;
+    w.rhs.col(nU + 1) = w.b_held;
     // a singular A (a straight knee, a foot on a singular leg) gives no finite solution
-    solved = vdot0_.allFinite() && w.AtX.allFinite();
+    solved = w.lu.Compute(w.A);
+    if (solved) {
+      w.sol = w.rhs;
+      w.lu.SolveInPlace(&w.sol);
+      solved = w.sol.allFinite();
+    }
     if (solved) {
       // A square and regular: S^-1 = A^-T A^-1, so (S^-1)_UU = AtX^T AtX and
       // (S^-1 b0)_U = AtX^T A^-1 b0, with b0 the held feet's right-hand side
+      w.AtX = w.sol.leftCols(nU);
+      vdot0_ = w.sol.col(nU);
       XU_.noalias() = w.AtX.transpose() * w.AtX;
-      vdot_ = w.lu.solve(w.b_held);  // scratch until Torques()
-      lambdaU_.noalias() = w.AtX.transpose() * vdot_;
+      lambdaU_.noalias() = w.AtX.transpose() * w.sol.col(nU + 1);
     }
   }
   if (!solved) {
@@ -179,25 +189,29 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
     lambdaU_ = w.lambda_held.head(nU).cwiseProduct(w.E.diagonal());
     for (int r = 0; r < nU; ++r) XU_.row(r) = w.E(r, r) * w.X.row(r);
   }
-  MAtX_.noalias() = state.M * w.AtX;
   AtX_ = &w.AtX;
 
-  // t0 = M vdot0 + h - joint damping;  T = (M AtX) J_U^T - J^T
-  t0_.noalias() = state.M * vdot0_;
-  t0_ += state.h;
-  for (int i = 0; i < nv_; ++i) {
-    const int j = joint_of_dof_[i];
-    if (j >= 0) t0_(i) -= std::min(joint_damping, damping_cap_(j)) * state.v_joint(j);
+  // Only the actuated rows of t0 and T are formed: on the unactuated rows tau is zero (the
+  // equations there are met by the accelerations, or in least squares).
+  //   t0_a = M_a vdot0 + h_a - joint damping;  T_a = (M_a AtX) J_U^T - J_a^T
+  for (int a = 0; a < nu; ++a) Ma_.row(a) = state.M.row(actuated_[a]);
+  MAtX_.noalias() = Ma_ * w.AtX;
+  ta_.noalias() = Ma_ * vdot0_;
+  Ta_.noalias() = MAtX_ * JU_;
+  for (int a = 0; a < nu; ++a) {
+    const int i = actuated_[a];
+    t0_(i) = ta_(a) + state.h(i) - std::min(joint_damping, damping_cap_(a)) * state.v_joint(a);
+    for (int c = 0; c < m; ++c) {
+      if (state.contacts[c].active) {
+        Ta_.block<1, 6>(a, 6 * c) -= state.contacts[c].J_WC.col(i).transpose();
+      }
+    }
+    T_.row(i) = Ta_.row(a);
   }
   // the accelerations' cost: K = J_U (S^-1)_UU J_U^T, k = J_U (S^-1 b0)_U
   XJ_.noalias() = XU_ * JU_;
   K_.noalias() = JU_.transpose() * XJ_;
   k_.noalias() = JU_.transpose() * lambdaU_;
-  T_.noalias() = MAtX_ * JU_;
-  for (int c = 0; c < m; ++c) {
-    T_.middleCols<6>(6 * c) -= state.contacts[c].J_WC.transpose();
-    if (!state.contacts[c].active) T_.middleCols<6>(6 * c).setZero();
-  }
 }
 
 void InverseDynamics::Torques(const Eigen::VectorXd& wrenches, Eigen::VectorXd* tau) {

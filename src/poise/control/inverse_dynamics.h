@@ -46,9 +46,9 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include "poise/control/robot_state.h"
+#include "poise/math/small_lu.h"
 #include "poise/math/types.h"
 
 namespace poise::control {
@@ -96,7 +96,7 @@ class InverseDynamics {
   // This tick's equations and the map tau = t0 + T F (nv; the joint damping, N m s/rad, is
   // included in t0). Does not allocate.
   void Prepare(const InverseDynamicsGains& gains, double joint_damping, const RobotState& state);
-  // (nv) and (nv x 6m); the columns of inactive contacts are zero.
+  // (nv) and (nv x 6m); the columns of inactive contacts and the unactuated rows are zero.
   const Eigen::VectorXd& t0() const { return t0_; }
   const Eigen::MatrixXd& T() const { return T_; }
   // The accelerations' cost of the wrenches, 1/2 F^T K F + k^T F: (6m x 6m) and (6m);
@@ -104,8 +104,8 @@ class InverseDynamics {
   const Eigen::MatrixXd& K() const { return K_; }
   const Eigen::VectorXd& k() const { return k_; }
 
-  // Writes tau = t0 + T F (nv): joint torques on the actuated rows; on the unactuated rows
-  // the residual of their equations (zero up to rounding). wrenches: (6m) ground
+  // Writes tau = t0 + T F (nv): joint torques on the actuated rows, zero on the unactuated
+  // ones (whose equations the accelerations meet, exactly or in least squares). wrenches: (6m) ground
   // reactions in W about each contact frame origin; inactive contacts must have zero
   // wrench. Also sets accelerations(). Does not allocate.
   void Torques(const Eigen::VectorXd& wrenches, Eigen::VectorXd* tau);
@@ -131,9 +131,11 @@ class InverseDynamics {
           E(Eigen::MatrixXd::Identity(rows, nU)),
           X(Eigen::MatrixXd::Zero(rows, nU)),
           AtX(Eigen::MatrixXd::Zero(nv, nU)),
-          llt(rows) {}
+          llt(rows),
+          rhs(Eigen::MatrixXd::Zero(rows == nv ? rows : 0, nU + 2)),
+          sol(Eigen::MatrixXd::Zero(rows == nv ? rows : 0, nU + 2)) {}
     Eigen::MatrixXd A;
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // used when A is square
+    math::SmallLu lu;  // used when A is square
     Eigen::VectorXd b;
     Eigen::VectorXd b_held;       // b with each loaded foot held by the ground
     Eigen::VectorXd lambda_held;  // S^-1 (b_held - A vdot_ref)
@@ -143,6 +145,8 @@ class InverseDynamics {
     Eigen::MatrixXd X;    // S^-1 E
     Eigen::MatrixXd AtX;  // A^T X: how the unactuated rows' right-hand side moves vdot
     Eigen::LLT<Eigen::MatrixXd> llt;
+    Eigen::MatrixXd rhs;  // [E | b | b_held] when A is square
+    Eigen::MatrixXd sol;  // A^-1 rhs
   };
 
   int nv_;
@@ -159,7 +163,11 @@ class InverseDynamics {
   std::vector<Workspace> work_;        // by number of active contacts, 0..m
   Eigen::VectorXd vdot_ref_, vdot0_, vdot_;
   Eigen::MatrixXd JU_;                 // (nU x 6m) J_U^T: unactuated columns of the Jacobians
-  Eigen::MatrixXd MAtX_;               // (nv x nU) M A^T X
+  std::vector<int> actuated_;          // (nu) velocity index of each actuator
+  Eigen::MatrixXd Ma_;                 // (nu x nv) the actuated rows of M
+  Eigen::MatrixXd MAtX_;               // (nu x nU) M_a A^T X
+  Eigen::VectorXd ta_;                 // (nu) M_a vdot0
+  Eigen::MatrixXd Ta_;                 // (nu x 6m) the actuated rows of T
   const Eigen::MatrixXd* AtX_;         // this tick's workspace's A^T X
   Eigen::VectorXd uF_;                 // (nU) J_U^T F
   Eigen::MatrixXd T_;                  // (nv x 6m)

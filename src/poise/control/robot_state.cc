@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "poise/math/finite.h"
+
 namespace poise::control {
 
 namespace {
@@ -20,12 +22,13 @@ void RobotState::Resize(const RobotInfo& info) {
 }
 
 bool RobotState::IsValid() const {
-  bool ok = std::isfinite(time) && p_WCom.allFinite() && v_WCom.allFinite() &&
-            J_WCom.allFinite() && q_WB.coeffs().allFinite() && w_WB.allFinite() &&
-            q_joint.allFinite() && v_joint.allFinite() && v.allFinite() && M.allFinite() &&
-            h.allFinite();
+  using math::AllFinite;
+  bool ok = std::isfinite(time) && AllFinite(p_WCom) && AllFinite(v_WCom) &&
+            AllFinite(J_WCom) && AllFinite(q_WB.coeffs()) && AllFinite(w_WB) &&
+            AllFinite(q_joint) && AllFinite(v_joint) && AllFinite(v) && AllFinite(M) &&
+            AllFinite(h);
   for (const ContactState& c : contacts) {
-    ok = ok && c.p_WC.allFinite() && c.R_WC.allFinite() && c.J_WC.allFinite() &&
+    ok = ok && AllFinite(c.p_WC) && AllFinite(c.R_WC) && AllFinite(c.J_WC) &&
          c.max_normal_force >= 0;  // false for NaN; +inf is no limit
   }
   // any non-zero quaternion is an orientation (it is normalized where used); a (near-)zero

@@ -319,15 +319,23 @@ void Robot::ExtractState(mjData* d, control::RobotState* s) const {
   const mjModel* m = model_.get();
   const int nv = m->nv;
   s->time = d->time;
-  // whole-body COM and its Jacobian (the base's subtree is the whole robot)
-  s->p_WCom = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * base_body_);
-  mj_jacSubtreeCom(m, d, s->J_WCom.data(), base_body_);
-  const Eigen::Map<const Eigen::VectorXd> qvel(d->qvel, nv);
-  s->v = qvel;
-  s->v_WCom.noalias() = s->J_WCom * qvel;
   // dynamics: qM from mj_fwdPosition, bias and passive forces from mj_fwdVelocity
   mj_fullM(m, s->M.data(), d->qM);
   for (int i = 0; i < nv; ++i) s->h(i) = d->qfrc_bias[i] - d->qfrc_passive[i];
+  // whole-body COM (the base's subtree is the whole robot) and its Jacobian: the base's free
+  // joint comes first, its translational dofs move every body of the subtree along the
+  // world axes, so their rows of M are the subtree's linear momentum per unit velocity,
+  // m J_WCom, plus the joint's armature on the diagonal (one subtraction instead of
+  // mj_jacSubtreeCom's Jacobian per body, a tenth of Dodo's control step)
+  s->p_WCom = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * base_body_);
+  const double mass = m->body_subtreemass[base_body_];
+  for (int r = 0; r < 3; ++r) {
+    s->J_WCom.row(r) = s->M.row(r) / mass;
+    s->J_WCom(r, r) -= m->dof_armature[r] / mass;
+  }
+  const Eigen::Map<const Eigen::VectorXd> qvel(d->qvel, nv);
+  s->v = qvel;
+  s->v_WCom.noalias() = s->J_WCom * qvel;
   // base orientation and world angular velocity
   const mjtNum* q = d->xquat + 4 * base_body_;
   s->q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);

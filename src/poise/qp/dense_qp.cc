@@ -17,6 +17,8 @@
 #include <cmath>
 #include <limits>
 
+#include "poise/math/finite.h"
+
 namespace poise::qp {
 namespace {
 
@@ -37,12 +39,7 @@ double EqualityTolerance(double feasibility_tol, double row_l1, double x_inf, do
   return feasibility_tol * (1.0 + std::abs(rhs) + row_l1 * x_inf);
 }
 
-// true if every entry is finite: x * 0 is 0 for finite x and NaN otherwise, and the sum is a
-// vectorized reduction (DenseBase::allFinite is an early-exit scalar loop).
-template <typename Derived>
-bool AllFinite(const Eigen::MatrixBase<Derived>& m) {
-  return m.size() == 0 || (m.array() * 0.0).sum() == 0.0;
-}
+using math::AllFinite;
 
 // a Givens rotation [c s; -s c] mapping (a, b) to (rho, 0).
 struct Givens {
