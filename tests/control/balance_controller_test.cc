@@ -108,6 +108,36 @@ TEST_F(BalanceControllerTest, SettlePhaseIsJointPdToHome) {
   EXPECT_EQ(cmd.saturated, saturated);
 }
 
+// The push observer reads the ground forces the state measured when it has them: a robot
+// at rest whose feet measure a steady horizontal force is being pushed by its opposite
+// (the momentum does not change); without measurements the planned forces are used, and
+// at rest they hold no unexplained force.
+TEST_F(BalanceControllerTest, PushObserverUsesMeasuredGroundForces) {
+  const Eigen::Vector3d ground(2.0, -3.0, testing::kBipedMass * info_.gravity);  // N
+  for (const bool measured : {true, false}) {
+    BalanceController controller(info_, FindBuiltinPreset("qp"), TestSettle());
+    Command cmd = controller.MakeCommand();
+    RobotState s = state_;
+    s.v_WCom.setZero();
+    s.has_measured_ground_force = measured;
+    s.measured_ground_force = ground;
+    // 0.2 s of balancing at 1 kHz: 20 time constants of the observer (gain 100 1/s)
+    for (int k = 0; k <= 200; ++k) {
+      s.time = kSettleDuration + 0.001 * k;
+      controller.Compute(s, &cmd);
+    }
+    ASSERT_EQ(cmd.phase, Phase::kBalance);
+    if (measured) {
+      // the estimate settles at -ground to the discrete observer's rounding
+      EXPECT_LT((cmd.push_estimate + ground.head<2>()).norm(), 1e-6) << cmd.push_estimate.transpose();
+    } else {
+      // the planned forces answer the desired wrench; what is left unexplained is the
+      // plan's own horizontal force, far from the measured one above
+      EXPECT_GT((cmd.push_estimate + ground.head<2>()).norm(), 1.0) << cmd.push_estimate.transpose();
+    }
+  }
+}
+
 TEST_F(BalanceControllerTest, CapturesTargetsAtFirstTickAfterSettle) {
   const Preset preset = FindBuiltinPreset("report-pinv");
   BalanceController controller(info_, preset, TestSettle());

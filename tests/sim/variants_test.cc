@@ -8,9 +8,6 @@
 //   - it recovers from force pushes at the COM of 70% of its ankle-strategy bound along
 //     +-x and +-y, for 0.1 s and for 1 s.
 // The variants are written once into a temporary folder by the script (stdlib Python).
-// mesh_feet is the one class not here yet: MuJoCo finds at most 3 contact points per mesh
-// foot, the foot rocks between them and slides about 4 mm in 20 s of standing (issue
-// "any robot", open); scripts/variants_baseline.sh measures it with the others.
 
 #include <gtest/gtest.h>
 
@@ -43,7 +40,7 @@ const std::vector<std::string>& VariantNames() {
   static const std::vector<std::string> names = {
       "dodo",         "no_ankle_roll", "capsule_feet",  "long_arms",
       "arms_no_ankle_roll", "heavy_torso", "long_legs", "springs",       "rotated_base",
-      "joint_friction", "spine",       "scaled_half",    "scaled_double"};
+      "joint_friction", "spine",       "scaled_half",    "scaled_double", "mesh_feet"};
   return names;
 }
 
@@ -105,8 +102,7 @@ TEST_P(Variant, ChecksStandsAndRecoversFromPushes) {
   }
 }
 
-// The class not yet in the list above: robot check says which feet are meshes and why
-// that matters.
+// Mesh feet also get a note: robot check says which feet are meshes and why that matters.
 TEST(MeshFeet, RobotCheckNamesEachMeshFoot) {
   const mujoco::RobotReport report = mujoco::CheckRobot(InitConfig("mesh_feet"));
   EXPECT_TRUE(report.problems.empty());

@@ -170,7 +170,8 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
     cmd->wrench_desired = DesiredComWrench(info_, preset_.wrench, targets, state);
     cmd->push_estimate =
         push_observer_.Update(info_, preset_.push_observer_gain.value_or(0.0), state,
-                              last_ground_force_);
+                              state.has_measured_ground_force ? state.measured_ground_force
+                                                              : last_ground_force_);
     if (preset_.capture_point) {
       // horizontal force from capture-point feedback, CoP kept in the polygon
       Eigen::Vector2d hip_moment;

@@ -84,6 +84,11 @@ struct RobotState {
   MatrixXdR M;                                      // (nv x nv) joint-space inertia
   Eigen::VectorXd h;                                // (nv)
   std::vector<ContactState> contacts;               // (m)
+  // the sum of the ground forces that acted on the feet since the last tick, in W, N, when
+  // the adapter measures them (force sensors, a simulator); else the push observer uses
+  // the forces the controller planned
+  bool has_measured_ground_force = false;
+  Eigen::Vector3d measured_ground_force = Eigen::Vector3d::Zero();
 
   void Resize(const RobotInfo& info);
   // True when every number in the state is finite and q_WB is not (near) zero.

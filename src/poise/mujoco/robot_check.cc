@@ -301,8 +301,9 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
                        "foot " + foot + ": its collision geometry includes the mesh " + meshes +
                            "; MuJoCo finds only a few contact points between a mesh and the "
                            "floor, so the foot rests on about three that change as the load "
-                           "moves, and may rock and slide a few mm while standing: a box "
-                           "collision geom under the mesh gives the sole four corners"});
+                           "moves and rocks slightly under it (the bound and the plan use "
+                           "the sole's whole geometry): a box collision geom under the mesh "
+                           "gives the sole four fixed corners"});
   }
   if (!springs.empty()) {
     std::ostringstream& sprung = line("joints with springs (" + std::to_string(springs.size()) + ")");

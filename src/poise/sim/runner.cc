@@ -121,6 +121,13 @@ void Runner::Step() {
   mj_step1(m, d);
   // what the controller senses, which feet carry load, its command, the control applied
   robot_.ExtractState(sensors_.Sense(d), &state_);
+  // the feet's ground forces of the last step (the simulator's force sensors), for the
+  // push observer
+  state_.has_measured_ground_force = true;
+  state_.measured_ground_force.setZero();
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(state_.contacts.size()); ++i) {
+    state_.measured_ground_force += measured_.segment<3>(6 * i);
+  }
   scheduler_.Apply(&state_, &controller_);
   controller_.Compute(state_, &command_);
   robot_.ApplyControls(sensors_.Actuate(command_.ctrl), d);

@@ -56,25 +56,46 @@ SettledStance MeasureSettledStance(const mujoco::Robot& robot, const control::Pr
   }
   const mjModel* m = robot.model();
   const mjData* d = runner.data();
-  // contact points between the feet and anything else
-  std::vector<Eigen::Vector2d> points;
+  // the feet touching the ground (contact points between a foot and anything else)
+  const int feet = static_cast<int>(robot.info().contacts.size());
+  std::vector<int> touching(feet, 0);
+  int points = 0;
   double ground_z = 0;
   for (int j = 0; j < d->ncon; ++j) {
     const mjContact& c = d->contact[j];
-    const bool foot1 = robot.FootOfBody(m->geom_bodyid[c.geom1]) >= 0;
-    const bool foot2 = robot.FootOfBody(m->geom_bodyid[c.geom2]) >= 0;
-    if (foot1 == foot2) continue;  // not a foot, or foot on foot
-    points.emplace_back(c.pos[0], c.pos[1]);
+    const int foot1 = robot.FootOfBody(m->geom_bodyid[c.geom1]);
+    const int foot2 = robot.FootOfBody(m->geom_bodyid[c.geom2]);
+    if ((foot1 >= 0) == (foot2 >= 0)) continue;  // not a foot, or foot on foot
+    ++touching[foot1 >= 0 ? foot1 : foot2];
+    ++points;
     ground_z += c.pos[2];
   }
-  if (points.size() < 3) {
+  if (points < 3) {
     throw std::runtime_error("robot '" + robot.config().name +
                              "' has fewer than 3 foot contact points at its settled stance");
   }
+  // The support polygon: the soles of the touching feet (the rectangles poise derived from
+  // their geometry or the config gave), at their settled poses. Not the hull of the
+  // simulator's contact points: on a box they are the sole's corners, but on a mesh foot
+  // they are the few vertices MuJoCo picks, which change as the load moves.
+  std::vector<Eigen::Vector2d> corners;
+  for (int i = 0; i < feet; ++i) {
+    if (touching[i] == 0) continue;
+    const math::SoleLimits& sole = robot.info().contacts[i].sole;
+    const Eigen::Vector3d p = robot.ContactPosition(d, i);
+    const Eigen::Matrix3d R = robot.ContactRotation(d, i);
+    for (const double sx : {-1.0, 1.0}) {
+      for (const double sy : {-1.0, 1.0}) {
+        const Eigen::Vector3d corner =
+            p + R * Eigen::Vector3d(sx * sole.half_length, sy * sole.half_width, 0.0);
+        corners.emplace_back(corner.head<2>());
+      }
+    }
+  }
   SettledStance s;
-  s.contact_points = static_cast<int>(points.size());
-  ground_z /= static_cast<double>(points.size());
-  s.polygon = math::ConvexHull(points);
+  s.contact_points = points;
+  ground_z /= static_cast<double>(points);
+  s.polygon = math::ConvexHull(corners);
   const Eigen::Vector3d com(d->subtree_com + 3 * robot.base_body());
   s.com_xy = com.head<2>();
   s.geometry.mass = robot.info().mass;

@@ -1,7 +1,7 @@
 #pragma once
 // What the push bounds need, measured on the model at its settled stance: mass, COM
-// height above the ground, the support polygon (convex hull of the contact points under
-// the feet), and the sole friction.
+// height above the ground, the support polygon (convex hull of the soles of the feet in
+// contact, at their settled poses), and the sole friction.
 
 #include <vector>
 
