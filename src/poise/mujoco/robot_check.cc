@@ -292,7 +292,8 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   }
   // mesh feet: MuJoCo's mesh-plane collision gives a contact at each of a few vertices
   // below the floor, so a flat mesh sole rests on about three points that change as the
-  // load moves: the foot rocks between them and creeps at rest
+  // load moves: the foot rocks slightly between them, and the ground delivers the plan
+  // only roughly
   for (size_t i = 0; i < robot.foot_bodies().size(); ++i) {
     const std::string meshes = FootCollisionGeoms(m, robot.foot_bodies()[i], mjGEOM_MESH);
     if (meshes.empty()) continue;
