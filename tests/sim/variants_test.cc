@@ -119,6 +119,24 @@ TEST(MeshFeet, RobotCheckNamesEachMeshFoot) {
   for (const mujoco::Finding& n : dodo.notes) EXPECT_NE(n.item, mujoco::CheckItem::kMeshSole);
 }
 
+// Legs without ankle roll get a note per foot naming its five joints; Dodo's six-joint
+// legs none.
+TEST(NoAnkleRoll, RobotCheckNamesEachFiveJointLeg) {
+  const mujoco::RobotReport report = mujoco::CheckRobot(InitConfig("no_ankle_roll"));
+  EXPECT_TRUE(report.problems.empty());
+  int named = 0;
+  for (const mujoco::Finding& n : report.notes) {
+    if (n.item != mujoco::CheckItem::kFewLegJoints) continue;
+    EXPECT_TRUE(n.subject == "left" || n.subject == "right") << n.subject;
+    EXPECT_NE(n.message.find("driven by 5 actuated joints"), std::string::npos) << n.message;
+    EXPECT_NE(n.message.find("ankle_pitch"), std::string::npos) << n.message;
+    ++named;
+  }
+  EXPECT_EQ(named, 2);
+  const mujoco::RobotReport dodo = mujoco::CheckRobot(InitConfig("dodo"));
+  for (const mujoco::Finding& n : dodo.notes) EXPECT_NE(n.item, mujoco::CheckItem::kFewLegJoints);
+}
+
 INSTANTIATE_TEST_SUITE_P(Generated, Variant, ::testing::ValuesIn(VariantNames()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 

@@ -101,6 +101,7 @@ const char* ToString(CheckItem item) {
     case CheckItem::kSoleTilted: return "sole tilted";
     case CheckItem::kComOutsidePolygon: return "COM outside the support polygon";
     case CheckItem::kPassiveJoints: return "passive joints";
+    case CheckItem::kFewLegJoints: return "few leg joints";
     case CheckItem::kTorqueTooWeak: return "torque limits too weak";
     case CheckItem::kStaticResidual: return "static residual";
   }
@@ -266,6 +267,31 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
       line("joints without an actuator (" + std::to_string(passive.size()) + ")");
   for (size_t i = 0; i < passive.size(); ++i) unactuated << (i ? " " : "") << passive[i];
   if (passive.empty()) unactuated << "none";
+  // legs with fewer than six actuated joints between the base and the foot (no ankle roll,
+  // a passive joint): the foot cannot hold a 6-D pose on its own, and one part of its
+  // wrench is set by the others' (the plan keeps to wrenches the joints can deliver)
+  for (size_t i = 0; i < robot.foot_bodies().size(); ++i) {
+    std::vector<std::string> names;
+    for (int b = robot.foot_bodies()[i]; b > 0 && b != robot.base_body(); b = m->body_parentid[b]) {
+      for (int j = m->body_jntadr[b]; j >= 0 && j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
+        const int dofs = m->jnt_type[j] == mjJNT_BALL ? 3 : m->jnt_type[j] == mjJNT_FREE ? 0 : 1;
+        for (int k = 0; k < dofs; ++k) {
+          if (actuated[m->jnt_dofadr[j] + k]) names.insert(names.begin(), Name(m, mjOBJ_JOINT, j));
+        }
+      }
+    }
+    if (names.size() >= 6) continue;
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : " ") + n;
+    const std::string foot = config.contacts[i].name;
+    r.notes.push_back({CheckItem::kFewLegJoints, foot,
+                       "foot " + foot + " is driven by " + std::to_string(names.size()) +
+                           " actuated joints from the base (" + list +
+                           "), not six: it cannot hold its pose alone, and the part of its "
+                           "wrench those joints cannot set comes from the rest of the body "
+                           "(the plan keeps to what they can deliver; sideways pushes and one-"
+                           "foot balance lean on the hips)"});
+  }
   // dry friction: a torque against every motion, which the controller does not model
   std::string friction_list;
   int friction_joints = 0;

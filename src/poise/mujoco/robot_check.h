@@ -23,6 +23,7 @@ enum class CheckItem {
   kSoleTilted,         // a sole tilted from the floor at the keyframe
   kComOutsidePolygon,  // the COM's ground projection outside the support polygon
   kPassiveJoints,      // joints without an actuator
+  kFewLegJoints,       // a foot driven by fewer than six actuated joints from the base
   kTorqueTooWeak,      // the torque limits cannot hold the keyframe
   kStaticResidual,     // a static load on the unactuated rows that nothing holds
 };
