@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <cmath>
 #include <random>
 
 #include "fictitious_biped.h"
@@ -176,6 +177,35 @@ TEST_F(InverseDynamicsTest, TorqueMapIsAffineInTheWrenchesWithDampingInT0) {
   for (int k = 0; k < info_.nu; ++k) {
     EXPECT_NEAR(with_damping.t0()(6 + k), t0(6 + k) - 0.3 * state_.v_joint(k), 1e-9) << k;
   }
+}
+
+// The dry-friction feed-forward: t0 gains share x f_j tanh(v_j / v_s) on each joint, in the
+// direction it moves, and nothing when the share is 0 or the joint has no friction.
+TEST_F(InverseDynamicsTest, DryFrictionIsFedForwardInTheDirectionOfMotion) {
+  InverseDynamics plain(info_);
+  plain.Capture(state_);
+  plain.Prepare(preset_.torques.inverse_dynamics, preset_.torques.joint_damping, state_);
+  RobotInfo with_friction = info_;
+  with_friction.joint_friction = Eigen::VectorXd::Zero(info_.nu);
+  for (int k = 0; k < info_.nu; ++k) with_friction.joint_friction(k) = k % 2 ? 0.8 : 0.0;
+  InverseDynamicsGains gains = preset_.torques.inverse_dynamics;
+  gains.friction_compensation = 0.5;
+  InverseDynamics id(with_friction);
+  id.Capture(state_);
+  id.Prepare(gains, preset_.torques.joint_damping, state_);
+  for (int k = 0; k < info_.nu; ++k) {
+    const double expected = 0.5 * with_friction.joint_friction(k) *
+                            std::tanh(state_.v_joint(k) / kFrictionSmoothingVelocity);
+    // the same products on both sides: equal to rounding
+    EXPECT_NEAR(id.t0()(6 + k) - plain.t0()(6 + k), expected, 1e-12) << k;
+    if (k % 2) {
+      EXPECT_GT(std::abs(expected), 0.01) << "a joint at rest: the test needs motion";
+    }
+  }
+  // share 0: the friction is known but not fed forward
+  gains.friction_compensation = 0;
+  id.Prepare(gains, preset_.torques.joint_damping, state_);
+  EXPECT_LT((id.t0() - plain.t0()).norm(), 1e-12);
 }
 
 }  // namespace

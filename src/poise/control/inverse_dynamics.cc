@@ -1,6 +1,7 @@
 #include "poise/control/inverse_dynamics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <Eigen/Geometry>
@@ -12,7 +13,8 @@ namespace {
 constexpr double kMaxDifferencingStep = 0.01;  // s
 }  // namespace
 
-InverseDynamics::InverseDynamics(const RobotInfo& info) : nv_(info.nv), q_home_(info.q_home) {
+InverseDynamics::InverseDynamics(const RobotInfo& info)
+    : nv_(info.nv), q_home_(info.q_home), friction_(info.joint_friction) {
   damping_cap_.resize(info.nu);
   for (int k = 0; k < info.nu; ++k) {
     damping_cap_(k) = StableDamping(info, k, std::numeric_limits<double>::infinity());
@@ -193,7 +195,7 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
 
   // Only the actuated rows of t0 and T are formed: on the unactuated rows tau is zero (the
   // equations there are met by the accelerations, or in least squares).
-  //   t0_a = M_a vdot0 + h_a - joint damping;  T_a = (M_a AtX) J_U^T - J_a^T
+  //   t0_a = M_a vdot0 + h_a - joint damping + dry friction;  T_a = (M_a AtX) J_U^T - J_a^T
   for (int a = 0; a < nu; ++a) Ma_.row(a) = state.M.row(actuated_[a]);
   MAtX_.noalias() = Ma_ * w.AtX;
   ta_.noalias() = Ma_ * vdot0_;
@@ -201,6 +203,11 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
   for (int a = 0; a < nu; ++a) {
     const int i = actuated_[a];
     t0_(i) = ta_(a) + state.h(i) - std::min(joint_damping, damping_cap_(a)) * state.v_joint(a);
+    if (friction_.size() > 0 && gains.friction_compensation > 0) {
+      // the motor supplies what the joint's dry friction takes while it moves
+      t0_(i) += gains.friction_compensation * friction_(a) *
+                std::tanh(state.v_joint(a) / kFrictionSmoothingVelocity);
+    }
     for (int c = 0; c < m; ++c) {
       if (state.contacts[c].active) {
         Ta_.block<1, 6>(a, 6 * c) -= state.contacts[c].J_WC.col(i).transpose();

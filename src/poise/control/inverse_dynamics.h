@@ -62,14 +62,22 @@ namespace poise::control {
 // and the QP's Hessian stays well conditioned.
 inline constexpr double kInverseDynamicsRegularisation = 1e-5;
 
-// The inverse dynamics' acceleration gains: the hold on each active foot's pose (1/s^2,
-// 1/s) and the joint posture reference in the null space of the contacts (1/s^2, 1/s).
+// The inverse dynamics' gains: the hold on each active foot's pose (1/s^2, 1/s), the joint
+// posture reference in the null space of the contacts (1/s^2, 1/s), and the share of each
+// joint's dry friction fed forward (RobotInfo::joint_friction; 0: none).
 struct InverseDynamicsGains {
   double foot_hold_kp = 0;
   double foot_hold_kd = 0;
   double posture_kp = 0;
   double posture_kd = 0;
+  double friction_compensation = 0;
 };
+
+// Below this joint speed the dry-friction feed-forward fades (tanh(v / v_s)): a joint at rest
+// gets none, so the model's friction holds it as it would, and velocity noise of a few
+// mrad/s does not flip its sign every tick. 0.05 rad/s: Berkeley Humanoid's knees, 1 N m of
+// friction, get 76% of it at 0.05 rad/s, the speed of a recovery's slowest phase.
+inline constexpr double kFrictionSmoothingVelocity = 0.05;  // rad/s
 
 // Where a contact schedule wants a foot, relative to the pose captured by Capture(), in W.
 struct FootReference {
@@ -93,8 +101,9 @@ class InverseDynamics {
   void SetFootReference(int contact, const FootReference& reference);
   const FootReference& foot_reference(int contact) const { return feet_[contact]; }
 
-  // This tick's equations and the map tau = t0 + T F (nv; the joint damping, N m s/rad, is
-  // included in t0). Does not allocate.
+  // This tick's equations and the map tau = t0 + T F (nv; the joint damping, N m s/rad,
+  // and the dry-friction feed-forward, f_j tanh(v_j / v_s) x gains.friction_compensation,
+  // are included in t0). Does not allocate.
   void Prepare(const InverseDynamicsGains& gains, double joint_damping, const RobotState& state);
   // (nv) and (nv x 6m); the columns of inactive contacts and the unactuated rows are zero.
   const Eigen::VectorXd& t0() const { return t0_; }
@@ -152,6 +161,7 @@ class InverseDynamics {
   int nv_;
   Eigen::VectorXd q_home_;            // (nu)
   Eigen::VectorXd damping_cap_;       // (nu) StableDamping's cap per joint (inf: none)
+  Eigen::VectorXd friction_;          // (nu) RobotInfo::joint_friction, or empty
   std::vector<int> unactuated_;        // velocity indices without an actuator
   std::vector<int> joint_of_dof_;      // (nv) actuator index of each dof, or -1
   std::vector<Eigen::Vector3d> p_hold_;

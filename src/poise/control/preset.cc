@@ -69,7 +69,7 @@ std::vector<Preset> BuiltinPresets() {
   qp.distribution.acceleration_weight = 0.1;
   qp.torques.method = TorqueMapping::kInverseDynamics;
   qp.torques.joint_damping = 0.1;
-  qp.torques.inverse_dynamics = InverseDynamicsGains{400.0, 40.0, 100.0, 20.0};
+  qp.torques.inverse_dynamics = InverseDynamicsGains{400.0, 40.0, 100.0, 20.0, 1.0};
   presets.push_back(qp);
 
   // qp with the hip strategy: the whole body may supply a moment about the COM when the

@@ -249,6 +249,11 @@ std::vector<PresetField> MakeFields() {
       FieldRange::kNonNegative, GainScaling::kLegDamping,
       [](auto& p) -> auto& { return p.torques.joint_damping; }));
   t.push_back(Real(
+      "friction_compensation", "", tq,
+      "inverse dynamics: share of each joint's dry friction (the model's frictionloss) fed forward while it moves",
+      FieldRange::kNonNegative, GainScaling::kNone,
+      [](auto& p) -> auto& { return p.torques.inverse_dynamics.friction_compensation; }));
+  t.push_back(Real(
       "foot_hold_kp", "1/s^2", tq, "inverse dynamics: stiffness of the feet's hold",
       FieldRange::kNonNegative, GainScaling::kRateSquared,
       [](auto& p) -> auto& { return p.torques.inverse_dynamics.foot_hold_kp; }));

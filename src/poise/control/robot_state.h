@@ -40,6 +40,9 @@ struct RobotInfo {
   // explicit integration (unstable past damping x timestep / M_jj = 2). Empty / 0: no cap.
   Eigen::VectorXd joint_inertia;
   double timestep = 0;
+  // (nu) each actuated joint's dry friction, N m (MuJoCo's frictionloss): the most torque
+  // it takes from the motor while the joint moves. Empty: none.
+  Eigen::VectorXd joint_friction;
   std::vector<ContactInfo> contacts;       // (m) foot contacts
 };
 

@@ -244,6 +244,10 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
     info_.joint_inertia(k) = data->qM[m->dof_Madr[info_.actuated_dof[k]]];
   }
   info_.timestep = m->opt.timestep;
+  info_.joint_friction.resize(info_.nu);
+  for (int k = 0; k < info_.nu; ++k) {
+    info_.joint_friction(k) = m->dof_frictionloss[info_.actuated_dof[k]];
+  }
 }
 
 control::ModelScale Robot::MeasureScale(mjData* d) const {

@@ -292,7 +292,7 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
                            "(the plan keeps to what they can deliver; sideways pushes and one-"
                            "foot balance lean on the hips)"});
   }
-  // dry friction: a torque against every motion, which the controller does not model
+  // dry friction: a torque against every motion; qp feeds it forward while a joint moves
   std::string friction_list;
   int friction_joints = 0;
   double friction_max = 0;
@@ -313,8 +313,10 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
     r.notes.push_back({CheckItem::kDryFriction, friction_worst,
                        std::to_string(friction_joints) + " joints have dry friction (up to " +
                            Fmt(friction_max) + " N m, at " + friction_worst +
-                           "), which poise does not model: it resists every motion, the "
-                           "recovery from a push included"});
+                           "): it resists every motion, the recovery from a push included; "
+                           "the qp preset feeds it forward while a joint moves "
+                           "(friction_compensation), and at rest it holds as the model's "
+                           "friction does"});
   }
   // mesh feet: MuJoCo's mesh-plane collision gives a contact at each of a few vertices
   // below the floor, so a flat mesh sole rests on about three points that change as the

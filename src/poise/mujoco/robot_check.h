@@ -17,7 +17,7 @@ enum class CheckItem {
   kLegConstraints,     // equality constraints on the legs (coupled joints, closed chains)
   kOtherConstraints,   // equality constraints away from the legs
   kSprings,            // joints with passive springs
-  kDryFriction,        // joints with dry friction (frictionloss), which poise does not model
+  kDryFriction,        // joints with dry friction (frictionloss), fed forward by qp
   kMeshSole,           // a foot whose collision geometry includes a mesh: few contact points
   kFootOffFloor,       // a foot above the floor at the keyframe
   kSoleTilted,         // a sole tilted from the floor at the keyframe
