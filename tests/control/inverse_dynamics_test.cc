@@ -206,6 +206,24 @@ TEST_F(InverseDynamicsTest, DryFrictionIsFedForwardInTheDirectionOfMotion) {
   gains.friction_compensation = 0;
   id.Prepare(gains, preset_.torques.joint_damping, state_);
   EXPECT_LT((id.t0() - plain.t0()).norm(), 1e-12);
+  // a light joint: the feed-forward's slope at rest, f / v_s, is held to its damping cap
+  // 0.5 M_jj / dt (1 g m^2 at 1 ms: 1 N m s/rad), so v_s grows to f / 1 = 0.8 rad/s
+  with_friction.joint_inertia = Eigen::VectorXd::Constant(info_.nu, 1.0);
+  with_friction.joint_inertia(1) = 0.002;
+  with_friction.timestep = 0.001;
+  InverseDynamics light(with_friction);
+  light.Capture(state_);
+  gains.friction_compensation = 1;
+  light.Prepare(gains, preset_.torques.joint_damping, state_);
+  InverseDynamics light_plain(with_friction);
+  InverseDynamicsGains none = gains;
+  none.friction_compensation = 0;
+  light_plain.Capture(state_);
+  light_plain.Prepare(none, preset_.torques.joint_damping, state_);
+  const double v_s = 0.8 / (0.5 * 0.002 / 0.001);
+  EXPECT_NEAR(light.t0()(7) - light_plain.t0()(7), 0.8 * std::tanh(state_.v_joint(1) / v_s), 1e-12);
+  EXPECT_NEAR(light.t0()(9) - light_plain.t0()(9),
+              0.8 * std::tanh(state_.v_joint(3) / kFrictionSmoothingVelocity), 1e-12);
 }
 
 }  // namespace

@@ -19,6 +19,12 @@ InverseDynamics::InverseDynamics(const RobotInfo& info)
   for (int k = 0; k < info.nu; ++k) {
     damping_cap_(k) = StableDamping(info, k, std::numeric_limits<double>::infinity());
   }
+  // the feed-forward's slope at rest, f / v_s, is a negative damping: kept within the same
+  // per-joint cap as the joint damping, so a light joint with friction stays stable
+  friction_velocity_.setConstant(info.nu, kFrictionSmoothingVelocity);
+  for (int k = 0; k < friction_.size(); ++k) {
+    friction_velocity_(k) = std::max(kFrictionSmoothingVelocity, friction_(k) / damping_cap_(k));
+  }
   joint_of_dof_.assign(nv_, -1);
   for (int k = 0; k < info.nu; ++k) joint_of_dof_[info.actuated_dof[k]] = k;
   actuated_.assign(info.actuated_dof.begin(), info.actuated_dof.end());
@@ -206,7 +212,7 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
     if (friction_.size() > 0 && gains.friction_compensation > 0) {
       // the motor supplies what the joint's dry friction takes while it moves
       t0_(i) += gains.friction_compensation * friction_(a) *
-                std::tanh(state.v_joint(a) / kFrictionSmoothingVelocity);
+                std::tanh(state.v_joint(a) / friction_velocity_(a));
     }
     for (int c = 0; c < m; ++c) {
       if (state.contacts[c].active) {

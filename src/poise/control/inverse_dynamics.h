@@ -76,7 +76,8 @@ struct InverseDynamicsGains {
 // Below this joint speed the dry-friction feed-forward fades (tanh(v / v_s)): a joint at rest
 // gets none, so the model's friction holds it as it would, and velocity noise of a few
 // mrad/s does not flip its sign every tick. 0.05 rad/s: Berkeley Humanoid's knees, 1 N m of
-// friction, get 76% of it at 0.05 rad/s, the speed of a recovery's slowest phase.
+// friction, get 76% of it at 0.05 rad/s, the speed of a recovery's slowest phase. A joint
+// whose f / v_s would exceed its damping cap (StableDamping) gets a larger v_s.
 inline constexpr double kFrictionSmoothingVelocity = 0.05;  // rad/s
 
 // Where a contact schedule wants a foot, relative to the pose captured by Capture(), in W.
@@ -162,6 +163,8 @@ class InverseDynamics {
   Eigen::VectorXd q_home_;            // (nu)
   Eigen::VectorXd damping_cap_;       // (nu) StableDamping's cap per joint (inf: none)
   Eigen::VectorXd friction_;          // (nu) RobotInfo::joint_friction, or empty
+  Eigen::VectorXd friction_velocity_; // (nu) v_s per joint: kFrictionSmoothingVelocity, or
+                                      // more where f / v_s would exceed damping_cap_
   std::vector<int> unactuated_;        // velocity indices without an actuator
   std::vector<int> joint_of_dof_;      // (nv) actuator index of each dof, or -1
   std::vector<Eigen::Vector3d> p_hold_;
