@@ -158,7 +158,7 @@ lines.append("")
 lines.append("`push-limit` force pushes at the whole-body COM: capacity / ankle-strategy bound "
              "(`capacity_over_bound`) and the bound, then what ended the search (`limited_by`: "
              "the first failing push). The bound is poise's, from the support polygon of the "
-             "contacts MuJoCo finds at the settled stance. Coarse search: `--step %s "
+             "soles of the feet in contact at the settled stance. Coarse search: `--step %s "
              "--resolution %s` (shares of the bound), so a capacity is good to about %s of "
              "the bound." % (step, resolution, resolution))
 lines.append("")

@@ -218,7 +218,7 @@ TEST_F(BalanceControllerTest, BalanceTickChainsTheThreeSteps) {
       id.Capture(state_);
       id.Prepare(preset.torques.inverse_dynamics, preset.torques.joint_damping, state_);
       id.Prepare(preset.torques.inverse_dynamics, preset.torques.joint_damping, s);
-      const TorqueMap map{&id.T(), &id.t0()};
+      const TorqueMap map{&id.T(), &id.t0(), &id.K(), &id.k()};
       distributor->Distribute(F_d, testing::ContactMapOf(s), s, &map, &r);
       id.Torques(r.wrenches, &tau);
     } else {

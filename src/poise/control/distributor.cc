@@ -122,14 +122,14 @@ class QpDistributor final : public WrenchDistributor {
       return;
     }
     const bool limit_torques = torques != nullptr && torques->T != nullptr && params_.torque_limits;
-    qp::Result r = Solve(F_d, G, state, limit_torques ? torques : nullptr, &work_[k - 1]);
+    qp::Result r = Solve(F_d, G, state, torques, limit_torques, &work_[k - 1]);
     Workspace* solved = &work_[k - 1];
     out->torque_limited = limit_torques && r.status == qp::Status::kSolved;
     if (limit_torques && r.status != qp::Status::kSolved) {
       // no wrench inside the cones keeps every torque in range: drop the torque rows (the
-      // actuators will clamp) rather than the contact limits
+      // actuators will clamp) rather than the contact limits; the accelerations' cost stays
       const int first_iterations = r.iterations;
-      r = Solve(F_d, G, state, nullptr, &plain_[k - 1]);
+      r = Solve(F_d, G, state, torques, false, &plain_[k - 1]);
       r.iterations += first_iterations;
       solved = &plain_[k - 1];
     }
@@ -155,8 +155,10 @@ class QpDistributor final : public WrenchDistributor {
     FinishResult(F_d, G, out);
   }
 
+  // torques: the inverse dynamics' map, or null; torque_rows: whether its torque limits
+  // are rows of this QP (the accelerations' cost is added whenever the map has one).
   qp::Result Solve(const Vector6d& F_d, const Matrix6Xd& G, const RobotState& state,
-                   const TorqueMap* torques, Workspace* work) {
+                   const TorqueMap* torques, bool torque_rows, Workspace* work) {
     Workspace& w = *work;
     // gather the active contacts' blocks of G and their constraint rows
     int j = 0;
@@ -164,7 +166,7 @@ class QpDistributor final : public WrenchDistributor {
       if (!state.contacts[i].active) continue;
       w.G.middleCols<6>(6 * j) = G.middleCols<6>(6 * i);
       FillRows(i, state.contacts[i], j, &w);
-      if (torques) {
+      if (torque_rows) {
         // tau_a = t0_a + T_a,i F_i + ...:  T_a F >= lo - t0_a,  -T_a F >= t0_a - hi
         for (int a = 0; a < nu_; ++a) {
           const auto row = torques->T->block<1, 6>(dof_[a], 6 * i);
@@ -174,7 +176,7 @@ class QpDistributor final : public WrenchDistributor {
       }
       ++j;
     }
-    if (torques) {
+    if (torque_rows) {
       for (int a = 0; a < nu_; ++a) {
         const double t0 = (*torques->t0)(dof_[a]);
         const bool bounded = std::isfinite(tau_lo_(a)) && std::isfinite(tau_hi_(a));
