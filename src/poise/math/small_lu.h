@@ -1,6 +1,6 @@
 #pragma once
 // LU factorisation with partial pivoting, P A = L U, for the small square systems of the
-// control tick (18 to ~50 rows), written out instead of Eigen's PartialPivLU: above 16
+// control tick (Dodo's inverse dynamics: 18 rows), written out instead of Eigen's PartialPivLU: above 16
 // rows Eigen switches to its blocked algorithm, whose panel and GEMM calls cost more than
 // they save at these sizes (18 rows: 0.76 us against 1.21 us per factorisation, measured
 // on the machine of bench/control). Same pivoting rule (largest magnitude in the column),
