@@ -102,39 +102,33 @@ TEST_P(Variant, ChecksStandsAndRecoversFromPushes) {
   }
 }
 
-// Mesh feet also get a note: robot check says which feet are meshes and why that matters.
-TEST(MeshFeet, RobotCheckNamesEachMeshFoot) {
-  const mujoco::RobotReport report = mujoco::CheckRobot(InitConfig("mesh_feet"));
+// The variant's notes of one kind: robot check runs clean and gives one per foot (left and
+// right), each message holding every one of `words`; Dodo's config gets none of that kind.
+void ExpectOneNotePerFoot(const std::string& variant, mujoco::CheckItem item,
+                          const std::vector<std::string>& words) {
+  const mujoco::RobotReport report = mujoco::CheckRobot(InitConfig(variant));
   EXPECT_TRUE(report.problems.empty());
   int named = 0;
   for (const mujoco::Finding& n : report.notes) {
-    if (n.item != mujoco::CheckItem::kMeshSole) continue;
+    if (n.item != item) continue;
     EXPECT_TRUE(n.subject == "left" || n.subject == "right") << n.subject;
-    EXPECT_NE(n.message.find("box"), std::string::npos) << n.message;
+    for (const std::string& w : words) EXPECT_NE(n.message.find(w), std::string::npos) << n.message;
     ++named;
   }
   EXPECT_EQ(named, 2);
-  // and Dodo's box feet get no such note
   const mujoco::RobotReport dodo = mujoco::CheckRobot(InitConfig("dodo"));
-  for (const mujoco::Finding& n : dodo.notes) EXPECT_NE(n.item, mujoco::CheckItem::kMeshSole);
+  for (const mujoco::Finding& n : dodo.notes) EXPECT_NE(n.item, item);
 }
 
-// Legs without ankle roll get a note per foot naming its five joints; Dodo's six-joint
-// legs none.
+// Mesh feet also get a note: robot check says which feet are meshes and what to add.
+TEST(MeshFeet, RobotCheckNamesEachMeshFoot) {
+  ExpectOneNotePerFoot("mesh_feet", mujoco::CheckItem::kMeshSole, {"box"});
+}
+
+// Legs without ankle roll get a note per foot naming its five joints.
 TEST(NoAnkleRoll, RobotCheckNamesEachFiveJointLeg) {
-  const mujoco::RobotReport report = mujoco::CheckRobot(InitConfig("no_ankle_roll"));
-  EXPECT_TRUE(report.problems.empty());
-  int named = 0;
-  for (const mujoco::Finding& n : report.notes) {
-    if (n.item != mujoco::CheckItem::kFewLegJoints) continue;
-    EXPECT_TRUE(n.subject == "left" || n.subject == "right") << n.subject;
-    EXPECT_NE(n.message.find("driven by 5 actuated joints"), std::string::npos) << n.message;
-    EXPECT_NE(n.message.find("ankle_pitch"), std::string::npos) << n.message;
-    ++named;
-  }
-  EXPECT_EQ(named, 2);
-  const mujoco::RobotReport dodo = mujoco::CheckRobot(InitConfig("dodo"));
-  for (const mujoco::Finding& n : dodo.notes) EXPECT_NE(n.item, mujoco::CheckItem::kFewLegJoints);
+  ExpectOneNotePerFoot("no_ankle_roll", mujoco::CheckItem::kFewLegJoints,
+                       {"driven by 5 actuated joints", "ankle_pitch"});
 }
 
 INSTANTIATE_TEST_SUITE_P(Generated, Variant, ::testing::ValuesIn(VariantNames()),
