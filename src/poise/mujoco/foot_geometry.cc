@@ -23,6 +23,44 @@ constexpr double kSoleToleranceShare = 0.02;   // of the foot's extent
 double SoleTolerance(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   return std::max(kSoleTolerance, kSoleToleranceShare * (hi - lo).maxCoeff());
 }
+// The sole band of a foot's support points seen from a frame (origin o, axes R): the
+// points within the sole tolerance of the lowest along R's z, their bounding rectangle in
+// R's x and y (about o), the band's height h_min above o, the lowest world z and the count.
+// With around_origin the rectangles (the tolerance's and the band's) also hold o itself.
+struct SoleBand {
+  double h_min = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d lo, hi;
+  double z_min = std::numeric_limits<double>::infinity();
+  int points = 0;
+};
+
+SoleBand LowestBand(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& o,
+                    const Eigen::Matrix3d& R, bool around_origin) {
+  const Eigen::Vector2d seed =
+      Eigen::Vector2d::Constant(around_origin ? 0.0 : std::numeric_limits<double>::infinity());
+  SoleBand b;
+  b.lo = seed;
+  b.hi = -seed;
+  for (const Eigen::Vector3d& p : points) {
+    b.h_min = std::min(b.h_min, R.col(2).dot(p - o));
+    const Eigen::Vector2d xy(R.col(0).dot(p - o), R.col(1).dot(p - o));
+    b.lo = b.lo.cwiseMin(xy);
+    b.hi = b.hi.cwiseMax(xy);
+  }
+  const double tolerance = SoleTolerance(b.lo, b.hi);
+  b.lo = seed;
+  b.hi = -seed;
+  for (const Eigen::Vector3d& p : points) {
+    if (R.col(2).dot(p - o) > b.h_min + tolerance) continue;
+    const Eigen::Vector2d xy(R.col(0).dot(p - o), R.col(1).dot(p - o));
+    b.lo = b.lo.cwiseMin(xy);
+    b.hi = b.hi.cwiseMax(xy);
+    b.z_min = std::min(b.z_min, p.z());
+    ++b.points;
+  }
+  return b;
+}
+
 // Rim points sampled per cylinder end.
 constexpr int kRimPoints = 16;
 
@@ -144,34 +182,15 @@ SoleGeometry DeriveSole(const mjModel* m, const mjData* d, int foot_body,
   R_WC.col(0) = sx * R_ref.col(ix);
   R_WC.col(1) = R_WC.col(2).cross(R_WC.col(0));
   // the lowest points along the normal, and their bounding rectangle
-  double h_min = std::numeric_limits<double>::infinity();
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector2d hi = -lo;
-  for (const Eigen::Vector3d& p : f.points) {
-    h_min = std::min(h_min, R_WC.col(2).dot(p));
-    const Eigen::Vector2d xy(R_WC.col(0).dot(p), R_WC.col(1).dot(p));
-    lo = lo.cwiseMin(xy);
-    hi = hi.cwiseMax(xy);
-  }
-  const double tolerance = SoleTolerance(lo, hi);
-  lo.setConstant(std::numeric_limits<double>::infinity());
-  hi = -lo;
-  double z_min = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& p : f.points) {
-    if (R_WC.col(2).dot(p) > h_min + tolerance) continue;
-    const Eigen::Vector2d xy(R_WC.col(0).dot(p), R_WC.col(1).dot(p));
-    lo = lo.cwiseMin(xy);
-    hi = hi.cwiseMax(xy);
-    z_min = std::min(z_min, p.z());
-    ++s.points;
-  }
-  const Eigen::Vector2d mid = 0.5 * (lo + hi);
-  const Eigen::Vector3d p_WC = mid.x() * R_WC.col(0) + mid.y() * R_WC.col(1) + h_min * R_WC.col(2);
+  const SoleBand b = LowestBand(f.points, Eigen::Vector3d::Zero(), R_WC, false);
+  s.points = b.points;
+  const Eigen::Vector2d mid = 0.5 * (b.lo + b.hi);
+  const Eigen::Vector3d p_WC = mid.x() * R_WC.col(0) + mid.y() * R_WC.col(1) + b.h_min * R_WC.col(2);
   s.p_FC = R_WF.transpose() * (p_WC - x_WF);
   s.R_FC = R_WF.transpose() * R_WC;
-  s.length = hi.x() - lo.x();
-  s.width = hi.y() - lo.y();
-  s.lowest_z = z_min;
+  s.length = b.hi.x() - b.lo.x();
+  s.width = b.hi.y() - b.lo.y();
+  s.lowest_z = b.z_min;
   s.tilt_deg = std::acos(std::clamp(R_WC(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
   return s;
 }
@@ -183,31 +202,13 @@ SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
   if (f.points.empty()) return s;
   const Eigen::Matrix3d R_WF = Eigen::Map<const RowMajor3d>(d->xmat + 9 * foot_body);
   const Eigen::Vector3d x_WF = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * foot_body);
-  double h_min = std::numeric_limits<double>::infinity();
-  Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Zero();
-  for (const Eigen::Vector3d& p : f.points) {
-    h_min = std::min(h_min, R_WC.col(2).dot(p - p_WC));
-    const Eigen::Vector2d xy(R_WC.col(0).dot(p - p_WC), R_WC.col(1).dot(p - p_WC));
-    lo = lo.cwiseMin(xy);
-    hi = hi.cwiseMax(xy);
-  }
-  const double tolerance = SoleTolerance(lo, hi);
-  lo.setZero();
-  hi.setZero();
-  double z_min = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& p : f.points) {
-    if (R_WC.col(2).dot(p - p_WC) > h_min + tolerance) continue;
-    const Eigen::Vector2d xy(R_WC.col(0).dot(p - p_WC), R_WC.col(1).dot(p - p_WC));
-    lo = lo.cwiseMin(xy);
-    hi = hi.cwiseMax(xy);
-    z_min = std::min(z_min, p.z());
-    ++s.points;
-  }
+  const SoleBand b = LowestBand(f.points, p_WC, R_WC, true);
+  s.points = b.points;
   s.p_FC = R_WF.transpose() * (p_WC - x_WF);
   s.R_FC = R_WF.transpose() * R_WC;
-  s.length = 2 * std::min(-lo.x(), hi.x());
-  s.width = 2 * std::min(-lo.y(), hi.y());
-  s.lowest_z = z_min;
+  s.length = 2 * std::min(-b.lo.x(), b.hi.x());
+  s.width = 2 * std::min(-b.lo.y(), b.hi.y());
+  s.lowest_z = b.z_min;
   s.tilt_deg = std::acos(std::clamp(R_WC(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
   return s;
 }

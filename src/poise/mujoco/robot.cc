@@ -239,15 +239,14 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
   // the model's size, which the qp preset's default gains are derived from
   scale_ = MeasureScale(data.get());
   // each joint's own inertia M_jj (qM's diagonal) and the period, for the per-joint caps
+  // (and its dry friction, which qp feeds forward)
   info_.joint_inertia.resize(info_.nu);
-  for (int k = 0; k < info_.nu; ++k) {
-    info_.joint_inertia(k) = data->qM[m->dof_Madr[info_.actuated_dof[k]]];
-  }
-  info_.timestep = m->opt.timestep;
   info_.joint_friction.resize(info_.nu);
   for (int k = 0; k < info_.nu; ++k) {
+    info_.joint_inertia(k) = data->qM[m->dof_Madr[info_.actuated_dof[k]]];
     info_.joint_friction(k) = m->dof_frictionloss[info_.actuated_dof[k]];
   }
+  info_.timestep = m->opt.timestep;
 }
 
 control::ModelScale Robot::MeasureScale(mjData* d) const {

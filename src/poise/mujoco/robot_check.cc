@@ -271,21 +271,23 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   // a passive joint): the foot cannot hold a 6-D pose on its own, and one part of its
   // wrench is set by the others' (the plan keeps to wrenches the joints can deliver)
   for (size_t i = 0; i < robot.foot_bodies().size(); ++i) {
-    std::vector<std::string> names;
+    std::vector<std::string> names;  // base to foot
+    int driven = 0;                  // actuated dofs (a ball joint has three)
     for (int b = robot.foot_bodies()[i]; b > 0 && b != robot.base_body(); b = m->body_parentid[b]) {
       for (int j = m->body_jntadr[b]; j >= 0 && j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
         const int dofs = m->jnt_type[j] == mjJNT_BALL ? 3 : m->jnt_type[j] == mjJNT_FREE ? 0 : 1;
-        for (int k = 0; k < dofs; ++k) {
-          if (actuated[m->jnt_dofadr[j] + k]) names.insert(names.begin(), Name(m, mjOBJ_JOINT, j));
-        }
+        int joint_driven = 0;
+        for (int k = 0; k < dofs; ++k) joint_driven += actuated[m->jnt_dofadr[j] + k] ? 1 : 0;
+        if (joint_driven > 0) names.insert(names.begin(), Name(m, mjOBJ_JOINT, j));
+        driven += joint_driven;
       }
     }
-    if (names.size() >= 6) continue;
+    if (driven >= 6) continue;
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : " ") + n;
     const std::string foot = config.contacts[i].name;
     r.notes.push_back({CheckItem::kFewLegJoints, foot,
-                       "foot " + foot + " is driven by " + std::to_string(names.size()) +
+                       "foot " + foot + " is driven by " + std::to_string(driven) +
                            " actuated joints from the base (" + list +
                            "), not six: it cannot hold its pose alone, and the part of its "
                            "wrench those joints cannot set comes from the rest of the body "
