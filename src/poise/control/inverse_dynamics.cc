@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "poise/math/finite.h"
+
 namespace poise::control {
 
 namespace {
@@ -170,7 +172,7 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
     if (solved) {
       w.sol = w.rhs;
       w.lu.SolveInPlace(&w.sol);
-      solved = w.sol.allFinite();
+      solved = math::AllFinite(w.sol);
     }
     if (solved) {
       // A square and regular: S^-1 = A^-T A^-1, so (S^-1)_UU = AtX^T AtX and
