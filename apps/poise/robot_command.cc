@@ -11,6 +11,7 @@
 #include "exit_codes.h"
 #include "poise/mujoco/robot_check.h"
 #include "poise/config/robot_config.h"
+#include "poise/sim/contact_creep.h"
 
 namespace poise::app {
 
@@ -24,7 +25,9 @@ struct InitArgs {
 
 int Check(const std::string& path) {
   const config::RobotConfig config = config::LoadRobotConfig(path);
-  const mujoco::RobotReport report = mujoco::CheckRobot(config);
+  mujoco::RobotReport report = mujoco::CheckRobot(config);
+  // the creep is measured by balancing the robot: only when nothing keeps it from that
+  if (report.problems.empty()) sim::ReportCreep(mujoco::Robot(config), &report);
   for (const mujoco::ReportLine& l : report.derived) fmt::print("{}: {}\n", l.label, l.value);
   for (const mujoco::Finding& n : report.notes) fmt::print("note: {}\n", n.message);
   for (const mujoco::Finding& p : report.problems) fmt::print("problem: {}\n", p.message);
@@ -76,8 +79,10 @@ void AddRobotCommand(CLI::App& app, std::function<int()>* action) {
       "Load the model and config and report what poise derived (mass, COM height, contacts "
       "and soles, support polygon, actuated/passive/coupled joints, torque limits, the static "
       "torques that hold the keyframe, the qp gains and which were derived) and every "
-      "problem that keeps poise from balancing it. Exit code 1 when there is one, 2 when the "
-      "config or model does not load.");
+      "problem that keeps poise from balancing it; then, if there is none, balances it under "
+      "a steady push of 5% of its weight and reports how fast its feet creep (MuJoCo's soft "
+      "friction). Exit code 1 when there is a problem, 2 when the config or model does not "
+      "load.");
   check->add_option("config", *config, "robot config (YAML)")->required();
   check->callback([config, action]() { *action = [config]() { return Check(*config); }; });
 

@@ -3,6 +3,7 @@ poise_test(sim_unit_test
   DEPS poise::sim)
 poise_test(balance_picture_test SOURCES balance_picture_test.cc DEPS poise::sim LABELS sim)
 poise_test(sim_test SOURCES stance_test.cc DEPS poise::sim LABELS sim)
+poise_test(contact_creep_test SOURCES contact_creep_test.cc DEPS poise::sim LABELS sim)
 poise_test(push_limit_test SOURCES push_limit_test.cc DEPS poise::sim LABELS sim)
 poise_test(cli_test SOURCES cli_test.cc DEPS poise::sim LABELS sim)
 target_compile_definitions(cli_test PRIVATE POISE_BINARY="$<TARGET_FILE:poise>")

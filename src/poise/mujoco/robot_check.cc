@@ -104,6 +104,7 @@ const char* ToString(CheckItem item) {
     case CheckItem::kFewLegJoints: return "few leg joints";
     case CheckItem::kTorqueTooWeak: return "torque limits too weak";
     case CheckItem::kStaticResidual: return "static residual";
+    case CheckItem::kContactCreep: return "contact creep";
   }
   return "?";
 }

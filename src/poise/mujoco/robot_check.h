@@ -26,6 +26,7 @@ enum class CheckItem {
   kFewLegJoints,       // a foot driven by fewer than six actuated joints from the base
   kTorqueTooWeak,      // the torque limits cannot hold the keyframe
   kStaticResidual,     // a static load on the unactuated rows that nothing holds
+  kContactCreep,       // soft friction: the feet creep under a steady horizontal load
 };
 const char* ToString(CheckItem item);
 
