@@ -453,6 +453,20 @@ def spine(root, out_dir):
     set_stand_key(root, [0, 0, stand_height()])
 
 
+def soft_contacts(root, out_dir):
+    """MuJoCo's default contact model, as most published models have it: pyramidal friction
+    cones with impratio 1 and the default solimp, where Dodo has elliptic cones with
+    impratio 10 and a harder solimp. Friction is then as soft as the normal contact and a
+    sole creeps at a speed proportional to its horizontal load."""
+    option = root.find("option")
+    option.set("cone", "pyramidal")
+    option.set("impratio", "1")
+    for e in root.iter():
+        if e.tag == "geom" and e.get("solimp") is not None:
+            del e.attrib["solimp"]
+    set_stand_key(root, [0, 0, stand_height()])
+
+
 def scaled(factor):
     """Dodo scaled geometrically: lengths x f, masses x f^3 (inertias x f^5 follow from the
     geoms), and, for a dynamically similar robot, torque limits x f^4, joint damping
@@ -494,6 +508,8 @@ VARIANTS = [
     ("rotated_base", "base frame not z-up (CAD/other-simulator conventions)", rotated_base),
     ("joint_friction", "geared motors with dry friction in the joints", joint_friction),
     ("spine", "an articulated trunk (waist yaw/pitch/roll) with weak motors", spine),
+    ("soft_contacts", "MuJoCo's default contacts: pyramidal cones, impratio 1, soft solimp",
+     soft_contacts),
     ("scaled_half", "small robots (half size, 1/8 mass: toy and desktop bipeds)", scaled(0.5)),
     ("scaled_double", "large robots (double size, 8x mass: adult-size humanoids)", scaled(2.0)),
 ]

@@ -387,6 +387,47 @@ TEST_F(DistributorTest, UnreachableTorqueLimitsFallBackToTheCones) {
   EXPECT_LT((r.wrenches - plain.wrenches).norm(), 1e-9 * plain.wrenches.norm());
 }
 
+// The creep rows (math::SoleCreepRowsWorld) on the sole-qp's sole, scaled by the friction
+// softness: wild requests (large lateral forces and moments) are planned inside them when
+// the ground's friction is soft, and they bind; on stiff friction (softness below
+// kMinCreepShare) they are left out and the plans go past them.
+TEST_F(DistributorTest, CreepRowsBindOnSoftFrictionOnly) {
+  const Preset p = FindBuiltinPreset("qp");
+  ASSERT_TRUE(p.distribution.creep_rows);
+  const auto worst_creep_row = [&](double softness, int* binding) {
+    RobotInfo info = info_;
+    info.friction_softness = softness;
+    auto distributor = MakeDistributor(p.distribution, info);
+    DistributionResult r = MakeResult();
+    double worst = std::numeric_limits<double>::infinity();
+    *binding = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+      const Trial t = RandomTrial(true);
+      distributor->Distribute(t.F_d, testing::ContactMapOf(t.state), t.state, &r);
+      EXPECT_EQ(r.qp_status, qp::Status::kSolved) << "trial " << trial;
+      for (int i = 0; i < 2; ++i) {
+        math::SoleLimits sole = info.contacts[i].sole;
+        sole.mu *= p.distribution.friction_margin;
+        sole.half_width *= p.distribution.sole_margin;
+        // the rows at full share, relative to the foot's normal force
+        const Eigen::Matrix<double, math::kSoleCreepRows, 1> rows =
+            math::SoleCreepRowsWorld(sole, 1.0, t.state.contacts[i].R_WC) *
+            r.wrenches.segment<6>(6 * i);
+        const double fz = std::max(r.wrenches(6 * i + 2), 1.0);
+        worst = std::min(worst, rows.minCoeff() / fz);
+        if (rows.minCoeff() < kOnBoundaryRel * r.wrenches.norm()) ++*binding;
+      }
+    }
+    return worst;
+  };
+  int binding = 0;
+  // met to the solver's tolerance (relative to f_z: wrenches of a few hundred N)
+  EXPECT_GE(worst_creep_row(1.0, &binding), -1e-8);
+  EXPECT_GT(binding, 20);
+  // Dodo's elliptic cones with impratio 10: no creep rows, and wild plans use the edge
+  EXPECT_LT(worst_creep_row(0.1, &binding), -1e-3);
+}
+
 // The load-aware tangential term: after a tick that loaded the left foot more than the
 // right, a sideways force (free for the tracking term: both feet are at the same height)
 // is split as the minimum of sum_i (w / f_z,i + alpha) f_y,i^2, that is f_y,i proportional

@@ -268,5 +268,40 @@ TEST(WrenchConeTest, CenterOfPressureOfPointForce) {
   }
 }
 
+// The creep rows: the centre of pressure across the sole may reach Y (1 - share |f_t| / (mu
+// f_z)), with |f_t| taken as |f_x| + |f_y|: on the limit with every sign of the moment and of
+// the force, and 1% past it violated; at share 0 they are the plain CoP rows; and the world
+// rows act on a rotated wrench as the sole rows on the wrench in S.
+TEST(SoleCreepRowsTest, LimitTheCentreOfPressureByTheHorizontalLoad) {
+  const SoleLimits sole = TestSole();
+  const double fz = 300.0;
+  for (const double share : {0.0, 0.5, 1.0}) {
+    for (const double sx : {1.0, -1.0}) {
+      for (const double sy : {1.0, -1.0}) {
+        const Eigen::Vector3d f(sx * 20.0, sy * 35.0, fz);
+        const double reach =
+            sole.half_width * (1.0 - share * (std::abs(f.x()) + std::abs(f.y())) / (sole.mu * fz));
+        for (const double side : {1.0, -1.0}) {
+          const auto rows = [&](double y) {
+            return (SoleCreepRowsWorld(sole, share, Eigen::Matrix3d::Identity()) *
+                    PointForce(0.03, side * y, f))
+                .minCoeff();
+          };
+          EXPECT_GT(rows(kInside * reach), 0.0) << share << " " << sx << sy << side;
+          EXPECT_LT(rows(kOutside * reach), 0.0) << share << " " << sx << sy << side;
+        }
+      }
+    }
+  }
+  const Eigen::Matrix3d R_WS = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
+  const Vector6d w_S = PointForce(0.02, 0.01, Eigen::Vector3d(10, -15, 200));
+  Vector6d w_W;
+  w_W << R_WS * w_S.head<3>(), R_WS * w_S.tail<3>();
+  EXPECT_LT((SoleCreepRowsWorld(sole, 1.0, R_WS) * w_W -
+             SoleCreepRowsWorld(sole, 1.0, Eigen::Matrix3d::Identity()) * w_S)
+                .norm(),
+            kRotatedRelTol * w_W.norm());
+}
+
 }  // namespace
 }  // namespace poise::math

@@ -46,6 +46,12 @@ double CreepPerNewton(const mujoco::Robot& robot, double share) {
   return MeasureCreep(robot, FindPreset(robot, "qp"), share).per_newton;
 }
 
+TEST(ContactCreep, FrictionSoftnessComesFromTheModelsCone) {
+  // pyramidal cones: friction as soft as the normal contact; elliptic: 1 / impratio
+  EXPECT_EQ(SoftDodo().info().friction_softness, 1.0);
+  EXPECT_DOUBLE_EQ(testing::Dodo().info().friction_softness, 0.1);
+}
+
 TEST(ContactCreep, IsLinearInTheLoad) {
   // MuJoCo's soft friction: the sliding speed is the tangential force times the contact's
   // regularisation over its damping, so doubling the load doubles the speed. The note

@@ -1,8 +1,9 @@
 // The generated robot variants (scripts/make_variants.py: Dodo edited into one class of
 // robot each — legs without ankle roll, mesh or capsule feet, light 7-joint arms, a heavy
 // torso, long legs, springs and a passive joint, a base frame that is not z-up, dry
-// friction, a jointed spine, half and double size), each with the config `poise robot
-// init` writes, unedited, and the qp preset's model-derived gains:
+// friction, a jointed spine, half and double size, MuJoCo's default soft contacts), each
+// with the config `poise robot init` writes, unedited, and the qp preset's model-derived
+// gains:
 //   - robot check finds no problem;
 //   - it stands 20 s: no fall, COM error < 5 mm, no foot slides 2 mm, no saturated tick;
 //   - it recovers from force pushes at the COM of 70% of its ankle-strategy bound along
@@ -40,7 +41,8 @@ const std::vector<std::string>& VariantNames() {
   static const std::vector<std::string> names = {
       "dodo",         "no_ankle_roll", "capsule_feet",  "long_arms",
       "arms_no_ankle_roll", "heavy_torso", "long_legs", "springs",       "rotated_base",
-      "joint_friction", "spine",       "scaled_half",    "scaled_double", "mesh_feet"};
+      "joint_friction", "spine",       "scaled_half",    "scaled_double", "mesh_feet",
+      "soft_contacts"};
   return names;
 }
 

@@ -77,8 +77,12 @@ class QpDistributor final : public WrenchDistributor {
  public:
   QpDistributor(const DistributionParams& params, const RobotInfo& info)
       : params_(params), m_(static_cast<int>(info.contacts.size())), nu_(info.nu) {
+    creep_share_ = params.method == Distribution::kSoleQp && params.creep_rows &&
+                           info.friction_softness >= kMinCreepShare
+                       ? info.friction_softness
+                       : 0.0;
     rows_ = (params.method == Distribution::kReportQp ? kReportRows : math::kSoleConeRows) +
-            kLoadRows;
+            (creep_share_ > 0 ? math::kSoleCreepRows : 0) + kLoadRows;
     for (const ContactInfo& c : info.contacts) {
       math::SoleLimits sole = c.sole;
       sole.mu = params.fixed_mu ? *params.fixed_mu : c.sole.mu * params.friction_margin;
@@ -292,7 +296,11 @@ class QpDistributor final : public WrenchDistributor {
       d << 0, -kReportBound, -kReportBound, 0, 0, -kReportBound;
       n = Eigen::Vector3d::UnitZ();  // the report's rows bound the world f_z
     } else {
-      C = math::SoleConeRowsWorld(soles_[contact], c.R_WC);
+      C.topRows<math::kSoleConeRows>() = math::SoleConeRowsWorld(soles_[contact], c.R_WC);
+      if (creep_share_ > 0) {
+        C.bottomRows<math::kSoleCreepRows>() =
+            math::SoleCreepRowsWorld(soles_[contact], creep_share_, c.R_WC);
+      }
       d.setZero();
     }
     // the load limit of a foot that is being unloaded or loaded
@@ -307,6 +315,7 @@ class QpDistributor final : public WrenchDistributor {
   }
 
   DistributionParams params_;
+  double creep_share_ = 0;  // the creep rows' share, or 0 without them
   int m_;
   int nu_;
   int rows_;

@@ -58,7 +58,16 @@ struct DistributionParams {
   // (sole-qp and the capture-point law's polygon), so planned wrenches stay clear of the
   // edge the foot would tip about
   double sole_margin = 0.9;
+  // sole-qp: keep each foot's inner edge loaded enough to carry its share of the foot's
+  // horizontal force (math::SoleCreepRowsWorld), scaled by the ground's friction softness
+  // (RobotInfo::friction_softness); left out below kMinCreepShare
+  bool creep_rows = false;
 };
+
+// Below this friction softness the creep rows move the centre-of-pressure limit by at most
+// a tenth of the sole's half width at half the friction limit, which sole_margin's tenth
+// already leaves, and they are left out (Dodo's elliptic cones with impratio 10: 0.1).
+inline constexpr double kMinCreepShare = 0.2;
 
 enum class DistributionStatus {
   kOk,             // wrenches computed this tick

@@ -65,6 +65,7 @@ std::vector<Preset> BuiltinPresets() {
   qp.distribution.alpha = 0.01;
   qp.distribution.friction_margin = 0.8;
   qp.distribution.torque_limits = true;
+  qp.distribution.creep_rows = true;
   qp.distribution.tangential_weight = 1.0;
   qp.distribution.acceleration_weight = 0.1;
   qp.torques.method = TorqueMapping::kInverseDynamics;

@@ -232,6 +232,11 @@ std::vector<PresetField> MakeFields() {
   t.push_back(Flag(
       "torque_limits", dist, "keep every planned joint torque in its actuator's range",
       [](auto& p) -> auto& { return p.distribution.torque_limits; }));
+  t.push_back(Flag(
+      "creep_rows", dist,
+      "keep each foot's inner edge loaded to carry its share of the foot's horizontal force "
+      "(soft-friction models)",
+      [](auto& p) -> auto& { return p.distribution.creep_rows; }));
   t.push_back(OptionalReal(
       "acceleration_weight", "N^2 s^4", dist,
       "with inverse dynamics: weight of the accelerations the wrenches imply; off: none",

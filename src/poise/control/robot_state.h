@@ -43,6 +43,11 @@ struct RobotInfo {
   // (nu) each actuated joint's dry friction, N m (MuJoCo's frictionloss): the most torque
   // it takes from the motor while the joint moves. Empty: none.
   Eigen::VectorXd joint_friction;
+  // How soft the ground's friction is next to its normal contact, in (0, 1]: 1 when
+  // friction is as soft as the normal contact (MuJoCo's pyramidal cones, whose edges mix
+  // the two; or elliptic cones with impratio 1), 1 / impratio for elliptic cones. A
+  // foot's creep under a steady horizontal force scales with it.
+  double friction_softness = 1.0;
   std::vector<ContactInfo> contacts;       // (m) foot contacts
 };
 

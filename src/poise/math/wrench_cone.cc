@@ -39,6 +39,24 @@ Eigen::Matrix<double, kSoleConeRows, 6> SoleConeRowsWorld(const SoleLimits& sole
   return C_W;
 }
 
+Eigen::Matrix<double, kSoleCreepRows, 6> SoleCreepRowsWorld(const SoleLimits& sole, double share,
+                                                             const Eigen::Matrix3d& R_WS) {
+  const double Y = sole.half_width;
+  const double k = share * Y / sole.mu;
+  Eigen::Matrix<double, kSoleCreepRows, 6> C_S;
+  // Y f_z - a m_x - k (s f_x + t f_y) >= 0 for every sign a, s, t
+  int r = 0;
+  for (const double a : {1.0, -1.0}) {
+    for (const double s : {1.0, -1.0}) {
+      for (const double t : {1.0, -1.0}) C_S.row(r++) << -k * s, -k * t, Y, -a, 0, 0;
+    }
+  }
+  Eigen::Matrix<double, kSoleCreepRows, 6> C_W;
+  C_W.leftCols<3>() = C_S.leftCols<3>() * R_WS.transpose();
+  C_W.rightCols<3>() = C_S.rightCols<3>() * R_WS.transpose();
+  return C_W;
+}
+
 Eigen::Vector2d CenterOfPressure(const Vector6d& w_S) {
   // moment about the origin of a force f_z at (x, y): m_x = y f_z, m_y = -x f_z
   return Eigen::Vector2d(-w_S(4) / w_S(2), w_S(3) / w_S(2));

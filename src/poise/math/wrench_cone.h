@@ -38,6 +38,23 @@ Eigen::Matrix<double, kSoleConeRows, 6> SoleConeRows(const SoleLimits& sole);
 Eigen::Matrix<double, kSoleConeRows, 6> SoleConeRowsWorld(const SoleLimits& sole,
                                                            const Eigen::Matrix3d& R_WS);
 
+// Rows that keep the sole's inner edge loaded enough to carry its share of the sole's
+// horizontal force. On MuJoCo's soft contacts the points of a rigid sole slide together, so
+// each unsaturated point carries the same share of the tangential force, and a sole creeps
+// at a speed proportional to that share. When the centre of pressure nears one long edge
+// (a sideways push on the loaded foot) the points of the other edge carry little normal
+// force, reach their friction limit and leave their share to the loaded edge, which then
+// creeps two to three times faster. With the edge loads linear in the centre of pressure,
+// f_z/2 (1 -+ c_y / Y), each edge keeps its half of |f_t| <= |f_x| + |f_y| within friction
+// (scaled by `share`, the ground's friction softness) while
+//     |m_x| <= Y (f_z - share (|f_x| + |f_y|) / mu),
+// expanded into kSoleCreepRows rows of C with C (f_W; m_W) >= 0. Only across the sole: its
+// width is a small part of a double-support polygon's reach, so this costs the bound little,
+// whereas along the sole its length is the whole reach of a forward or backward push.
+inline constexpr int kSoleCreepRows = 8;
+Eigen::Matrix<double, kSoleCreepRows, 6> SoleCreepRowsWorld(const SoleLimits& sole, double share,
+                                                             const Eigen::Matrix3d& R_WS);
+
 // Centre of pressure of a wrench expressed in S about the frame origin, in S (x, y); only
 // meaningful when f_z > 0.
 Eigen::Vector2d CenterOfPressure(const Vector6d& w_S);

@@ -247,6 +247,8 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
     info_.joint_friction(k) = m->dof_frictionloss[info_.actuated_dof[k]];
   }
   info_.timestep = m->opt.timestep;
+  info_.friction_softness =
+      m->opt.cone == mjCONE_ELLIPTIC ? 1.0 / std::max(m->opt.impratio, 1.0) : 1.0;
 }
 
 control::ModelScale Robot::MeasureScale(mjData* d) const {
