@@ -25,6 +25,8 @@ if(POISE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
+  # lets the longest tests shorten their scenarios there (the Release pass runs them whole)
+  add_compile_definitions(POISE_SANITIZED=1)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -427,7 +427,10 @@ def joint_friction(root, out_dir):
 def spine(root, out_dir):
     """The torso split into pelvis (the base, with the legs), abdomen and chest, joined by
     spine yaw, pitch and roll joints with weak (2 N m) motors: a humanoid waist. The spine
-    comes before the legs in the model, so its joints are the first after the base."""
+    comes before the legs in the model, so its joints are the first after the base. And weak
+    ankles, as a human's are next to its feet: 0.8 N m, about half of the 1.5 N m that holds
+    the centre of pressure at the toe with half of Dodo's weight on the foot (a 60 kg
+    humanoid's 20 N m ankles against the 36 N m its 24 cm feet could use)."""
     torso = find(root, "body", "torso")
     torso.set("name", "pelvis")
     for name in ("torso_geom", "torso_stripe"):
@@ -450,6 +453,9 @@ def spine(root, out_dir):
     for k, joint in enumerate(("spine_yaw", "spine_pitch", "spine_roll")):
         sub(motors, "motor", k, name=joint, joint=joint, gear="1", ctrlrange="-2 2",
             ctrllimited="true")
+    for s in SIDES:
+        for joint in ("ankle_pitch", "ankle_roll"):
+            find(root, "motor", "%s_%s" % (s, joint)).set("ctrlrange", "-0.8 0.8")
     set_stand_key(root, [0, 0, stand_height()])
 
 
@@ -507,7 +513,8 @@ VARIANTS = [
     ("springs", "passive joint springs and an unactuated (passive) leg joint", springs),
     ("rotated_base", "base frame not z-up (CAD/other-simulator conventions)", rotated_base),
     ("joint_friction", "geared motors with dry friction in the joints", joint_friction),
-    ("spine", "an articulated trunk (waist yaw/pitch/roll) with weak motors", spine),
+    ("spine", "an articulated trunk (waist yaw/pitch/roll) with weak motors, weak ankles",
+     spine),
     ("soft_contacts", "MuJoCo's default contacts: pyramidal cones, impratio 1, soft solimp",
      soft_contacts),
     ("scaled_half", "small robots (half size, 1/8 mass: toy and desktop bipeds)", scaled(0.5)),

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "poise/control/static_stance.h"
 
@@ -80,6 +81,86 @@ TEST(StaticStance, NoContactCannotHoldTheBase) {
   // and the joint holds its own load, 1 of 10 N m
   EXPECT_NEAR(s.tau(0), 1.0, kTolerance);
   EXPECT_NEAR(s.worst_share, 0.1, kTolerance);
+}
+
+// A floating base whose origin is on the ground, with two feet at +-0.1 m along y, each
+// on an actuated ankle that turns it about y (so the ankle torque is the foot's pitch
+// moment), and the COM 0.5 m above the base origin. A push f along x at the COM is held
+// when f z = m_y,left + m_y,right: by the soles' centre of pressure up to X = 0.1 m,
+// f = m g X / z, or by the ankles' limits L, f = 2 L / z.
+struct AnkleRobot {
+  static constexpr double kMass = 10.0, kZ = 0.5, kX = 0.1;
+  RobotInfo info;
+  RobotState state;
+  explicit AnkleRobot(double ankle_limit) {
+    info.nv = 8;
+    info.nu = 2;
+    info.mass = kMass;
+    info.actuator_names = {"left_ankle", "right_ankle"};
+    info.actuated_dof = {6, 7};
+    info.gear = Eigen::VectorXd::Ones(2);
+    info.ctrl_min = Eigen::VectorXd::Constant(2, -ankle_limit);
+    info.ctrl_max = Eigen::VectorXd::Constant(2, ankle_limit);
+    info.q_home = Eigen::VectorXd::Zero(2);
+    info.contacts.resize(2);
+    for (ContactInfo& c : info.contacts) {
+      c.sole.mu = 1.0;
+      c.sole.half_length = kX;
+      c.sole.half_width = 0.05;
+    }
+    state.Resize(info);
+    for (int i = 0; i < 2; ++i) {
+      const double y = i == 0 ? 0.1 : -0.1;
+      MatrixXdR& J = state.contacts[i].J_WC;
+      J.setZero(6, 8);
+      J.block<3, 3>(0, 0).setIdentity();
+      J(0, 5) = -y;
+      J(2, 3) = y;
+      J.block<3, 3>(3, 3).setIdentity();
+      J(4, 6 + i) = 1.0;  // the ankle turns the foot about y
+    }
+    // v_com = v_B + w_B x (0, 0, z)
+    state.J_WCom.setZero(3, 8);
+    state.J_WCom.block<3, 3>(0, 0).setIdentity();
+    state.J_WCom(0, 4) = kZ;
+    state.J_WCom(1, 3) = -kZ;
+    state.h.setZero();
+    state.h(2) = kMass * 9.81;
+  }
+};
+
+// the bisection's resolution, N: the answers are good to it
+constexpr double kPushResolution = 1e-4;
+
+TEST(MaxStaticPush, SolesOrAnklesLimitIt) {
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  const double soles = AnkleRobot::kMass * 9.81 * AnkleRobot::kX / AnkleRobot::kZ;  // 19.62 N
+  // strong ankles: the soles' edge limits it, with or without the torque limits
+  const AnkleRobot strong(100.0);
+  EXPECT_NEAR(MaxStaticPush(strong.info, strong.state, x, 100.0, kPushResolution), soles,
+              kPushResolution);
+  EXPECT_NEAR(MaxStaticPush(strong.info, strong.state, x, 100.0, kPushResolution, false), soles,
+              kPushResolution);
+  // 2 N m ankles hold 2 x 2 / 0.5 = 8 N, the soles still 19.62 N
+  const AnkleRobot weak(2.0);
+  EXPECT_NEAR(MaxStaticPush(weak.info, weak.state, x, 100.0, kPushResolution), 8.0,
+              kPushResolution);
+  EXPECT_NEAR(MaxStaticPush(weak.info, weak.state, -x, 100.0, kPushResolution), 8.0,
+              kPushResolution);
+  EXPECT_NEAR(MaxStaticPush(weak.info, weak.state, x, 100.0, kPushResolution, false), soles,
+              kPushResolution);
+  // a bracket below the answer is returned as it is
+  EXPECT_EQ(MaxStaticPush(weak.info, weak.state, x, 5.0, kPushResolution), 5.0);
+}
+
+TEST(MaxStaticPush, RefusesAVerticalDirectionOrABadBracket) {
+  const AnkleRobot r(2.0);
+  EXPECT_THROW(MaxStaticPush(r.info, r.state, Eigen::Vector3d::UnitZ(), 100.0, 1e-3),
+               std::invalid_argument);
+  EXPECT_THROW(MaxStaticPush(r.info, r.state, Eigen::Vector3d::UnitX(), 0.0, 1e-3),
+               std::invalid_argument);
+  EXPECT_THROW(MaxStaticPush(r.info, r.state, Eigen::Vector3d::UnitX(), 100.0, std::nan("")),
+               std::invalid_argument);
 }
 
 }  // namespace

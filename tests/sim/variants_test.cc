@@ -33,9 +33,18 @@ namespace {
 
 // The figures: what every robot of these classes must reach with no override.
 constexpr double kPushShare = 0.7;          // of the ankle-strategy bound
-constexpr double kStandTime = 20.0;         // s
 constexpr double kMaxComError = 0.005;      // m while standing
 constexpr double kMaxSlip = 0.002;          // m while standing
+#ifdef POISE_SANITIZED
+// Under ASan + UBSan (scripts/sanitize.sh) this test looks for memory errors and undefined
+// behaviour on every variant's code paths, at ten times the cost of a tick: a 5 s stand and
+// one push direction per duration. The Release pass asserts the figures in full.
+constexpr double kStandTime = 5.0;          // s
+constexpr int kPushDirections = 1;
+#else
+constexpr double kStandTime = 20.0;         // s
+constexpr int kPushDirections = 4;
+#endif
 
 const std::vector<std::string>& VariantNames() {
   static const std::vector<std::string> names = {
@@ -88,9 +97,12 @@ TEST_P(Variant, ChecksStandsAndRecoversFromPushes) {
   EXPECT_EQ(s.saturated_ticks, 0);
 
   const SettledStance stance = MeasureSettledStance(robot, preset);
+  const std::vector<Eigen::Vector3d> directions = {
+      Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0),
+      Eigen::Vector3d(0, -1, 0)};
   for (const double T : {0.1, 1.0}) {
-    for (const Eigen::Vector3d& dir : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0),
-                                       Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0)}) {
+    for (int k = 0; k < kPushDirections; ++k) {
+      const Eigen::Vector3d& dir = directions[k];
       PushTrial trial;
       trial.direction = dir;
       trial.duration = T;
@@ -131,6 +143,28 @@ TEST(MeshFeet, RobotCheckNamesEachMeshFoot) {
 TEST(NoAnkleRoll, RobotCheckNamesEachFiveJointLeg) {
   ExpectOneNotePerFoot("no_ankle_roll", mujoco::CheckItem::kFewLegJoints,
                        {"driven by 5 actuated joints", "ankle_pitch"});
+}
+
+// Weak ankles (the spine variant's 0.8 N m) get a note that the torque limits stop the centre
+// of pressure short of the soles' edge, and the push bound shrinks by that share; Dodo's
+// 9 N m ankles reach the edge.
+TEST(Spine, WeakAnklesShortenTheReachTheBoundCountsWith) {
+  const auto reach_note = [](const std::string& variant) {
+    const mujoco::RobotReport report = mujoco::CheckRobot(InitConfig(variant));
+    EXPECT_TRUE(report.problems.empty());
+    for (const mujoco::Finding& n : report.notes) {
+      if (n.item == mujoco::CheckItem::kActuationReach) return n.message;
+    }
+    return std::string();
+  };
+  EXPECT_NE(reach_note("spine").find("+x"), std::string::npos);
+  EXPECT_EQ(reach_note("dodo"), "");
+  // at the settled stance: 2 x 0.8 N m of ankle pitch hold about half of what the soles do
+  const mujoco::Robot robot(InitConfig("spine"));
+  const SettledStance stance = MeasureSettledStance(robot, sim::FindPreset(robot, "qp"));
+  const double share = stance.ActuationShare(Eigen::Vector2d::UnitX());
+  EXPECT_GT(share, 0.3);
+  EXPECT_LT(share, 0.7);
 }
 
 INSTANTIATE_TEST_SUITE_P(Generated, Variant, ::testing::ValuesIn(VariantNames()),

@@ -27,4 +27,18 @@ struct StaticStance {
 // if its limit were kUnlimitedScale times the largest finite one.
 StaticStance SolveStaticStance(const RobotInfo& info, const RobotState& state);
 
+// The largest horizontal force along `direction` (W; its horizontal part, normalised, is
+// used) at the whole-body COM that the robot can hold at rest in its current posture: the
+// generalized forces h(q, 0) - J_com^T f balanced by actuated torques within their limits
+// and by wrenches of the active contacts inside their soles' contact wrench cones (the
+// model's friction, the whole sole; math::SoleConeRowsWorld). It is what the actuators let
+// the centre of pressure reach: weak ankles hold it short of the sole's edge. Bisects a
+// feasibility QP up to `upper` N, to `resolution` N; returns `upper` when that is held and
+// 0 when not even standing is. state.h as for SolveStaticStance. Throws
+// std::invalid_argument for a non-positive upper or resolution or a vertical direction.
+// Without torque_limits the torques are free: the largest push the soles alone allow.
+double MaxStaticPush(const RobotInfo& info, const RobotState& state,
+                     const Eigen::Vector3d& direction, double upper, double resolution,
+                     bool torque_limits = true);
+
 }  // namespace poise::control

@@ -105,6 +105,7 @@ const char* ToString(CheckItem item) {
     case CheckItem::kTorqueTooWeak: return "torque limits too weak";
     case CheckItem::kStaticResidual: return "static residual";
     case CheckItem::kContactCreep: return "contact creep";
+    case CheckItem::kActuationReach: return "actuation reach";
   }
   return "?";
 }
@@ -413,6 +414,39 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
     r.notes.push_back({CheckItem::kStaticResidual, "",
                        "the passive joints' static load is " + Fmt(st.residual) +
                        " (N or N m), which neither the feet nor the motors hold"});
+  }
+
+  // how far the actuators let the centre of pressure go: the largest static push at the
+  // COM they hold, of what the soles alone would (control::MaxStaticPush), per direction
+  if (r.problems.empty()) {
+    const double weight = s.mass * s.gravity;
+    double mu = info.contacts.front().sole.mu;
+    for (const control::ContactInfo& c : info.contacts) mu = std::max(mu, c.sole.mu);
+    const double upper = 2.0 * std::max(mu, 1.0) * weight;
+    const double resolution = 1e-4 * weight;
+    std::ostringstream& reach = line("actuated reach");
+    std::string short_of;
+    const std::pair<const char*, Eigen::Vector3d> dirs[] = {
+        {"+x", Eigen::Vector3d::UnitX()}, {"-x", -Eigen::Vector3d::UnitX()},
+        {"+y", Eigen::Vector3d::UnitY()}, {"-y", -Eigen::Vector3d::UnitY()}};
+    for (const auto& [name, u] : dirs) {
+      const double soles = control::MaxStaticPush(info, state, u, upper, resolution, false);
+      const double held = control::MaxStaticPush(info, state, u, upper, resolution, true);
+      const double share = soles > 0 ? held / soles : 1.0;
+      reach << (name[1] == 'x' && name[0] == '+' ? "" : ", ") << name << " " << Fmt(100 * share)
+            << "%";
+      if (share < kMinActuationShare) {
+        short_of += std::string(short_of.empty() ? "" : ", ") + name + " " +
+                    Fmt(100 * share) + "%";
+      }
+    }
+    reach << " of the static push at the COM the soles allow (torque limits at the keyframe)";
+    if (!short_of.empty()) {
+      r.notes.push_back({CheckItem::kActuationReach, "",
+                         "the torque limits hold a static push at the COM to less than the "
+                         "soles allow (" + short_of + "): the centre of pressure stops short "
+                         "of the sole's edge, and the push bounds count with that share"});
+    }
   }
 
   // the default preset's gains: derived or set by the config

@@ -27,6 +27,7 @@ enum class CheckItem {
   kTorqueTooWeak,      // the torque limits cannot hold the keyframe
   kStaticResidual,     // a static load on the unactuated rows that nothing holds
   kContactCreep,       // soft friction: the feet creep under a steady horizontal load
+  kActuationReach,     // the torque limits hold the centre of pressure short of the soles
 };
 const char* ToString(CheckItem item);
 
@@ -64,6 +65,9 @@ RobotReport CheckRobot(const config::RobotConfig& config);
 inline constexpr double kMaxStaticShare = 0.9;
 // A foot's lowest point further than this from the floor at the keyframe is a problem, m.
 inline constexpr double kMaxFootGap = 0.01;
+// A static push the torque limits hold to less than this share of what the soles allow
+// gets a note (actuation reach).
+inline constexpr double kMinActuationShare = 0.98;
 
 // A first robot config for the model (YAML text): the free joint's body as base, the first
 // keyframe, the torque motors, and two feet: the lowest collision geoms of two separate

@@ -4,10 +4,17 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "poise/control/static_stance.h"
 #include "poise/math/support_polygon.h"
 #include "poise/sim/runner.h"
 
 namespace poise::sim {
+
+namespace {
+// ActuationShare's search resolution, a share of the weight: 1e-4 m g, far below the 2%
+// the push searches resolve
+constexpr double kActuationResolution = 1e-4;
+}  // namespace
 
 double SettledStance::EdgeDistance(const Eigen::Vector2d& dir) const {
   return math::DistanceToEdge(polygon, com_xy, dir.normalized());
@@ -18,9 +25,26 @@ double SettledStance::ForceBound(const Eigen::Vector3d& direction, double durati
   if (h.norm() < 1e-9) return 0;
   // friction caps the ground's horizontal reaction m g (x - p) / z at mu m g, so the lever
   // between the COM and the centre of pressure is at most mu z
-  const double lever = std::min(EdgeDistance(h), mu * geometry.com_height);
+  const double lever =
+      std::min(EdgeDistance(h), mu * geometry.com_height) * ActuationShare(h);
   // the push's horizontal part is what the feet must resist
   return math::AnkleStrategyForceBound(geometry, lever, duration) / h.norm();
+}
+
+double SettledStance::ActuationShare(const Eigen::Vector2d& dir) const {
+  if (!statics) return 1.0;
+  const Eigen::Vector3d u(dir.x(), dir.y(), 0.0);
+  // both searches on the same bracket and resolution: where the torque limits never bind
+  // they test the same forces with the same outcomes, and the share is exactly 1
+  const double weight = geometry.mass * geometry.gravity;
+  const double upper = 2.0 * std::max(mu, 1.0) * weight;
+  const double resolution = kActuationResolution * weight;
+  const double soles = control::MaxStaticPush(statics->info, statics->state, u, upper, resolution,
+                                              /*torque_limits=*/false);
+  if (soles <= 0) return 1.0;
+  const double held =
+      control::MaxStaticPush(statics->info, statics->state, u, upper, resolution, true);
+  return std::clamp(held / soles, 0.0, 1.0);
 }
 
 double SettledStance::TorqueBound(const Eigen::Vector3d& axis) const {
@@ -103,6 +127,11 @@ SettledStance MeasureSettledStance(const mujoco::Robot& robot, const control::Pr
   s.geometry.com_height = com.z() - ground_z;
   s.mu = robot.info().contacts.front().sole.mu;
   for (const control::ContactInfo& c : robot.info().contacts) s.mu = std::min(s.mu, c.sole.mu);
+  auto statics = std::make_shared<SettledStance::Statics>();
+  statics->info = robot.info();
+  statics->state = runner.state();
+  for (int i = 0; i < feet; ++i) statics->state.contacts[i].active = touching[i] > 0;
+  s.statics = std::move(statics);
   return s;
 }
 

@@ -3,9 +3,12 @@
 // height above the ground, the support polygon (convex hull of the soles of the feet in
 // contact, at their settled poses), and the sole friction.
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "poise/control/robot_state.h"
 
 #include "poise/control/preset.h"
 #include "poise/math/push_bounds.h"
@@ -20,11 +23,25 @@ struct SettledStance {
   std::vector<Eigen::Vector2d> polygon;              // support polygon, CCW, m
   double mu = 0;                                     // smallest sole friction coefficient
   int contact_points = 0;
+  // The robot at the settled stance (its description and state, the touching feet active),
+  // for the share of the polygon's reach its actuators can hold (ActuationShare); null
+  // when unknown, then taken as 1.
+  struct Statics {
+    control::RobotInfo info;
+    control::RobotState state;
+  };
+  std::shared_ptr<const Statics> statics;
+
+  // Of the largest horizontal force along `dir` at the COM that the soles alone could hold
+  // at rest, the share the torque limits also allow (control::MaxStaticPush with and
+  // without them), in [0, 1]: weak ankles hold the centre of pressure short of the edge.
+  double ActuationShare(const Eigen::Vector2d& dir) const;
 
   // Distance from the COM projection to the polygon edge along a horizontal direction.
   double EdgeDistance(const Eigen::Vector2d& dir) const;
   // The ankle-strategy (force) or static (torque) bound for a push; friction caps the lever
-  // of the ground reaction (see docs/push_bounds.md).
+  // of the ground reaction, and for a force the actuators' share (ActuationShare) scales it
+  // (see docs/push_bounds.md).
   // For a force, the bound is on the magnitude of a push along `direction`, of which only
   // the horizontal part loads the feet. For a torque the axis must be horizontal (static
   // CoP bound) or vertical (friction torsion bound); 0 is returned for other axes.
