@@ -2,9 +2,12 @@
 
 #include "cli.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 
 namespace poise::app {
@@ -105,8 +108,47 @@ void AddFaultOption(CLI::App* cmd, std::vector<std::string>* specs) {
 
 sim::Faults ParseFaults(const std::vector<std::string>& specs) {
   sim::Faults f;
-  for (const std::string& s : specs) sim::ParseFault(s, &f);
+  std::set<std::string> seen;
+  for (const std::string& s : specs) {
+    const std::string name = s.substr(0, s.find('='));
+    if (!seen.insert(name).second) {
+      throw std::invalid_argument("--fault " + name + " given twice ('" + s + "')");
+    }
+    sim::ParseFault(s, &f);
+  }
   return f;
+}
+
+void RefuseClashingFiles(const std::vector<NamedFile>& outputs,
+                         const std::vector<NamedFile>& inputs) {
+  namespace fs = std::filesystem;
+  const auto resolved = [](const std::string& path) {
+    std::error_code ec;
+    const fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
+    return ec ? fs::absolute(path).lexically_normal() : p;
+  };
+  const auto is_device = [](const std::string& path) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    return !ec && fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st);
+  };
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    const NamedFile& out = outputs[i];
+    if (out.path.empty() || out.path == "-" || is_device(out.path)) continue;
+    const fs::path p = resolved(out.path);
+    for (const NamedFile& in : inputs) {
+      if (!in.path.empty() && resolved(in.path) == p) {
+        throw std::invalid_argument(out.role + " '" + out.path + "' is " + in.role +
+                                    ": writing it would destroy the input");
+      }
+    }
+    for (size_t j = i + 1; j < outputs.size(); ++j) {
+      if (!outputs[j].path.empty() && outputs[j].path != "-" && resolved(outputs[j].path) == p) {
+        throw std::invalid_argument(out.role + " and " + outputs[j].role + " name the same file '" +
+                                    out.path + "'");
+      }
+    }
+  }
 }
 
 void ValidateLimitOptions(const sim::PushLimitOptions& o) {
@@ -115,6 +157,12 @@ void ValidateLimitOptions(const sim::PushLimitOptions& o) {
       !std::isfinite(o.step_fraction + o.resolution_fraction + o.max_factor)) {
     throw std::invalid_argument(
         "--step, --resolution, --max-factor: need 0 < resolution <= step < max-factor");
+  }
+  if (o.max_factor > kMaxSearchFactor || o.max_factor / o.step_fraction > kMaxScanSteps) {
+    throw std::invalid_argument(fmt::format(
+        "--max-factor {:g} with --step {:g}: the scan may go to at most {:g} times the bound, "
+        "in at most {} steps",
+        o.max_factor, o.step_fraction, kMaxSearchFactor, kMaxScanSteps));
   }
 }
 

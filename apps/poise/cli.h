@@ -53,12 +53,29 @@ struct LimitArgs {
   std::string one_foot;  // --one-foot spec, or empty
 };
 void AddLimitOptions(CLI::App* cmd, LimitArgs* args);
+// 0 < resolution <= step < max_factor <= kMaxSearchFactor, and at most kMaxScanSteps scan
+// steps; throws std::invalid_argument naming the options.
 void ValidateLimitOptions(const sim::PushLimitOptions& options);
+inline constexpr double kMaxSearchFactor = 20.0;
+inline constexpr int kMaxScanSteps = 10000;
 // The trial fields of those commands (faults, one foot); throws std::invalid_argument
 // naming a bad spec.
 void FillTrialScenario(const LimitArgs& args, sim::PushTrial* trial);
 // Registers --fault (repeatable) on a command.
 void AddFaultOption(CLI::App* cmd, std::vector<std::string>* specs);
+
+// A file a command reads or writes, for RefuseClashingFiles: the option or role that names
+// it ("--log", "the robot config") and its path.
+struct NamedFile {
+  std::string role;
+  std::string path;
+};
+// Throws std::invalid_argument when two outputs name the same file, or an output names one
+// of the inputs (it would destroy it): the paths are compared resolved, so 'a/../x.csv' and
+// 'x.csv' clash. Devices and other files that are not regular (/dev/null, /dev/full) may be
+// named by several outputs. Empty paths are skipped.
+void RefuseClashingFiles(const std::vector<NamedFile>& outputs,
+                         const std::vector<NamedFile>& inputs);
 // Parses --fault specs; throws std::invalid_argument naming the bad one.
 sim::Faults ParseFaults(const std::vector<std::string>& specs);
 // "0.1" -> 0.1 s, "sustained" -> infinity; throws std::invalid_argument.

@@ -30,6 +30,8 @@ struct PushLimitArgs {
 int RunPushLimit(const PushLimitArgs& a) {
   ValidateLimitOptions(a.limit.options);
   const config::RobotConfig config = config::LoadRobotConfig(a.limit.robot);
+  RefuseClashingFiles({{"--json", a.json}},
+                      {{"the robot config", a.limit.robot}, {"the robot's model", config.model_path}});
   const mujoco::Robot robot(config);
   const control::Preset preset =
       sim::FindPreset(robot, a.preset);

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstdlib>
+
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -34,6 +37,9 @@ struct RunArgs {
 
 int Run(const RunArgs& a) {
   const Scenario scenario = LoadScenario(a.scenario);
+  RefuseClashingFiles({{"--log", a.log}, {"--summary", a.summary}},
+                      {{"the robot config", a.scenario.robot},
+                       {"the robot's model", scenario.robot->config().model_path}});
   const sim::RunOptions& options = scenario.options;
   sim::Runner runner(*scenario.robot, scenario.preset, options);
 
@@ -50,6 +56,13 @@ int Run(const RunArgs& a) {
     if (options.faults.Any()) std::printf("faults: %s\n", sim::ToString(options.faults).c_str());
     if (!a.log.empty()) std::printf("log: %s\n", a.log.c_str());
     if (!a.summary.empty()) std::printf("summary: %s\n", a.summary.c_str());
+  }
+  if (summary.simulation_reset_time >= 0) {
+    std::fprintf(stderr,
+                 "poise: error: the simulation went unstable at %.3f s (MuJoCo reset its data or "
+                 "the state stopped being finite); the run stopped there\n",
+                 summary.simulation_reset_time);
+    return kExitMujocoError;
   }
   return kExitOk;
 }
@@ -69,7 +82,16 @@ void AddRunCommand(CLI::App& app, std::function<int()>* action) {
   run->add_option("--log", args->log, "write a per-tick CSV log to this file");
   run->add_option("--log-every", args->log_every, "log one tick in N (>= 1)")
       ->default_val(1)
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](const std::string& v) {
+            char* end = nullptr;
+            errno = 0;
+            const long long n = std::strtoll(v.c_str(), &end, 10);
+            const bool whole = end != v.c_str() && *end == '\0' && errno == 0;
+            return whole && n >= 1 ? std::string()
+                                   : "must be a whole number >= 1, got '" + v + "'";
+          },
+          "INT >= 1"));
   run->add_flag("--log-no-timing", args->log_no_timing,
                 "leave out the control_us column (wall time), so identical runs give byte-identical logs");
   run->add_option("--summary", args->summary, "write the JSON summary to this file");

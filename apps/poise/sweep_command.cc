@@ -22,6 +22,9 @@ namespace poise::app {
 
 namespace {
 
+// --directions at most: one per degree
+constexpr int kMaxSweepDirections = 360;
+
 // Writes the file, creating its folder first (the sweeps' outputs default to out/); throws
 // io::FileError naming it and the reason when it cannot be written.
 void WriteOutputFile(const std::string& path, const std::string& text) {
@@ -144,7 +147,11 @@ struct SweepSetup {
 };
 
 int RunPushSweep(const SweepArgs& a) {
-  if (a.directions < 1) throw std::invalid_argument("--directions must be >= 1");
+  if (a.directions < 1 || a.directions > kMaxSweepDirections) {
+    throw std::invalid_argument("--directions must be in [1, " +
+                                std::to_string(kMaxSweepDirections) + "], got " +
+                                std::to_string(a.directions));
+  }
   const SweepSetup setup(a.limit, a.presets, a.durations);
   const mujoco::Robot& robot = setup.robot;
   const std::vector<control::Preset>& presets = setup.presets;
@@ -288,7 +295,8 @@ void AddPushSweepCommand(CLI::App& app, std::function<int()>* action) {
   cmd->add_option("--presets", a->presets, "presets to compare")->delimiter(',');
   cmd->add_option("--durations", a->durations, "push durations in s, or 'sustained'")
       ->delimiter(',');
-  cmd->add_option("--directions", a->directions, "number of directions around the circle")
+  cmd->add_option("--directions", a->directions,
+                  "number of directions around the circle, 1 to 360")
       ->default_val(16);
   cmd->add_option("--jobs,-j", a->jobs, "worker threads (0 = all cores)")->default_val(0);
   cmd->add_option("--out,-o", a->out, "output path prefix")->default_val("out/sweep");

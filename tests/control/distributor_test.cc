@@ -153,9 +153,11 @@ TEST_F(DistributorTest, SoleQpWrenchesStayInsideCones) {
 // lies between (alpha/q) / (lambda_max + alpha/q) |F_d| and (alpha/q) / lambda_min |F_d|
 // (eigenvalues of G G^T): the regularizer's bias, no more and no less.
 TEST_F(DistributorTest, SoleQpDeliversComfortablyFeasibleWrench) {
-  // the closed form below is eq. 11's cost; the load-aware tangential term is tested apart
+  // the closed form below is eq. 11's cost and the sole's cone; the load-aware tangential
+  // term and the creep rows (which the biped's soft friction would add) are tested apart
   Preset p = FindBuiltinPreset("qp");
   p.distribution.tangential_weight.reset();
+  p.distribution.creep_rows = false;
   ASSERT_EQ(p.distribution.Q, Vector6d::Constant(p.distribution.Q(0)));
   const double q = p.distribution.Q(0);
   const double bias = p.distribution.alpha / q;

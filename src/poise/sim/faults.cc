@@ -38,7 +38,7 @@ void ValidateFaults(const Faults& f) {
           "in [0, 100] rad/s", f.joint_velocity_noise);
   Require(f.base_orientation_noise >= 0 && f.base_orientation_noise <= 1, "base-noise",
           "in [0, 1] rad", f.base_orientation_noise);
-  Require(f.control_delay >= 0 && f.control_delay <= 1000, "delay", "in [0, 1000] ticks",
+  Require(f.control_delay >= 0 && f.control_delay <= kMaxControlDelay, "delay", "in [0, 1000] ticks",
           f.control_delay);
   Require(f.mass_scale > 0 && f.mass_scale <= 10, "mass-scale", "in (0, 10]", f.mass_scale);
   Require(f.payload_mass >= 0 && f.payload_mass <= 1000, "payload", "in [0, 1000] kg",
@@ -82,8 +82,12 @@ void ParseFault(const std::string& spec, Faults* f) {
     if (!(n >= 0) || n != std::floor(n) || n > 4e9) {
       throw std::invalid_argument(what + ": expected a whole number >= 0");
     }
+    if (name == "delay" && n > kMaxControlDelay) {
+      throw std::invalid_argument(what + ": delay must be in [0, " +
+                                  std::to_string(kMaxControlDelay) + "] ticks");
+    }
     if (name == "delay") {
-      g.control_delay = n > 1e6 ? 1000001 : static_cast<int>(n);
+      g.control_delay = static_cast<int>(n);
     } else {
       g.seed = static_cast<unsigned>(n);
     }

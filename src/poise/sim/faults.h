@@ -13,6 +13,9 @@
 
 namespace poise::sim {
 
+// The longest control delay a fault may set, ticks.
+inline constexpr int kMaxControlDelay = 1000;
+
 struct Faults {
   // sensors: zero-mean Gaussian noise, standard deviations, drawn afresh every tick
   double joint_position_noise = 0;    // rad

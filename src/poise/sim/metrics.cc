@@ -124,6 +124,8 @@ std::string ToJson(const RunSummary& s) {
   j["mean_control_us"] = s.mean_compute_us;
   j["max_control_us"] = s.max_compute_us;
   j["mujoco_warnings"] = s.mujoco_warnings;
+  j["simulation_reset_s"] = s.simulation_reset_time >= 0 ? nlohmann::json(s.simulation_reset_time)
+                                                         : nlohmann::json(nullptr);
   j["pushes"] = nlohmann::ordered_json::array();
   for (const Push& p : s.pushes) j["pushes"].push_back(PushJson(p));
   j["criteria"] = {
@@ -142,7 +144,12 @@ std::string ToText(const RunSummary& s) {
                        ToString(p.kind), p.magnitude, p.kind == PushKind::kForce ? "N" : "N m",
                        p.direction.x(), p.direction.y(), p.direction.z(), p.start, p.duration);
   }
-  if (s.fell) {
+  if (s.simulation_reset_time >= 0) {
+    out += fmt::format(
+        "result: SIMULATION UNSTABLE at {:.3f} s (MuJoCo reset its data or the state stopped "
+        "being finite); the run stopped there\n",
+        s.simulation_reset_time);
+  } else if (s.fell) {
     out += fmt::format("result: FELL at {:.3f} s\n", s.fall_time);
   } else if (s.recovered && s.pushes.empty()) {
     out += "result: stood\n";

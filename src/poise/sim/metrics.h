@@ -49,6 +49,9 @@ struct RunSummary {
   double mean_compute_us = 0;     // controller time per tick
   double max_compute_us = 0;
   int mujoco_warnings = 0;        // MuJoCo's own warning counters summed
+  // s: when MuJoCo reset its data (it does so after an instability, and simulated time goes
+  // back to 0) or the state stopped being finite; the run stopped there. -1: never
+  double simulation_reset_time = -1;
   std::vector<Push> pushes;
   FallCriteria fall_criteria;
   RecoveryCriteria recovery_criteria;

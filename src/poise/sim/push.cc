@@ -1,6 +1,7 @@
 #include "poise/sim/push.h"
 
 #include <cmath>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -35,6 +36,17 @@ std::pair<std::string, std::string> SplitKeyValue(const std::string& field, cons
     throw std::invalid_argument(what + ": field '" + field + "' is not key=value");
   }
   return {field.substr(0, eq), field.substr(eq + 1)};
+}
+
+void RefuseRepeatedKeys(const std::vector<std::string>& fields, size_t first,
+                        const std::string& what) {
+  std::set<std::string> seen;
+  for (size_t i = first; i < fields.size(); ++i) {
+    const std::string key = SplitKeyValue(fields[i], what).first;
+    if (!seen.insert(key).second) {
+      throw std::invalid_argument(what + ": field '" + key + "' given twice");
+    }
+  }
 }
 
 std::vector<std::string> SplitFields(const std::string& s, char sep) {
@@ -96,6 +108,7 @@ Push ParsePush(const std::string& spec) {
   } catch (const std::invalid_argument&) {
     throw std::invalid_argument(what + ": must start with 'force' or 'torque'");
   }
+  RefuseRepeatedKeys(fields, 1, what);
   bool has_mag = false, has_start = false, has_dur = false, has_dir = false;
   for (size_t i = 1; i < fields.size(); ++i) {
     const auto [key, value] = SplitKeyValue(fields[i], what);

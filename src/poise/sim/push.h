@@ -46,6 +46,10 @@ std::vector<std::string> SplitFields(const std::string& text, char sep);
 // "key=value" -> (key, value); throws std::invalid_argument "<what>: field '<text>' is not
 // key=value".
 std::pair<std::string, std::string> SplitKeyValue(const std::string& field, const std::string& what);
+// Throws std::invalid_argument "<what>: field '<key>' given twice" when two of the
+// key=value fields from `first` on share a key: a spec means one thing, not the last of two.
+void RefuseRepeatedKeys(const std::vector<std::string>& fields, size_t first,
+                        const std::string& what);
 
 // "x", "y", "-x", ..., "30deg" or "ax:ay:az" -> unit vector; throws std::invalid_argument.
 Eigen::Vector3d ParseDirection(const std::string& text);

@@ -17,6 +17,10 @@ CapacitySearchResult FindCapacity(const std::function<bool(double)>& recovers,
       !std::isfinite(o.step + o.resolution + o.max_magnitude)) {
     throw std::invalid_argument("capacity search: need 0 < resolution <= step and max > 0");
   }
+  if (o.max_magnitude / o.step > kMaxCapacityScanSteps) {
+    throw std::invalid_argument("capacity search: more than " +
+                                std::to_string(kMaxCapacityScanSteps) + " scan steps");
+  }
   CapacitySearchResult r;
   auto test = [&](double magnitude) {
     const bool ok = recovers(magnitude);
@@ -111,7 +115,10 @@ TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& pre
   out.peak_tilt_deg = s.max_tilt_deg;
   out.max_cone_violation = s.max_cone_violation;
   out.saturated_ticks = s.saturated_ticks;
-  if (s.fell) {
+  if (s.simulation_reset_time >= 0) {
+    out.fell = true;
+    out.failure = fmt::format("the simulation went unstable at {:.3f} s", s.simulation_reset_time);
+  } else if (s.fell) {
     out.failure = fmt::format("fell at {:.3f} s", s.fall_time);
   } else if (s.max_foot_slip > c.max_slip) {
     out.failure = fmt::format("a foot slid {:.1f} mm", 1e3 * s.max_foot_slip);

@@ -38,6 +38,8 @@ struct CapacitySearchResult {
 // capacity recovered. Throws std::invalid_argument for bad options.
 CapacitySearchResult FindCapacity(const std::function<bool(double)>& recovers,
                                   const CapacitySearchOptions& options);
+// The most scan steps FindCapacity takes (max_magnitude / step); more is refused.
+inline constexpr int kMaxCapacityScanSteps = 100000;
 
 // --- one push trial in MuJoCo --------------------------------------------------------
 

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include <Eigen/Geometry>
+#include <fmt/format.h>
 
 #include "poise/math/rotation.h"
 
@@ -19,6 +20,13 @@ double RadToDeg(double r) { return r * 180.0 / M_PI; }
 RunOptions Runner::Validated(RunOptions options) {
   if (!std::isfinite(options.duration) || options.duration <= 0) {
     throw std::invalid_argument("run duration must be finite and > 0");
+  }
+  for (size_t k = 0; k < options.pushes.size(); ++k) {
+    if (options.pushes[k].start >= options.duration) {
+      throw std::invalid_argument(fmt::format(
+          "push {} starts at {:g} s, at or after the end of the {:g} s run", k + 1,
+          options.pushes[k].start, options.duration));
+    }
   }
   ValidateFaults(options.faults);
   return options;
@@ -38,6 +46,11 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
       disturbances_(robot_.model(), robot_.base_body(), options_.pushes),
       scheduler_(robot_.info(), robot_.config().settle.duration, options_.one_foot) {
   options_.one_foot = scheduler_.schedule();  // its start resolved
+  if (!options_.one_foot.foot.empty() && options_.one_foot.start >= options_.duration) {
+    throw std::invalid_argument(fmt::format(
+        "the one-foot stance starts at {:g} s, at or after the end of the {:g} s run",
+        options_.one_foot.start, options_.duration));
+  }
   state_.Resize(robot_.info());
   command_ = controller_.MakeCommand();
   const Eigen::Index m6 = 6 * static_cast<Eigen::Index>(robot_.info().contacts.size());
@@ -58,6 +71,7 @@ void Runner::SetPerturbation(int body, const Eigen::Vector3d& force_W,
 }
 
 void Runner::Reset() {
+  reset_time_ = -1;
   // the scenario's pushes only, no perturbation
   disturbances_.Reset();
   options_.pushes.resize(disturbances_.pushes().size());
@@ -135,7 +149,13 @@ void Runner::Step() {
   MetricsTracker::Tick t = TrueTick();
   disturbances_.Apply(d);
   // accelerations, contact forces, integration
+  const double before = d->time;
   mj_step2(m, d);
+  // MuJoCo resets its data after an instability (time back to 0): the run cannot go on
+  bool finite = d->time > before;
+  for (int i = 0; i < m->nq && finite; ++i) finite = std::isfinite(d->qpos[i]);
+  for (int i = 0; i < m->nv && finite; ++i) finite = std::isfinite(d->qvel[i]);
+  if (!finite && reset_time_ < 0) reset_time_ = before;
   robot_.MeasureContactWrenches(d, &measured_, &contact_points_);
 
   t.solver_failed = command_.status == control::ControlStatus::kSolverFailed;
@@ -148,6 +168,7 @@ void Runner::Step() {
 }
 
 bool Runner::Finished() const {
+  if (reset_time_ >= 0) return true;
   if (options_.stop_on_fall && metrics_.fell()) return true;
   return data_->time >= options_.duration - 0.5 * model()->opt.timestep;
 }
@@ -158,7 +179,8 @@ RunSummary Runner::Summary() const {
   for (int i = 0; i < mjNWARNING; ++i) warnings += data_->warning[i].number;
   copy.SetMujocoWarnings(warnings);
   RunSummary s = copy.Summary();
-  s.sim_time = data_->time;  // the tracker saw the start of the last tick
+  s.sim_time = reset_time_ >= 0 ? reset_time_ : data_->time;  // the start of the last tick
+  s.simulation_reset_time = reset_time_;
   return s;
 }
 

@@ -119,6 +119,7 @@ class Runner {
   // the base's orientation in the standing keyframe: the tilt of the fall test is from it
   Eigen::Quaterniond keyframe_base_ = Eigen::Quaterniond::Identity();
   std::vector<Eigen::Vector3d> contact_positions_;  // (m) for the metrics
+  double reset_time_ = -1;  // RunSummary::simulation_reset_time
   MetricsTracker metrics_;
 };
 

@@ -102,6 +102,7 @@ OneFootStance ParseOneFootStance(const std::string& spec) {
   if (fields.empty() || fields[0].empty() || fields[0].find('=') != std::string::npos) {
     throw std::invalid_argument(what + ": must start with the stance foot's contact name");
   }
+  RefuseRepeatedKeys(fields, 1, what);
   OneFootStance s;
   s.foot = fields[0];
   for (size_t i = 1; i < fields.size(); ++i) {

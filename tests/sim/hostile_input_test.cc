@@ -1,0 +1,201 @@
+// Hostile but realistic input to every command, one row each: what poise must answer (the
+// exit code) and the words its message must hold (naming the input). Rows are added as new
+// cases are found; each must fail without output lost, a hang or a silent default.
+// Exit codes (apps/poise/exit_codes.h): 1 a check's failure, 2 bad input, 3 MuJoCo or an
+// unstable simulation, 5 a file that cannot be read or written.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "support/paths.h"
+#include "support/shell.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using poise::testing::Outcome;
+
+// Dodo's files with one edit, in a folder of this test process.
+class Fixtures {
+ public:
+  Fixtures() {
+    dir_ = (fs::temp_directory_path() / ("poise_hostile_" + std::to_string(getpid()))).string();
+    fs::create_directories(dir_);
+    const std::string yaml = poise::testing::ReadTextFile(poise::testing::DodoConfig());
+    const std::string xml =
+        poise::testing::ReadTextFile(poise::testing::SourcePath("models/dodo/dodo.xml"));
+    // the config with its model named absolutely, then edits of it
+    base_ = Edit(yaml, "model: dodo.xml", "model: " + poise::testing::SourcePath("models/dodo/dodo.xml"));
+    Write("base.yaml", base_);
+    Write("empty.yaml", "");
+    Write("syntax.yaml", "name: x\nmodel: [unclosed\n");
+    Write("deep.yaml", "a: " + std::string(5000, '[') + std::string(5000, ']') + "\n");
+    Write("no_model.yaml", Edit(base_, "model: " + poise::testing::SourcePath("models/dodo/dodo.xml"),
+                                "model: /no/such/model.xml"));
+    Write("bad_site.yaml", Edit(base_, "site: l_sole", "site: l_wing"));
+    Write("bad_key.yaml", Edit(base_, "keyframe: stand", "keyframe: sit"));
+    Write("bad_base.yaml", Edit(base_, "base: torso", "base: tail"));
+    Write("bad_actuator.yaml", Edit(base_, "[l_hip_yaw,", "[l_hip_yawn,"));
+    Write("negative_sole.yaml", Edit(base_, "sole: [0.150, 0.075]}   #", "sole: [-0.150, 0.075]}   #"));
+    Write("nan_kp.yaml", Edit(base_, "kp: 50", "kp: .nan"));
+    Write("negative_settle.yaml", Edit(base_, "duration: 0.2", "duration: -1"));
+    Write("unknown_key.yaml", base_ + "bogus_key: 1\n");
+    Write("duplicate_presets.yaml", base_ + "presets:\n  qp: {K_r: 3}\n");
+    // models: a timestep of 0 (never advances), negative, 1 s; no floor; malformed XML
+    const std::string dt = "timestep=\"0.001\"";
+    Model("dt_zero", Edit(xml, dt, "timestep=\"0\""));
+    Model("dt_negative", Edit(xml, dt, "timestep=\"-0.001\""));
+    Model("dt_second", Edit(xml, dt, "timestep=\"1\""));
+    Model("no_floor", Edit(xml, "contype=\"1\" conaffinity=\"1\"", "contype=\"0\" conaffinity=\"0\""));
+    Model("bad_xml", "<mujoco><worldbody><body");
+  }
+  ~Fixtures() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  const std::string& dir() const { return dir_; }
+
+ private:
+  static std::string Edit(std::string text, const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("fixture: no '" + from + "'");
+    return text.replace(at, from.size(), to);
+  }
+  void Write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ + "/" + name) << text;
+  }
+  // NAME.xml and NAME.yaml, the config naming that model
+  void Model(const std::string& name, const std::string& xml) const {
+    Write(name + ".xml", xml);
+    Write(name + ".yaml", Edit(base_, "model: " + poise::testing::SourcePath("models/dodo/dodo.xml"),
+                               "model: " + dir_ + "/" + name + ".xml"));
+  }
+  std::string dir_, base_;
+};
+
+const Fixtures& Files() {
+  static const Fixtures f;
+  return f;
+}
+
+struct Case {
+  std::string args;    // {R}: Dodo's config, {T}: the fixtures' folder
+  int code;            // expected exit code
+  std::string needle;  // the message must hold this
+};
+
+std::string Expand(std::string s) {
+  const auto replace_all = [&s](const std::string& key, const std::string& value) {
+    for (size_t at = s.find(key); at != std::string::npos; at = s.find(key, at + value.size())) {
+      s.replace(at, key.size(), value);
+    }
+  };
+  replace_all("{R}", poise::testing::DodoConfig());
+  replace_all("{T}", Files().dir());
+  return s;
+}
+
+const std::vector<Case>& Cases() {
+  static const std::vector<Case> cases = {
+      // configs
+      {"run -q -t 0.2 -r {T}/empty.yaml", 2, "empty.yaml"},
+      {"run -q -t 0.2 -r {T}/syntax.yaml", 2, "malformed YAML"},
+      {"run -q -t 0.2 -r {T}/deep.yaml", 2, "deep.yaml"},
+      {"run -q -t 0.2 -r {T}/no_model.yaml", 2, "/no/such/model.xml"},
+      {"run -q -t 0.2 -r {T}/bad_site.yaml", 2, "no site named 'l_wing'"},
+      {"run -q -t 0.2 -r {T}/bad_key.yaml", 2, "no keyframe named 'sit'"},
+      {"run -q -t 0.2 -r {T}/bad_base.yaml", 2, "no body named 'tail'"},
+      {"run -q -t 0.2 -r {T}/bad_actuator.yaml", 2, "no actuator named 'l_hip_yawn'"},
+      {"run -q -t 0.2 -r {T}/negative_sole.yaml", 2, "sole[0]"},
+      {"run -q -t 0.2 -r {T}/nan_kp.yaml", 2, "settle.kp"},
+      {"run -q -t 0.2 -r {T}/negative_settle.yaml", 2, "settle.duration"},
+      {"run -q -t 0.2 -r {T}/unknown_key.yaml", 2, "bogus_key"},
+      {"run -q -t 0.2 -r {T}/duplicate_presets.yaml", 2, "duplicate key"},
+      {"run -q -t 0.2 -r /no/such/robot.yaml", 2, "/no/such/robot.yaml"},
+      {"robot check {T}/bad_site.yaml", 2, "l_wing"},
+      // models
+      {"run -q -t 0.2 -r {T}/dt_zero.yaml", 2, "timestep 0 s"},
+      {"run -q -t 0.2 -r {T}/dt_negative.yaml", 2, "timestep -0.001 s"},
+      {"run -q -t 0.2 -r {T}/dt_second.yaml", 2, "timestep 1 s"},
+      {"robot check {T}/dt_zero.yaml", 2, "timestep"},
+      {"run -q -t 0.2 -r {T}/no_floor.yaml", 2, "no floor"},
+      {"robot check {T}/no_floor.yaml", 2, "no floor"},
+      {"run -q -t 0.2 -r {T}/bad_xml.yaml", 2, "bad_xml.xml"},
+      {"robot init {T}/bad_xml.xml", 2, "bad_xml.xml"},
+      // run options and specs
+      {"run -q -r {R} -t 0", 2, "duration"},
+      {"run -q -r {R} -t inf", 2, "duration"},
+      {"run -q -r {R} -t 1 --log-every 0", 2, "--log-every"},
+      {"run -q -r {R} -t 1 --log-every 2.5", 2, "--log-every"},
+      {"run -q -r {R} -t 1 -p wobble", 2, "unknown preset 'wobble'"},
+      {"run -q -r {R} -t 1 --push force,dir=x,mag=1,mag=2,start=0.5,dur=0.1", 2, "'mag' given twice"},
+      {"run -q -r {R} -t 1 --push force,dir=x,mag=10,start=5,dur=0.1", 2, "after the end"},
+      {"run -q -r {R} -t 1 --push force,dir=x,mag=nan,start=0.5,dur=0.1", 2, "magnitude"},
+      {"run -q -r {R} -t 1 --push force,dir=0:0:0,mag=1,start=0.5,dur=0.1", 2, "vector"},
+      {"run -q -r {R} -t 1 --push force,dir=x,mag=1,start=0.5,dur=0", 2, "duration"},
+      {"run -q -r {R} -t 1 --push force,dir=x,mag=1,start=0.5,dur=0.1,body=wing", 2, "'wing'"},
+      {"run -q -r {R} -t 1 --push shove,dir=x,mag=1,start=0.5,dur=0.1", 2, "'force' or 'torque'"},
+      {"run -q -r {R} -t 1 --push force,dir=x,mag=1,start=0.5", 2, "needs dir=, mag=, start= and dur="},
+      {"run -q -r {R} -t 3 --one-foot left,hold=1,hold=2", 2, "'hold' given twice"},
+      {"run -q -r {R} -t 3 --one-foot middle", 2, "no contact named 'middle'"},
+      {"run -q -r {R} -t 3 --one-foot left,start=9", 2, "after the end"},
+      {"run -q -r {R} -t 3 --fault delay=2 --fault delay=3", 2, "delay given twice"},
+      {"run -q -r {R} -t 3 --fault delay=1e9", 2, "delay must be in [0, 1000]"},
+      {"run -q -r {R} -t 3 --fault delay=1.5", 2, "whole number"},
+      {"run -q -r {R} -t 3 --fault mass-scale=-1", 2, "mass-scale"},
+      {"run -q -r {R} -t 3 --fault wobble=1", 2, "wobble"},
+      // outputs: two outputs on one file, an output on an input, unwritable places
+      {"run -q -r {R} -t 0.2 --log {T}/x.csv --summary {T}/x.csv", 2, "name the same file"},
+      {"run -q -r {R} -t 0.2 --log {T}/x.csv --summary {T}/../" +
+           fs::path(Files().dir()).filename().string() + "/x.csv", 2, "name the same file"},
+      {"run -q -r {T}/base.yaml -t 0.2 --log {T}/base.yaml", 2, "is the robot config"},
+      {"run -q -r {R} -t 0.2 --summary " + poise::testing::SourcePath("models/dodo/dodo.xml"), 2,
+       "is the robot's model"},
+      {"push-limit -r {T}/base.yaml -T 0.1 --json {T}/base.yaml", 2, "is the robot config"},
+      {"run -q -r {R} -t 0.2 --log /dev/full", 5, "cannot write '/dev/full'"},
+      {"run -q -r {R} -t 0.2 --summary /dev/full", 5, "cannot write '/dev/full'"},
+      {"run -q -r {R} -t 0.2 --log /proc/no-such-folder/x.csv", 5, "/proc/no-such-folder/x.csv"},
+      {"run -q -r {R} -t 0.2 --log {T}", 5, "is a directory"},
+      {"robot init {T}/dt_zero.xml -o /dev/full -f", 5, "/dev/full"},
+      // push searches
+      {"push-limit -r {R} --max-factor 1e300", 2, "--max-factor"},
+      {"push-limit -r {R} --step 1e-9 --resolution 1e-9", 2, "--step"},
+      {"push-limit -r {R} --step 0 --resolution 0", 2, "--step"},
+      {"push-limit -r {R} --step 0.1 --resolution 0.2", 2, "resolution <= step"},
+      {"push-limit -r {R} -k torque -d 1:1:1", 2, "horizontal or vertical"},
+      {"push-limit -r {R} -T -1", 2, "duration"},
+      {"push-sweep -r {R} --directions 100000", 2, "--directions must be in [1, 360]"},
+      {"push-sweep -r {R} --directions 0", 2, "--directions"},
+      // an impossible push: the simulation goes unstable, the run stops and says so
+      {"run -q -r {R} -t 3 --push force,dir=x,mag=1e9,start=0.5,dur=0.1", 3, "went unstable"},
+      // commands
+      {"fly", 2, "fly"},
+      {"run -q -r {R} --no-such-option", 2, "--no-such-option"},
+  };
+  return cases;
+}
+
+class Hostile : public ::testing::TestWithParam<size_t> {};
+
+TEST_P(Hostile, RefusedWithTheRightCodeAndAMessageNamingTheInput) {
+  const Case& c = Cases()[GetParam()];
+  const std::string args = Expand(c.args);
+  // a hang is a failure too: no case may need more than a minute
+  const Outcome o =
+      poise::testing::Shell("timeout 60 " + std::string(POISE_BINARY) + " " + args);
+  EXPECT_EQ(o.code, c.code) << args << "\n" << o.output;
+  EXPECT_NE(o.output.find(c.needle), std::string::npos) << args << "\n" << o.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, Hostile, ::testing::Range<size_t>(0, Cases().size()));
+
+TEST(Hostile, TheTableHasAtLeastSixtyCases) { EXPECT_GE(Cases().size(), 60u); }
+
+}  // namespace
