@@ -13,6 +13,17 @@ namespace {
 // The solve is a dense linear system of size < 20 with unit-scale entries: rounding only.
 constexpr double kTolerance = 1e-9;
 
+// The Jacobian (6 x nv) of a contact frame fixed on a floating base at (0, y, 0) from the
+// base origin: v_C = v_B + w_B x r on the linear rows, w_C = w_B on the angular ones.
+MatrixXdR ContactOnBase(int nv, double y) {
+  MatrixXdR J = MatrixXdR::Zero(6, nv);
+  J.block<3, 3>(0, 0).setIdentity();
+  J(0, 5) = -y;  // v_x += -w_z y
+  J(2, 3) = y;   // v_z += w_x y
+  J.block<3, 3>(3, 3).setIdentity();
+  return J;
+}
+
 // A floating base (6 dofs) with one actuated joint of limit 10 N m, and two contacts
 // whose frames sit at the base origin +-0.1 m along y (base rows of J: the rigid-body
 // map of a point fixed on the base). The joint rotates the right contact about x; the
@@ -32,16 +43,7 @@ struct TwoFootRobot {
     info.q_home = Eigen::VectorXd::Zero(1);
     info.contacts.resize(2);
     state.Resize(info);
-    for (int i = 0; i < 2; ++i) {
-      const double y = i == 0 ? 0.1 : -0.1;
-      MatrixXdR& J = state.contacts[i].J_WC;
-      J.setZero(6, 7);
-      // v_C = v_B + w_B x r, r = (0, y, 0): rows of the linear velocity
-      J.block<3, 3>(0, 0).setIdentity();
-      J(0, 5) = -y;  // v_x += -w_z y
-      J(2, 3) = y;   // v_z += w_x y
-      J.block<3, 3>(3, 3).setIdentity();
-    }
+    for (int i = 0; i < 2; ++i) state.contacts[i].J_WC = ContactOnBase(7, i == 0 ? 0.1 : -0.1);
     // the right foot's frame turns with the joint about x
     state.contacts[1].J_WC(3, 6) = 1.0;
     state.h.setZero();
@@ -110,14 +112,8 @@ struct AnkleRobot {
     }
     state.Resize(info);
     for (int i = 0; i < 2; ++i) {
-      const double y = i == 0 ? 0.1 : -0.1;
-      MatrixXdR& J = state.contacts[i].J_WC;
-      J.setZero(6, 8);
-      J.block<3, 3>(0, 0).setIdentity();
-      J(0, 5) = -y;
-      J(2, 3) = y;
-      J.block<3, 3>(3, 3).setIdentity();
-      J(4, 6 + i) = 1.0;  // the ankle turns the foot about y
+      state.contacts[i].J_WC = ContactOnBase(8, i == 0 ? 0.1 : -0.1);
+      state.contacts[i].J_WC(4, 6 + i) = 1.0;  // the ankle turns the foot about y
     }
     // v_com = v_B + w_B x (0, 0, z)
     state.J_WCom.setZero(3, 8);

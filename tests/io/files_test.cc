@@ -75,5 +75,27 @@ TEST(Files, AClosedFileTakesNoMoreWrites) {
   EXPECT_NE(FileErrorOf([&] { out.Write("late"); }).find("closed"), std::string::npos);
 }
 
+// A file appears under its name only whole: it is written beside it as '.incomplete' and
+// renamed by Close(); one abandoned before Close() leaves the earlier file as it was.
+TEST(Files, AFileIsRenamedIntoPlaceOnlyWhenComplete) {
+  namespace fs = std::filesystem;
+  const std::string path = TempPath("atomic.txt");
+  WriteTextFile(path, "old\n");
+  EXPECT_FALSE(fs::exists(path + ".incomplete"));
+  {
+    OutputFile out(path);
+    out.Write("new, half");
+    EXPECT_EQ(ReadTextFile(path), "old\n");
+    EXPECT_TRUE(fs::exists(path + ".incomplete"));
+  }
+  EXPECT_EQ(ReadTextFile(path), "old\n");
+  EXPECT_FALSE(fs::exists(path + ".incomplete"));
+  OutputFile out(path);
+  out.Write("new\n");
+  out.Close();
+  EXPECT_EQ(ReadTextFile(path), "new\n");
+  EXPECT_FALSE(fs::exists(path + ".incomplete"));
+}
+
 }  // namespace
 }  // namespace poise::io

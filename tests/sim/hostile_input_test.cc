@@ -198,4 +198,24 @@ INSTANTIATE_TEST_SUITE_P(Table, Hostile, ::testing::Range<size_t>(0, Cases().siz
 
 TEST(Hostile, TheTableHasAtLeastSixtyCases) { EXPECT_GE(Cases().size(), 60u); }
 
+// A run stopped by SIGINT or SIGTERM leaves the outputs of an earlier run as they were (no
+// truncated log beside a stale summary under their names), and its own log only as
+// '.incomplete'.
+TEST(Hostile, AnInterruptedRunLeavesNoCompleteLookingOutput) {
+  for (const char* signal : {"INT", "TERM"}) {
+    const std::string log = Files().dir() + "/interrupted_" + signal + ".csv";
+    const std::string summary = Files().dir() + "/interrupted_" + signal + ".json";
+    std::ofstream(log) << "old log\n";
+    std::ofstream(summary) << "old summary\n";
+    const Outcome o = poise::testing::Shell("timeout -s " + std::string(signal) + " 2 " +
+                                            std::string(POISE_BINARY) + " run -q -t 600 -r " +
+                                            poise::testing::DodoConfig() + " --log " + log +
+                                            " --summary " + summary);
+    EXPECT_EQ(o.code, 124) << signal << ": " << o.output;  // timeout's code: it was stopped
+    EXPECT_EQ(poise::testing::ReadTextFile(log), "old log\n") << signal;
+    EXPECT_EQ(poise::testing::ReadTextFile(summary), "old summary\n") << signal;
+    EXPECT_TRUE(fs::exists(log + ".incomplete")) << signal;
+  }
+}
+
 }  // namespace

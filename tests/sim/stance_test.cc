@@ -189,6 +189,7 @@ TEST(Determinism, IdenticalRunsGiveByteIdenticalLogs) {
       Runner runner(Dodo(), sim::FindPreset(Dodo(), "qp"), options);
       CsvLog log(path, runner, 1, /*timing=*/false);
       runner.Run([&](const Runner& r) { log.Write(r); });
+      log.Close();  // the log is renamed into place when complete
       logs[i] = testing::ReadTextFile(path);
     }
     EXPECT_GT(logs[0].size(), 100000u);

@@ -16,6 +16,8 @@ namespace {
 
 // Weight of an unlimited actuator, relative to the largest finite limit.
 constexpr double kUnlimitedScale = 100.0;
+// ActuationShare's search resolution, a share of the weight.
+constexpr double kActuationResolution = 1e-4;
 // Regularisation of the wrenches, relative to the torque cost's scale: picks the
 // smallest-norm split among equal torque costs without changing the torques noticeably.
 constexpr double kWrenchRegularisation = 1e-9;
@@ -167,6 +169,19 @@ double MaxStaticPush(const RobotInfo& info, const RobotState& state,
     (held(mid) ? a : b) = mid;
   }
   return a;
+}
+
+double ActuationShare(const RobotInfo& info, const RobotState& state,
+                      const Eigen::Vector3d& direction) {
+  double mu = 0;
+  for (const ContactInfo& c : info.contacts) mu = std::max(mu, c.sole.mu);
+  const double weight = info.mass * info.gravity;
+  const double upper = 2.0 * std::max(mu, 1.0) * weight;
+  const double resolution = kActuationResolution * weight;
+  const double soles = MaxStaticPush(info, state, direction, upper, resolution, false);
+  if (soles <= 0) return 1.0;
+  const double held = MaxStaticPush(info, state, direction, upper, resolution, true);
+  return std::clamp(held / soles, 0.0, 1.0);
 }
 
 }  // namespace poise::control

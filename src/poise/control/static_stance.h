@@ -41,4 +41,13 @@ double MaxStaticPush(const RobotInfo& info, const RobotState& state,
                      const Eigen::Vector3d& direction, double upper, double resolution,
                      bool torque_limits = true);
 
+// The actuation share along a horizontal direction: of the largest static push at the COM
+// the soles alone allow (MaxStaticPush without torque limits), the share the torque limits
+// also allow, in [0, 1] (1 when the soles allow none). Both searches run on the same bracket
+// (up to 2 max(mu, 1) m g) and resolution (1e-4 m g, far below the 2% push searches
+// resolve): where the torque limits never bind they test the same forces with the same
+// outcomes, and the share is exactly 1.
+double ActuationShare(const RobotInfo& info, const RobotState& state,
+                      const Eigen::Vector3d& direction);
+
 }  // namespace poise::control

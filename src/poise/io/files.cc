@@ -39,17 +39,23 @@ void WriteTextFile(const std::string& path, const std::string& text) {
 }
 
 OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (std::filesystem::is_directory(path_, ec)) {
+  const fs::file_status st = fs::status(path_, ec);
+  if (fs::is_directory(st)) {
     throw FileError("cannot write '" + path_ + "': it is a directory");
   }
+  // a device or pipe is written as it is; a file (or nothing yet) through its temporary
+  if (!fs::exists(st) || fs::is_regular_file(st)) temp_ = path_ + ".incomplete";
   errno = 0;
-  file_ = std::fopen(path_.c_str(), "wb");
+  file_ = std::fopen((temp_.empty() ? path_ : temp_).c_str(), "wb");
   if (file_ == nullptr) throw ErrorOf("cannot write", path_);
 }
 
 OutputFile::~OutputFile() {
-  if (file_ != nullptr) std::fclose(file_);
+  if (file_ == nullptr) return;
+  std::fclose(file_);
+  if (!temp_.empty()) std::remove(temp_.c_str());
 }
 
 void OutputFile::Write(std::string_view bytes) {
@@ -70,7 +76,16 @@ void OutputFile::Close() {
   const bool closed = std::fclose(f) == 0;
   if (!flushed || !closed) {
     if (!flushed) errno = flush_errno;
-    throw ErrorOf("cannot write", path_);
+    const FileError error = ErrorOf("cannot write", path_);
+    if (!temp_.empty()) std::remove(temp_.c_str());
+    throw error;
+  }
+  if (temp_.empty()) return;
+  errno = 0;
+  if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
+    const FileError error = ErrorOf("cannot write", path_);
+    std::remove(temp_.c_str());
+    throw error;
   }
 }
 

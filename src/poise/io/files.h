@@ -20,15 +20,19 @@ class FileError : public std::runtime_error {
 // does not exist, is a directory, may not be read, or a read fails.
 std::string ReadTextFile(const std::string& path, const std::string& what = "file");
 
-// Writes text to the file (replacing it), then flushes and closes it. Throws FileError
-// naming the file and the reason when any of these fails.
+// Writes text to the file (replacing it) as OutputFile does. Throws FileError naming the
+// file and the reason when that fails.
 void WriteTextFile(const std::string& path, const std::string& text);
 
-// A file written piece by piece (a per-tick log): every write is checked, and Close()
-// flushes and reports a failure; the destructor closes a file Close() did not, silently.
+// A file written piece by piece (a per-tick log): every write is checked. It is written to
+// `<path>.incomplete` beside it and renamed into place by Close(), once flushed without
+// error, so a reader never finds a truncated file under its name: a write that fails, or a
+// run that is interrupted, leaves the earlier file (if any) as it was and at most the
+// `.incomplete` one. The destructor of a file Close() did not finish removes that one. A
+// path that names a device or pipe (/dev/null, /dev/full) is written directly.
 class OutputFile {
  public:
-  // Creates or truncates the file; throws FileError when it cannot be opened for writing.
+  // Throws FileError naming the path when the file cannot be opened for writing.
   explicit OutputFile(std::string path);
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
@@ -42,6 +46,7 @@ class OutputFile {
 
  private:
   std::string path_;
+  std::string temp_;  // the file written until Close() renames it; empty: path_ itself
   std::FILE* file_ = nullptr;
 };
 

@@ -419,20 +419,13 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   // how far the actuators let the centre of pressure go: the largest static push at the
   // COM they hold, of what the soles alone would (control::MaxStaticPush), per direction
   if (r.problems.empty()) {
-    const double weight = s.mass * s.gravity;
-    double mu = info.contacts.front().sole.mu;
-    for (const control::ContactInfo& c : info.contacts) mu = std::max(mu, c.sole.mu);
-    const double upper = 2.0 * std::max(mu, 1.0) * weight;
-    const double resolution = 1e-4 * weight;
     std::ostringstream& reach = line("actuated reach");
     std::string short_of;
     const std::pair<const char*, Eigen::Vector3d> dirs[] = {
         {"+x", Eigen::Vector3d::UnitX()}, {"-x", -Eigen::Vector3d::UnitX()},
         {"+y", Eigen::Vector3d::UnitY()}, {"-y", -Eigen::Vector3d::UnitY()}};
     for (const auto& [name, u] : dirs) {
-      const double soles = control::MaxStaticPush(info, state, u, upper, resolution, false);
-      const double held = control::MaxStaticPush(info, state, u, upper, resolution, true);
-      const double share = soles > 0 ? held / soles : 1.0;
+      const double share = control::ActuationShare(info, state, u);
       reach << (name[1] == 'x' && name[0] == '+' ? "" : ", ") << name << " " << Fmt(100 * share)
             << "%";
       if (share < kMinActuationShare) {

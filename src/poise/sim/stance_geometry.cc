@@ -10,12 +10,6 @@
 
 namespace poise::sim {
 
-namespace {
-// ActuationShare's search resolution, a share of the weight: 1e-4 m g, far below the 2%
-// the push searches resolve
-constexpr double kActuationResolution = 1e-4;
-}  // namespace
-
 double SettledStance::EdgeDistance(const Eigen::Vector2d& dir) const {
   return math::DistanceToEdge(polygon, com_xy, dir.normalized());
 }
@@ -33,18 +27,8 @@ double SettledStance::ForceBound(const Eigen::Vector3d& direction, double durati
 
 double SettledStance::ActuationShare(const Eigen::Vector2d& dir) const {
   if (!statics) return 1.0;
-  const Eigen::Vector3d u(dir.x(), dir.y(), 0.0);
-  // both searches on the same bracket and resolution: where the torque limits never bind
-  // they test the same forces with the same outcomes, and the share is exactly 1
-  const double weight = geometry.mass * geometry.gravity;
-  const double upper = 2.0 * std::max(mu, 1.0) * weight;
-  const double resolution = kActuationResolution * weight;
-  const double soles = control::MaxStaticPush(statics->info, statics->state, u, upper, resolution,
-                                              /*torque_limits=*/false);
-  if (soles <= 0) return 1.0;
-  const double held =
-      control::MaxStaticPush(statics->info, statics->state, u, upper, resolution, true);
-  return std::clamp(held / soles, 0.0, 1.0);
+  return control::ActuationShare(statics->info, statics->state,
+                                 Eigen::Vector3d(dir.x(), dir.y(), 0.0));
 }
 
 double SettledStance::TorqueBound(const Eigen::Vector3d& axis) const {
