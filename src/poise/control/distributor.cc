@@ -106,10 +106,9 @@ class QpDistributor final : public WrenchDistributor {
     tau_lo_.resize(nu_);
     tau_hi_.resize(nu_);
     for (int a = 0; a < nu_; ++a) {
-      const double x = info.gear(a) * info.ctrl_min(a);
-      const double y = info.gear(a) * info.ctrl_max(a);
-      tau_lo_(a) = std::min(x, y) + kTorqueSlack;
-      tau_hi_(a) = std::max(x, y) - kTorqueSlack;
+      const auto [lo, hi] = info.TorqueRange(a);
+      tau_lo_(a) = lo + kTorqueSlack;
+      tau_hi_(a) = hi - kTorqueSlack;
     }
   }
 

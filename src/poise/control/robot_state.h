@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -33,6 +34,11 @@ struct RobotInfo {
   std::vector<int> actuated_dof;           // (nu) velocity index each actuator drives
   Eigen::VectorXd gear;                    // (nu) joint torque = gear * ctrl
   Eigen::VectorXd ctrl_min, ctrl_max;      // (nu) actuator control range (ctrl units)
+  // Actuator k's joint-torque range (N m or N), lo <= hi: gear x the control range.
+  std::pair<double, double> TorqueRange(int k) const {
+    const double a = gear(k) * ctrl_min(k), b = gear(k) * ctrl_max(k);
+    return {std::min(a, b), std::max(a, b)};
+  }
   Eigen::VectorXd q_home;                  // (nu) joint positions of the standing keyframe
   // (nu) each actuated joint's own joint-space inertia M_jj at the keyframe, kg m^2, and
   // the control period, s (one tick per physics step): the joint damping and the settle

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/LU>
@@ -134,11 +135,7 @@ double MaxStaticPush(const RobotInfo& info, const RobotState& state,
         info.contacts[active[j]].sole, state.contacts[active[j]].R_WC);
   }
   Eigen::VectorXd lo(nu), hi(nu);
-  for (int k = 0; k < nu; ++k) {
-    const double a = info.gear(k) * info.ctrl_min(k), b = info.gear(k) * info.ctrl_max(k);
-    lo(k) = std::min(a, b);
-    hi(k) = std::max(a, b);
-  }
+  for (int k = 0; k < nu; ++k) std::tie(lo(k), hi(k)) = info.TorqueRange(k);
   const Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n, n);
   const Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
   qp::DenseQpSolver solver(n, nU, cone_rows + 2 * nu);
