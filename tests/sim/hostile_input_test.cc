@@ -55,6 +55,10 @@ class Fixtures {
     Model("dt_second", Edit(xml, dt, "timestep=\"1\""));
     Model("no_floor", Edit(xml, "contype=\"1\" conaffinity=\"1\"", "contype=\"0\" conaffinity=\"0\""));
     Model("bad_xml", "<mujoco><worldbody><body");
+    // a NaN that MuJoCo's compiler lets through: a joint's damping, the keyframe, the timestep
+    Model("nan_damping", Edit(xml, "damping=\"0.05\"", "damping=\"nan\""));
+    Model("nan_key", Edit(xml, "qpos=\"0 0 0.5221346", "qpos=\"0 nan 0.5221346"));
+    Model("inf_timestep", Edit(xml, dt, "timestep=\"inf\""));
   }
   ~Fixtures() {
     std::error_code ec;
@@ -107,7 +111,7 @@ const std::vector<Case>& Cases() {
       // configs
       {"run -q -t 0.2 -r {T}/empty.yaml", 2, "empty.yaml"},
       {"run -q -t 0.2 -r {T}/syntax.yaml", 2, "malformed YAML"},
-      {"run -q -t 0.2 -r {T}/deep.yaml", 2, "deep.yaml"},
+      {"run -q -t 0.2 -r {T}/deep.yaml", 2, "deep.yaml: malformed YAML: nested more than"},
       {"run -q -t 0.2 -r {T}/no_model.yaml", 2, "/no/such/model.xml"},
       {"run -q -t 0.2 -r {T}/bad_site.yaml", 2, "no site named 'l_wing'"},
       {"run -q -t 0.2 -r {T}/bad_key.yaml", 2, "no keyframe named 'sit'"},
@@ -129,6 +133,14 @@ const std::vector<Case>& Cases() {
       {"robot check {T}/no_floor.yaml", 2, "no floor"},
       {"run -q -t 0.2 -r {T}/bad_xml.yaml", 2, "bad_xml.xml"},
       {"robot init {T}/bad_xml.xml", 2, "bad_xml.xml"},
+      {"run -q -t 0.2 -r {T}/nan_damping.yaml", 2, "dof_damping of joint 'l_hip_yaw' is not finite"},
+      {"robot check {T}/nan_damping.yaml", 2, "dof_damping of joint 'l_hip_yaw' is not finite"},
+      {"run -q -t 0.2 -r {T}/nan_key.yaml", 2, "key_qpos of key 'stand' is not finite"},
+      {"run -q -t 0.2 -r {T}/inf_timestep.yaml", 2, "option timestep is not finite"},
+      // robot init writes no config that a model's own defect would make useless
+      {"robot init {T}/nan_key.xml", 2, "key_qpos of key 'stand' is not finite"},
+      {"robot init {T}/dt_zero.xml", 2, "timestep 0 s"},
+      {"robot init {T}/no_floor.xml -o {T}/no_floor_init.yaml", 2, "no floor"},
       // run options and specs
       {"run -q -r {R} -t 0", 2, "duration"},
       {"run -q -r {R} -t inf", 2, "duration"},
@@ -163,7 +175,10 @@ const std::vector<Case>& Cases() {
       {"run -q -r {R} -t 0.2 --summary /dev/full", 5, "cannot write '/dev/full'"},
       {"run -q -r {R} -t 0.2 --log /proc/no-such-folder/x.csv", 5, "/proc/no-such-folder/x.csv"},
       {"run -q -r {R} -t 0.2 --log {T}", 5, "is a directory"},
-      {"robot init {T}/dt_zero.xml -o /dev/full -f", 5, "/dev/full"},
+      {"robot init " + poise::testing::SourcePath("models/dodo/dodo.xml") + " -o /dev/full -f", 5,
+       "/dev/full"},
+      {"record -r {R} -t 0.2 --fps 5 -o /dev/full", 5, "cannot write '/dev/full'"},
+      {"record -r {R} -t 0.2 --fps 5 -o {T}", 5, "is a directory"},
       // push searches
       {"push-limit -r {R} --max-factor 1e300", 2, "--max-factor"},
       {"push-limit -r {R} --step 1e-9 --resolution 1e-9", 2, "--step"},

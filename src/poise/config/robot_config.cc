@@ -1,5 +1,6 @@
 #include "poise/config/robot_config.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -227,6 +228,11 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own guard against a stack overflow; its message says only "bad file"
+    throw ConfigError(path + ": malformed YAML: nested more than " + std::to_string(e.depth() - 1) +
+                      " levels deep (line " + std::to_string(e.mark.line + 1) +
+                      "); a robot config needs a few");
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ": malformed YAML: " + e.what());
   }

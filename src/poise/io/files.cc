@@ -38,15 +38,26 @@ void WriteTextFile(const std::string& path, const std::string& text) {
   out.Close();
 }
 
-OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
+std::string TemporaryPathFor(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::file_status st = fs::status(path_, ec);
-  if (fs::is_directory(st)) {
-    throw FileError("cannot write '" + path_ + "': it is a directory");
-  }
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st)) throw FileError("cannot write '" + path + "': it is a directory");
   // a device or pipe is written as it is; a file (or nothing yet) through its temporary
-  if (!fs::exists(st) || fs::is_regular_file(st)) temp_ = path_ + ".incomplete";
+  return !fs::exists(st) || fs::is_regular_file(st) ? path + ".incomplete" : std::string();
+}
+
+void PlaceFile(const std::string& temporary, const std::string& path) {
+  if (temporary.empty()) return;
+  errno = 0;
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const FileError error = ErrorOf("cannot write", path);
+    std::remove(temporary.c_str());
+    throw error;
+  }
+}
+
+OutputFile::OutputFile(std::string path) : path_(std::move(path)), temp_(TemporaryPathFor(path_)) {
   errno = 0;
   file_ = std::fopen((temp_.empty() ? path_ : temp_).c_str(), "wb");
   if (file_ == nullptr) throw ErrorOf("cannot write", path_);
@@ -80,13 +91,7 @@ void OutputFile::Close() {
     if (!temp_.empty()) std::remove(temp_.c_str());
     throw error;
   }
-  if (temp_.empty()) return;
-  errno = 0;
-  if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
-    const FileError error = ErrorOf("cannot write", path_);
-    std::remove(temp_.c_str());
-    throw error;
-  }
+  PlaceFile(temp_, path_);
 }
 
 }  // namespace poise::io

@@ -50,6 +50,16 @@ class OutputFile {
   std::FILE* file_ = nullptr;
 };
 
+// The name an output is written under until it is complete: `<path>.incomplete`, or ""
+// when `path` names a device or pipe (written directly). Throws FileError when `path` is a
+// directory. OutputFile uses it, and so does a writer that hands the file to another
+// program (the video's ffmpeg).
+std::string TemporaryPathFor(const std::string& path);
+
+// Renames the complete `temporary` to `path`; on failure removes `temporary` and throws
+// FileError naming `path`. Does nothing when `temporary` is "".
+void PlaceFile(const std::string& temporary, const std::string& path);
+
 // "cannot write 'out/x.csv': No space left on device" from errno (the last failure).
 FileError ErrorOf(const std::string& action, const std::string& path);
 

@@ -1,7 +1,13 @@
 #include "poise/mujoco/model.h"
 
+#include <cmath>
 #include <filesystem>
+#include <sstream>
+#include <string>
+#include <type_traits>
 #include <stdexcept>
+
+#include <mujoco/mjxmacro.h>
 
 #include "poise/mujoco/error_handlers.h"
 
@@ -28,6 +34,120 @@ ModelPtr LoadModel(const std::string& path) {
     mju_warning(warning.c_str());
   }
   return ModelPtr(m);
+}
+
+namespace {
+
+// The kind of object whose rows an mjModel array named with this prefix holds.
+mjtObj ObjectOfArray(const std::string& array) {
+  static const struct {
+    const char* prefix;
+    mjtObj type;
+  } kPrefixes[] = {{"body_", mjOBJ_BODY},         {"jnt_", mjOBJ_JOINT},      {"geom_", mjOBJ_GEOM},
+                   {"site_", mjOBJ_SITE},         {"cam_", mjOBJ_CAMERA},     {"light_", mjOBJ_LIGHT},
+                   {"actuator_", mjOBJ_ACTUATOR}, {"tendon_", mjOBJ_TENDON},  {"sensor_", mjOBJ_SENSOR},
+                   {"key_", mjOBJ_KEY},           {"eq_", mjOBJ_EQUALITY},    {"pair_", mjOBJ_PAIR},
+                   {"mesh_", mjOBJ_MESH},         {"hfield_", mjOBJ_HFIELD},  {"tex_", mjOBJ_TEXTURE},
+                   {"mat_", mjOBJ_MATERIAL},      {"skin_", mjOBJ_SKIN},      {"numeric_", mjOBJ_NUMERIC}};
+  for (const auto& p : kPrefixes) {
+    if (array.rfind(p.prefix, 0) == 0) return p.type;
+  }
+  return mjOBJ_UNKNOWN;
+}
+
+// "joint 'l_knee'" for row `row` of `array` (dof rows name their joint).
+std::string RowName(const mjModel* m, const std::string& array, int row) {
+  mjtObj type = ObjectOfArray(array);
+  int id = row;
+  if (array.rfind("dof_", 0) == 0) {
+    type = mjOBJ_JOINT;
+    id = m->dof_jntid[row];
+  }
+  if (type == mjOBJ_UNKNOWN) return "element " + std::to_string(row);
+  const char* name = mj_id2name(m, type, id);
+  const char* kind = mju_type2Str(type);  // "joint", "key", ...
+  const std::string label = name && name[0] ? "'" + std::string(name) + "'" : "#" + std::to_string(id);
+  return std::string(kind ? kind : "element") + " " + label;
+}
+
+// The *_user arrays, <numeric> and <tuple> data: numbers MuJoCo stores and never uses.
+bool IsUserData(const std::string& array) {
+  const std::string suffix = "_user";
+  return array.rfind("numeric_", 0) == 0 || array.rfind("tuple_", 0) == 0 ||
+         (array.size() > suffix.size() &&
+          array.compare(array.size() - suffix.size(), suffix.size(), suffix) == 0);
+}
+
+}  // namespace
+
+void CheckModelFinite(const mjModel* m, const std::string& path) {
+  const auto fail = [&](const std::string& what) {
+    throw std::runtime_error("model file '" + path + "': " + what +
+                             " is not finite (MuJoCo accepts nan and inf, its simulation does not)");
+  };
+#define X(type, name)                                                        \
+  if (!std::isfinite(m->opt.name)) fail("option " #name);
+  MJOPTION_FLOATS
+#undef X
+#define X(name, n)                                                           \
+  for (int k = 0; k < (n); ++k) {                                             \
+    if (!std::isfinite(m->opt.name[k])) fail("option " #name);               \
+  }
+  MJOPTION_VECTORS
+#undef X
+  MJMODEL_POINTERS_PREAMBLE(m)
+  // user data is the model author's, not the simulation's: left alone
+#define X(type, name, nr, nc)                                                \
+  if constexpr (std::is_same_v<type, mjtNum>) {                              \
+    const std::string array = #name;                                         \
+    if (!IsUserData(array)) {                                                \
+      for (int r = 0; r < m->nr; ++r) {                                      \
+        for (int c = 0; c < (nc); ++c) {                                     \
+          if (!std::isfinite(m->name[r * (nc) + c])) {                       \
+            fail(array + " of " + RowName(m, array, r));                     \
+          }                                                                  \
+        }                                                                    \
+      }                                                                      \
+    }                                                                        \
+  }
+  MJMODEL_POINTERS
+#undef X
+}
+
+void CheckModelForControl(const mjModel* m, const std::string& path) {
+  CheckModelFinite(m, path);
+  const double dt = m->opt.timestep;
+  if (dt <= 0 || dt > kMaxTimestep) {
+    std::ostringstream msg;
+    msg << "model file '" << path << "': timestep " << dt << " s: must be > 0 and at most "
+        << kMaxTimestep << " s (poise runs one control tick per physics step)";
+    throw std::runtime_error(msg.str());
+  }
+}
+
+bool HasFloorFor(const mjModel* m, const std::vector<bool>& foot_body) {
+  const auto on_foot = [&](int geom) { return foot_body[m->geom_bodyid[geom]]; };
+  const auto fixed = [&](int geom) { return m->body_weldid[m->geom_bodyid[geom]] == 0; };
+  for (int f = 0; f < m->ngeom; ++f) {
+    if (!on_foot(f)) continue;
+    for (int w = 0; w < m->ngeom; ++w) {
+      if (fixed(w) && ((m->geom_contype[f] & m->geom_conaffinity[w]) ||
+                       (m->geom_contype[w] & m->geom_conaffinity[f]))) {
+        return true;
+      }
+    }
+  }
+  for (int k = 0; k < m->npair; ++k) {
+    const int a = m->pair_geom1[k], b = m->pair_geom2[k];
+    if ((on_foot(a) && fixed(b)) || (on_foot(b) && fixed(a))) return true;
+  }
+  return false;
+}
+
+std::string NoFloorMessage(const std::string& path) {
+  return "model file '" + path +
+         "': no floor: no geom fixed to the world collides with the feet (add a plane, or "
+         "check the contype/conaffinity bits)";
 }
 
 DataPtr MakeData(const mjModel* m) {

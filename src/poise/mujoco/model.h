@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -20,6 +21,29 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 // Loads an MJCF (or MJB) file. Throws std::runtime_error naming the file and MuJoCo's
 // message when it is missing or does not compile. Installs the MuJoCo handlers first.
 ModelPtr LoadModel(const std::string& path);
+
+// Throws std::runtime_error naming the file, the array and the element's object (body,
+// joint, geom, keyframe, ...) when a real number of the model (an option, a body's mass, a
+// joint's damping, a keyframe's qpos, ...) is not finite. MuJoCo's compiler accepts "nan"
+// and "inf" in MJCF; such a model resets its simulation at the first step.
+void CheckModelFinite(const mjModel* m, const std::string& path);
+
+// The longest physics step poise balances with, s: the controller runs one tick per
+// step, and at 50 Hz a biped's balance is already coarse.
+inline constexpr double kMaxTimestep = 0.02;
+
+// What every model must be for poise to run a controller on it, whatever the config:
+// every real number finite (CheckModelFinite) and a timestep finite, > 0 and at most
+// kMaxTimestep (0 never advances, a negative one runs backwards). Throws
+// std::runtime_error naming the file and what is wrong.
+void CheckModelForControl(const mjModel* m, const std::string& path);
+
+// Whether some geom fixed to the world can touch a collision geom of a body marked in
+// `foot_body` (indexed by body id): by their contype/conaffinity bits or an explicit pair.
+bool HasFloorFor(const mjModel* m, const std::vector<bool>& foot_body);
+
+// The message for a model without a floor for its feet.
+std::string NoFloorMessage(const std::string& path);
 
 // A new mjData for the model (throws std::runtime_error if MuJoCo cannot allocate it).
 DataPtr MakeData(const mjModel* m);

@@ -37,14 +37,7 @@ bool InSubtree(const mjModel* m, int body, int root) {
 Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
   model_ = LoadModel(config_.model_path);
   const mjModel* m = model_.get();
-  // the controller runs one tick per physics step: a step of 0 never advances, a negative
-  // one runs backwards, and one of a second is no balance control
-  if (!std::isfinite(m->opt.timestep) || m->opt.timestep <= 0 || m->opt.timestep > kMaxTimestep) {
-    std::ostringstream msg;
-    msg << config_.model_path << ": timestep " << m->opt.timestep << " s: must be finite, > 0 and"
-        << " at most " << kMaxTimestep << " s (poise runs one control tick per physics step)";
-    throw config::ConfigError(msg.str());
-  }
+  CheckModelForControl(m, config_.model_path);
 
   // floating base: a body with a free joint (default: the body of the model's first joint)
   if (config_.base_body.empty()) {
@@ -259,28 +252,9 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
   info_.friction_softness =
       m->opt.cone == mjCONE_ELLIPTIC ? 1.0 / std::max(m->opt.impratio, 1.0) : 1.0;
 
-  // a floor: some geom fixed to the world that a foot's collision geom can touch
-  bool floor = false;
-  for (int f = 0; f < m->ngeom && !floor; ++f) {
-    if (foot_of_body_[m->geom_bodyid[f]] < 0) continue;
-    for (int w = 0; w < m->ngeom && !floor; ++w) {
-      floor = m->body_weldid[m->geom_bodyid[w]] == 0 &&
-              ((m->geom_contype[f] & m->geom_conaffinity[w]) ||
-               (m->geom_contype[w] & m->geom_conaffinity[f]));
-    }
-  }
-  // or an explicit contact pair of a foot geom and one fixed to the world
-  for (int k = 0; k < m->npair && !floor; ++k) {
-    const int a = m->pair_geom1[k], b = m->pair_geom2[k];
-    const auto on_foot = [&](int geom) { return foot_of_body_[m->geom_bodyid[geom]] >= 0; };
-    const auto fixed = [&](int geom) { return m->body_weldid[m->geom_bodyid[geom]] == 0; };
-    floor = (on_foot(a) && fixed(b)) || (on_foot(b) && fixed(a));
-  }
-  if (!floor) {
-    throw config::ConfigError(config_.model_path +
-                              ": no floor: no geom fixed to the world collides with the feet "
-                              "(add a plane, or check the contype/conaffinity bits)");
-  }
+  std::vector<bool> foot_body(m->nbody);
+  for (int b = 0; b < m->nbody; ++b) foot_body[b] = foot_of_body_[b] >= 0;
+  if (!HasFloorFor(m, foot_body)) throw config::ConfigError(NoFloorMessage(config_.model_path));
 }
 
 control::ModelScale Robot::MeasureScale(mjData* d) const {

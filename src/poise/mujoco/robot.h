@@ -26,9 +26,6 @@ class FootNotAnArea : public config::ConfigError {
   using config::ConfigError::ConfigError;
 };
 
-// The longest physics step poise controls, s: one control tick per step, 50 Hz at least.
-inline constexpr double kMaxTimestep = 0.02;
-
 class Robot {
  public:
   // Loads the model and resolves every name in the config against it. Throws

@@ -476,6 +476,8 @@ struct FootCandidate {
 std::string InitialConfig(const std::string& model_path, const std::string& model_ref) {
   const ModelPtr model = LoadModel(model_path);
   const mjModel* m = model.get();
+  // a config cannot mend these: no config is written for such a model
+  CheckModelForControl(m, model_path);
   if (m->njnt < 1 || m->jnt_type[0] != mjJNT_FREE) {
     throw std::runtime_error(model_path + ": the first joint is not a free joint: no floating base");
   }
@@ -525,6 +527,9 @@ std::string InitialConfig(const std::string& model_path, const std::string& mode
   const auto side = [&](int b) { return left_W.dot(Eigen::Vector3d(d->xpos + 3 * b) - x_WB); };
   const int left = side(first.body) > side(second.body) ? first.body : second.body;
   const int right = left == first.body ? second.body : first.body;
+  std::vector<bool> foot_body(m->nbody, false);
+  for (int b = 1; b < m->nbody; ++b) foot_body[b] = InSubtree(m, b, left) || InSubtree(m, b, right);
+  if (!HasFloorFor(m, foot_body)) throw std::runtime_error(NoFloorMessage(model_path));
 
   std::vector<std::string> motors, servos;
   for (int a = 0; a < m->nu; ++a) (IsServo(m, a) ? servos : motors).push_back(Name(m, mjOBJ_ACTUATOR, a));

@@ -3,10 +3,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
+#include "poise/io/files.h"
 #include "poise/viewer/render_error.h"
 
 namespace poise::viewer {
@@ -36,7 +38,7 @@ std::string ShellQuote(const std::string& s) {
 }  // namespace
 
 VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps)
-    : path_(path), width_(width), height_(height) {
+    : path_(path), temp_(io::TemporaryPathFor(path)), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width % 2 || height % 2) {
     throw std::invalid_argument("video size " + std::to_string(width) + "x" +
                                 std::to_string(height) +
@@ -54,19 +56,25 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps
   std::ostringstream cmd;
   cmd << ShellQuote(ffmpeg) << " -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " << width
       << "x" << height << " -r " << fps << " -i - -vf vflip -c:v libx264 -preset veryfast"
-      << " -crf 20 -pix_fmt yuv420p -movflags +faststart " << ShellQuote(path);
+      << " -crf 20 -pix_fmt yuv420p -movflags +faststart -f mp4 "
+      << ShellQuote(temp_.empty() ? path : temp_);
   pipe_ = popen(cmd.str().c_str(), "w");
   if (!pipe_) throw RenderError("cannot start ffmpeg for '" + path + "'");
 }
 
 VideoWriter::~VideoWriter() {
-  if (pipe_) pclose(pipe_);
+  if (!pipe_) return;
+  // not finished: ffmpeg is stopped with what it has, and that partial file removed
+  pclose(pipe_);
+  if (!temp_.empty()) std::remove(temp_.c_str());
 }
 
 void VideoWriter::Write(const unsigned char* rgb) {
   const size_t bytes = static_cast<size_t>(width_) * height_ * 3;
   if (std::fwrite(rgb, 1, bytes, pipe_) != bytes) {
-    throw RenderError("ffmpeg stopped taking frames for '" + path_ + "'");
+    // ffmpeg exits early when it cannot write its output (a full disk, no permission)
+    throw io::FileError("cannot write '" + path_ +
+                        "': ffmpeg stopped taking frames (see its message above)");
   }
   ++frames_;
 }
@@ -75,8 +83,10 @@ void VideoWriter::Finish() {
   const int status = pclose(pipe_);
   pipe_ = nullptr;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw RenderError("ffmpeg failed to write '" + path_ + "' (see its message above)");
+    if (!temp_.empty()) std::remove(temp_.c_str());
+    throw io::FileError("cannot write '" + path_ + "': ffmpeg failed (see its message above)");
   }
+  io::PlaceFile(temp_, path_);
 }
 
 }  // namespace poise::viewer

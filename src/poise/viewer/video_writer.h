@@ -11,23 +11,26 @@ std::string FindOnPath(const std::string& name);
 
 class VideoWriter {
  public:
-  // Starts ffmpeg writing `path` at width x height (even numbers, for yuv420p) and fps.
+  // Starts ffmpeg writing `path` (as `path.incomplete` until Finish(), io::OutputFile's
+  // rule: an interrupted or failed recording leaves no video under its name) at width x height (even numbers, for yuv420p) and fps.
   // Throws RenderError when ffmpeg is not on PATH, std::invalid_argument for odd sizes.
   VideoWriter(const std::string& path, int width, int height, int fps);
-  // Closes the pipe (without checking ffmpeg's exit; call Finish() for that).
+  // Closes the pipe and removes the unfinished file (call Finish() to keep it).
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
   // rgb: width * height * 3 bytes, rows bottom-up as OpenGL reads them. Throws
-  // RenderError when ffmpeg stopped taking frames.
+  // io::FileError naming the file when ffmpeg stopped taking frames.
   void Write(const unsigned char* rgb);
-  // Waits for ffmpeg; throws RenderError naming the file if it failed.
+  // Waits for ffmpeg and puts the file in place; throws io::FileError naming the file if
+  // ffmpeg failed.
   void Finish();
   int frames() const { return frames_; }
 
  private:
   std::string path_;
+  std::string temp_;  // what ffmpeg writes until Finish() renames it; "": path_ itself
   int width_, height_;
   FILE* pipe_ = nullptr;
   int frames_ = 0;
