@@ -53,6 +53,27 @@ void AddScenarioOptions(CLI::App* cmd, ScenarioArgs* args) {
                   "Example: --one-foot left,hold=30 -t 36");
 }
 
+double ImpossiblePush(const mujoco::Robot& robot, sim::PushKind kind) {
+  const control::ModelScale& scale = robot.scale();
+  const double weight = scale.mass * scale.gravity;
+  return kMaxPushWeights * weight * (kind == sim::PushKind::kForce ? 1.0 : scale.com_height);
+}
+
+void RefuseImpossiblePushes(const mujoco::Robot& robot, const std::vector<sim::Push>& pushes) {
+  for (size_t k = 0; k < pushes.size(); ++k) {
+    const sim::Push& p = pushes[k];
+    const bool force = p.kind == sim::PushKind::kForce;
+    const double limit = ImpossiblePush(robot, p.kind);
+    if (p.magnitude > limit) {
+      throw std::invalid_argument(fmt::format(
+          "push {}: {} {:g} {} is more than {:g} times the robot's weight{} ({:.4g} {}): no "
+          "balance question, refused as impossible",
+          k + 1, force ? "force" : "torque", p.magnitude, force ? "N" : "N m", kMaxPushWeights,
+          force ? "" : " times its COM height", limit, force ? "N" : "N m"));
+    }
+  }
+}
+
 Scenario LoadScenario(const ScenarioArgs& a) {
   const config::RobotConfig config =
       config::LoadRobotConfig(a.robot.empty() ? DefaultRobotConfig() : a.robot);
@@ -62,6 +83,7 @@ Scenario LoadScenario(const ScenarioArgs& a) {
   s.preset = sim::FindPreset(*s.robot, a.preset);
   s.options.duration = a.duration;
   for (const std::string& spec : a.pushes) s.options.pushes.push_back(sim::ParsePush(spec));
+  RefuseImpossiblePushes(*s.robot, s.options.pushes);
   s.options.faults = ParseFaults(a.faults);
   if (!a.one_foot.empty()) s.options.one_foot = sim::ParseOneFootStance(a.one_foot);
   return s;
@@ -104,6 +126,13 @@ void AddFaultOption(CLI::App* cmd, std::vector<std::string>* specs) {
   cmd->add_option("--fault", *specs,
                   std::string("a fault of the simulated world, repeatable: NAME=VALUE with ") +
                       sim::FaultHelp());
+}
+
+void AddJobsOption(CLI::App* cmd, int* jobs) {
+  cmd->add_option("--jobs,-j", *jobs,
+                  fmt::format("worker threads (0 = all cores, at most {})", sim::kMaxSweepWorkers))
+      ->default_val(0)
+      ->check(CLI::Range(0, sim::kMaxSweepWorkers));
 }
 
 sim::Faults ParseFaults(const std::vector<std::string>& specs) {

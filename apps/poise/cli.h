@@ -15,6 +15,7 @@
 #include "poise/sim/faults.h"
 #include "poise/sim/push.h"
 #include "poise/sim/push_limit.h"
+#include "poise/sim/push_sweep.h"
 #include "poise/sim/robot_presets.h"
 #include "poise/sim/runner.h"
 
@@ -62,7 +63,22 @@ inline constexpr int kMaxScanSteps = 10000;
 // naming a bad spec.
 void FillTrialScenario(const LimitArgs& args, sim::PushTrial* trial);
 // Registers --fault (repeatable) on a command.
+// The largest push a scenario takes, in the robot's weights (a force) or its weight times
+// its COM height (a torque): a hundred times what could ever be balanced, so only typos
+// and impossible pushes are refused (a push search scans at most 20 times the bound).
+inline constexpr double kMaxPushWeights = 100;
+
+// The smallest magnitude refused as impossible: kMaxPushWeights times the robot's weight
+// (N, a force) or times its weight and COM height (N m, a torque).
+double ImpossiblePush(const mujoco::Robot& robot, sim::PushKind kind);
+
+// Throws std::invalid_argument naming the push whose magnitude exceeds ImpossiblePush.
+void RefuseImpossiblePushes(const mujoco::Robot& robot, const std::vector<sim::Push>& pushes);
+
 void AddFaultOption(CLI::App* cmd, std::vector<std::string>* specs);
+
+// --jobs/-j: worker threads, 0 (all cores, the default) to sim::kMaxSweepWorkers.
+void AddJobsOption(CLI::App* cmd, int* jobs);
 
 // A file a command reads or writes, for RefuseClashingFiles: the option or role that names
 // it ("--log", "the robot config") and its path.

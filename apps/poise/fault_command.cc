@@ -38,8 +38,9 @@ struct Direction {
 
 int RunFaultMatrix(const MatrixArgs& a) {
   ValidateLimitOptions(a.limit.options);
-  if (!(a.stand > 0) || !std::isfinite(a.stand)) {
-    throw std::invalid_argument("--stand must be a finite time > 0 s");
+  if (!(a.stand > 0) || !(a.stand <= sim::kMaxRunDuration)) {
+    throw std::invalid_argument(fmt::format("--stand {:g}: must be a time > 0 and at most {:g} s",
+                                            a.stand, sim::kMaxRunDuration));
   }
   const double T = ParseDuration(a.duration);
   const config::RobotConfig config = config::LoadRobotConfig(a.limit.robot);
@@ -128,7 +129,7 @@ void AddFaultMatrixCommand(CLI::App& app, std::function<int()>* action) {
   cmd->add_option("--stand", a->stand, "quiet standing time per fault, s")->default_val(10.0);
   cmd->add_option("--duration,-T", a->duration, "push duration in s, or 'sustained'")
       ->default_val("0.1");
-  cmd->add_option("--jobs,-j", a->jobs, "worker threads (0 = all cores)")->default_val(0);
+  AddJobsOption(cmd, &a->jobs);
   cmd->add_option("--out,-o", a->out, "also write the table to this file (and <file>.json)");
   cmd->callback([a, action]() {
     if (a->limit.robot.empty()) a->limit.robot = DefaultRobotConfig();

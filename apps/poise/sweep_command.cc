@@ -298,7 +298,7 @@ void AddPushSweepCommand(CLI::App& app, std::function<int()>* action) {
   cmd->add_option("--directions", a->directions,
                   "number of directions around the circle, 1 to 360")
       ->default_val(16);
-  cmd->add_option("--jobs,-j", a->jobs, "worker threads (0 = all cores)")->default_val(0);
+  AddJobsOption(cmd, &a->jobs);
   cmd->add_option("--out,-o", a->out, "output path prefix")->default_val("out/sweep");
   cmd->add_flag("--no-plot", a->no_plot, "skip the PNG plots");
   cmd->callback([a, action]() {
@@ -316,7 +316,7 @@ void AddPushSweepCommand(CLI::App& app, std::function<int()>* action) {
   table->add_option("--presets", t->presets, "columns")->delimiter(',');
   table->add_option("--durations", t->durations, "push durations in s, or 'sustained'")
       ->delimiter(',');
-  table->add_option("--jobs,-j", t->jobs, "worker threads (0 = all cores)")->default_val(0);
+  AddJobsOption(table, &t->jobs);
   table->add_option("--out,-o", t->out, "also write the table to this file (and <file>.json)");
   table->callback([t, action]() {
     if (t->limit.robot.empty()) t->limit.robot = DefaultRobotConfig();

@@ -25,6 +25,12 @@ struct ViewArgs {
 
 int View(ViewArgs& a) {
   Scenario scenario = LoadScenario(a.scenario);
+  const double impossible = ImpossiblePush(*scenario.robot, sim::PushKind::kForce);
+  if (a.view.push_magnitude > impossible) {
+    throw std::invalid_argument(fmt::format(
+        "--push-mag {:g}: more than {:g} times the robot's weight ({:.4g} N), refused as impossible",
+        a.view.push_magnitude, kMaxPushWeights, impossible));
+  }
   // the viewer shows falls too: the run goes on to its duration (and then stays put)
   scenario.options.stop_on_fall = false;
   sim::Runner runner(*scenario.robot, scenario.preset, scenario.options);

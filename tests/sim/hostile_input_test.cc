@@ -188,8 +188,18 @@ const std::vector<Case>& Cases() {
       {"push-limit -r {R} -T -1", 2, "duration"},
       {"push-sweep -r {R} --directions 100000", 2, "--directions must be in [1, 360]"},
       {"push-sweep -r {R} --directions 0", 2, "--directions"},
-      // an impossible push: the simulation goes unstable, the run stops and says so
-      {"run -q -r {R} -t 3 --push force,dir=x,mag=1e9,start=0.5,dur=0.1", 3, "went unstable"},
+      // impossible pushes (an unstable simulation: NeverNaN.AnUnstableSimulationEndsTheRun...)
+      {"run -q -r {R} -t 3 --push force,dir=x,mag=1e9,start=0.5,dur=0.1", 2,
+       "more than 100 times the robot's weight"},
+      {"run -q -r {R} -t 3 --push torque,dir=x,mag=1e6,start=0.5,dur=0.1", 2, "refused as impossible"},
+      {"run -q -r {R} -t 1 --push force,dir=x,mag=5,start=0.5,dur=1e30", 2, "after the end"},
+      {"run -q -r {R} -t 1 --push force,dir=x,mag=5,start=0.5,dur=0.1,", 2, "field '' is not"},
+      {"run -q -r {R} -t 3 --one-foot left,hold=1e300", 2, "hold must be >= 0 and at most 86400"},
+      {"run -q -r {R} -t 1e12", 2, "at most 86400 s"},
+      {"run -q -r {R} -t 1e-9", 2, "shorter than one physics step"},
+      {"fault-matrix -r {R} --stand 1e6", 2, "--stand"},
+      {"push-sweep -r {R} -j -1", 2, "--jobs"},
+      {"report-table -r {R} -j 1000", 2, "--jobs"},
       // commands
       {"fly", 2, "fly"},
       {"run -q -r {R} --no-such-option", 2, "--no-such-option"},

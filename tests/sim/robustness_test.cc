@@ -86,9 +86,9 @@ TEST(NeverNaN, SolverIterationLimitIsReportedAndTheTorquesStayFinite) {
   EXPECT_EQ(runner.Summary().solver_failures, limited);
 }
 
-// A NaN velocity in the simulation: MuJoCo's own check resets the data and warns; the
-// controller then sees a valid (reset) state, the controls stay finite and the summary
-// counts the warning.
+// A NaN velocity in the simulation: MuJoCo's own check (in mj_step1) resets the data and
+// warns; the controls stay finite, the summary counts the warning, and the run ends at the
+// tick of the reset.
 TEST(NeverNaN, NaNInTheSimulationIsCaughtAndCounted) {
   RunOptions o;
   o.duration = 1.5;
@@ -107,6 +107,31 @@ TEST(NeverNaN, NaNInTheSimulationIsCaughtAndCounted) {
   }
   EXPECT_TRUE(poisoned);
   EXPECT_GT(runner.Summary().mujoco_warnings, 0);
+  // the reset ends the run at once: time went back to 0, nothing after it is the same run
+  EXPECT_TRUE(runner.Finished());
+  EXPECT_NEAR(runner.Summary().simulation_reset_time, 1.0, 2 * Dodo().info().timestep);
+  EXPECT_LE(ticks, 1003);
+}
+
+// A push far past anything physical (1e9 N, which the command line refuses as impossible,
+// but the library lets through): MuJoCo's check resets the simulation at the push's first
+// step; the run stops there, says when, and its controls stay finite.
+TEST(NeverNaN, AnUnstableSimulationEndsTheRunAndSaysWhen) {
+  RunOptions o;
+  o.duration = 3.0;
+  Push p;
+  p.direction = Eigen::Vector3d::UnitX();
+  p.magnitude = 1e9;
+  p.start = 0.5;
+  p.duration = 0.1;
+  o.pushes = {p};
+  Runner runner(Dodo(), Qp(), o);
+  const RunSummary s = runner.Run();
+  EXPECT_TRUE(AppliedControlsFinite(runner));
+  // reset within the push's first two steps (one step for the force to act, one to see it)
+  EXPECT_GE(s.simulation_reset_time, p.start);
+  EXPECT_LE(s.simulation_reset_time, p.start + 2 * Dodo().info().timestep);
+  EXPECT_GT(s.mujoco_warnings, 0);
 }
 
 }  // namespace

@@ -79,8 +79,8 @@ void ParseFault(const std::string& spec, Faults* f) {
     g.base_orientation_noise = ParseNumber(value, what);
   } else if (name == "delay" || name == "seed") {
     const double n = ParseNumber(value, what);
-    if (!(n >= 0) || n != std::floor(n) || n > 4e9) {
-      throw std::invalid_argument(what + ": expected a whole number >= 0");
+    if (!(n >= 0) || n != std::floor(n) || n > 4294967295.0) {
+      throw std::invalid_argument(what + ": expected a whole number in [0, 4294967295]");
     }
     if (name == "delay" && n > kMaxControlDelay) {
       throw std::invalid_argument(what + ": delay must be in [0, " +

@@ -54,6 +54,8 @@ std::vector<std::string> SplitFields(const std::string& s, char sep) {
   std::string part;
   std::istringstream in(s);
   while (std::getline(in, part, sep)) parts.push_back(part);
+  // getline drops a trailing empty field: "a,b," has three, the last one empty
+  if (!s.empty() && s.back() == sep) parts.emplace_back();
   return parts;
 }
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -18,6 +20,10 @@ std::vector<PushLimitResult> RunSweep(const mujoco::Robot& robot,
                                       const PushLimitOptions& options, int workers,
                                       const std::function<void(int, int)>& progress,
                                       SweepStats* stats) {
+  if (workers < 0 || workers > kMaxSweepWorkers) {
+    throw std::invalid_argument("worker threads " + std::to_string(workers) +
+                                ": must be 0 (all cores) to " + std::to_string(kMaxSweepWorkers));
+  }
   const auto start = std::chrono::steady_clock::now();
   // the settled stance of each preset, once: every job stands the same way
   const OneFootStance one_foot = jobs.empty() ? OneFootStance{} : jobs.front().trial.one_foot;

@@ -24,7 +24,11 @@ struct SweepStats {
   int workers = 0;
 };
 
-// Measures every job with `jobs` worker threads (0 = all cores). progress(done, total) is
+// The most worker threads a sweep takes (more than the machine's cores only queue).
+inline constexpr int kMaxSweepWorkers = 256;
+
+// Measures every job with `workers` threads (0 = all cores; at most kMaxSweepWorkers, else
+// std::invalid_argument). progress(done, total) is
 // called from the workers (serialized) after each job. Results are in job order. The
 // settled stance is measured once per preset (so every job must have the same one-foot
 // schedule, or none). Throws what MeasurePushLimit throws, for the

@@ -18,14 +18,25 @@ double RadToDeg(double r) { return r * 180.0 / M_PI; }
 }  // namespace
 
 RunOptions Runner::Validated(RunOptions options) {
-  if (!std::isfinite(options.duration) || options.duration <= 0) {
-    throw std::invalid_argument("run duration must be finite and > 0");
+  if (!std::isfinite(options.duration) || options.duration <= 0 ||
+      options.duration > kMaxRunDuration) {
+    throw std::invalid_argument(fmt::format("run duration {:g} s: must be > 0 and at most {:g} s",
+                                            options.duration, kMaxRunDuration));
   }
   for (size_t k = 0; k < options.pushes.size(); ++k) {
-    if (options.pushes[k].start >= options.duration) {
+    const Push& p = options.pushes[k];
+    if (p.start >= options.duration) {
       throw std::invalid_argument(fmt::format(
-          "push {} starts at {:g} s, at or after the end of the {:g} s run", k + 1,
-          options.pushes[k].start, options.duration));
+          "push {} starts at {:g} s, at or after the end of the {:g} s run", k + 1, p.start,
+          options.duration));
+    }
+    // a push still on at the end leaves no recovery to measure (a sustained push-limit
+    // trial ends exactly with its push)
+    if (p.end() > options.duration * (1 + 1e-12)) {
+      throw std::invalid_argument(fmt::format(
+          "push {} ends at {:g} s, after the end of the {:g} s run: shorten its dur= or run "
+          "longer (-t)",
+          k + 1, p.end(), options.duration));
     }
   }
   ValidateFaults(options.faults);
@@ -45,6 +56,11 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
       sensors_(robot_, options_.faults),
       disturbances_(robot_.model(), robot_.base_body(), options_.pushes),
       scheduler_(robot_.info(), robot_.config().settle.duration, options_.one_foot) {
+  if (options_.duration < robot_.info().timestep) {
+    throw std::invalid_argument(fmt::format(
+        "run duration {:g} s is shorter than one physics step ({:g} s): nothing would run",
+        options_.duration, robot_.info().timestep));
+  }
   options_.one_foot = scheduler_.schedule();  // its start resolved
   if (!options_.one_foot.foot.empty() && options_.one_foot.start >= options_.duration) {
     throw std::invalid_argument(fmt::format(
@@ -131,6 +147,9 @@ MetricsTracker::Tick Runner::TrueTick() {
 void Runner::Step() {
   const mjModel* m = model();
   mjData* d = data_.get();
+  // MuJoCo's checks reset the data in mj_step1 (a bad position or velocity) or mj_step2 (a
+  // bad acceleration): either way the time at the end is not after this one
+  const double before = d->time;
   // positions and velocities of this tick
   mj_step1(m, d);
   // what the controller senses, which feet carry load, its command, the control applied
@@ -149,7 +168,6 @@ void Runner::Step() {
   MetricsTracker::Tick t = TrueTick();
   disturbances_.Apply(d);
   // accelerations, contact forces, integration
-  const double before = d->time;
   mj_step2(m, d);
   // MuJoCo resets its data after an instability (time back to 0): the run cannot go on
   bool finite = d->time > before;

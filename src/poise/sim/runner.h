@@ -16,6 +16,7 @@
 #include "poise/sim/disturbances.h"
 #include "poise/sim/faults.h"
 #include "poise/sim/metrics.h"
+#include "poise/sim/limits.h"
 #include "poise/sim/push.h"
 #include "poise/sim/sensor_model.h"
 #include "poise/sim/stance_schedule.h"
@@ -23,7 +24,8 @@
 namespace poise::sim {
 
 struct RunOptions {
-  double duration = 5.0;          // s of simulated time
+  // s of simulated time: at least one physics step, at most kMaxRunDuration
+  double duration = 5.0;
   std::vector<Push> pushes;
   FallCriteria fall;
   RecoveryCriteria recovery;

@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include "poise/sim/limits.h"
 #include "poise/sim/push.h"
 
 namespace poise::sim {
@@ -77,16 +80,17 @@ StanceSetpoint Evaluate(const OneFootStance& s, double t) {
 void ValidateOneFootStance(const OneFootStance& s) {
   const std::string what = "one-foot stance on '" + s.foot + "'";
   if (s.foot.empty()) throw std::invalid_argument("one-foot stance: no foot named");
+  const std::string longest = fmt::format("{:g} s", kMaxRunDuration);
   auto positive = [&](double v, const char* name) {
-    if (!std::isfinite(v) || v <= 0) {
-      throw std::invalid_argument(what + ": " + name + " must be finite and > 0");
+    if (!(v > 0) || !(v <= kMaxRunDuration)) {
+      throw std::invalid_argument(what + ": " + name + " must be > 0 and at most " + longest);
     }
   };
   positive(s.shift, "shift");
   positive(s.ramp, "ramp");
   positive(s.lift_time, "lift-time");
-  if (!std::isfinite(s.hold) || s.hold < 0) {
-    throw std::invalid_argument(what + ": hold must be finite and >= 0");
+  if (!(s.hold >= 0) || !(s.hold <= kMaxRunDuration)) {
+    throw std::invalid_argument(what + ": hold must be >= 0 and at most " + longest);
   }
   if (!std::isfinite(s.lift) || s.lift <= 0 || s.lift > 0.5) {
     throw std::invalid_argument(what + ": lift must be in (0, 0.5] m");
