@@ -1,49 +1,182 @@
 #include "gnuplot.h"
 
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <stdexcept>
-
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <spawn.h>
 #include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string_view>
+
+#include "poise/io/files.h"
+
+extern char** environ;
 
 namespace poise::app {
 
-void RunGnuplot(const std::string& script, const std::string& what) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    throw std::runtime_error("cannot draw " + what +
-                             ": gnuplot not found (apt-get install gnuplot-nox; "
-                             "scripts/setup.sh installs it)");
-  }
-  // a private script file, unique even with several poise processes at once
-  std::string path = (std::filesystem::temp_directory_path() / "poise-plot-XXXXXX").string();
+namespace {
+
+// a complete PNG begins with its signature and ends with its IEND chunk
+constexpr std::string_view kPngSignature("\x89PNG\r\n\x1a\n", 8);
+constexpr std::string_view kPngEnd("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+
+// Writes the script to a private file, unique even with several poise processes at once;
+// returns its path. Throws io::FileError when that fails (a full or unwritable temp folder).
+std::string WriteScript(const std::string& script) {
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  std::string path = dir + "/poise-plot-XXXXXX";
+  errno = 0;
   const int fd = mkstemp(path.data());
-  if (fd < 0) throw std::runtime_error("cannot create a temporary file for gnuplot");
+  if (fd < 0) throw io::ErrorOf("cannot create the gnuplot script in", dir);
   FILE* file = fdopen(fd, "w");
-  std::fwrite(script.data(), 1, script.size(), file);
-  std::fclose(file);
-  const std::string cmd = "gnuplot " + path + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string output;
-  if (pipe) {
-    char buf[1024];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) output.append(buf, n);
+  if (file == nullptr) {
+    const io::FileError error = io::ErrorOf("cannot write the gnuplot script", path);
+    close(fd);
+    std::remove(path.c_str());
+    throw error;
   }
-  const int status = pipe ? pclose(pipe) : -1;
-  std::filesystem::remove(path);
-  if (status != 0) {
-    throw std::runtime_error("gnuplot failed to draw " + what + ": " + output);
+  // every byte written and flushed, or the error of the write that failed
+  errno = 0;
+  const bool written = std::fwrite(script.data(), 1, script.size(), file) == script.size();
+  const int write_errno = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (!written || !closed) {
+    if (!written) errno = write_errno;
+    const io::FileError error = io::ErrorOf("cannot write the gnuplot script", path);
+    std::remove(path.c_str());
+    throw error;
+  }
+  return path;
+}
+
+// "exit status 1", "signal 9"
+std::string StatusText(int status) {
+  if (WIFEXITED(status)) return fmt::format("exit status {}", WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return fmt::format("signal {}", WTERMSIG(status));
+  return fmt::format("wait status {}", status);
+}
+
+// Throws io::FileError naming png unless the file holds a complete PNG; gnuplot ignores
+// its own write errors, so a full disk leaves an empty or cut file and exit status 0.
+void CheckPng(const std::string& file, const std::string& png, const std::string& said) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string why = said.empty() ? std::string() : "; gnuplot said: " + said;
+  if (bytes.empty()) {
+    throw io::FileError("cannot write '" + png + "': gnuplot wrote an empty file" + why);
+  }
+  const std::string_view b(bytes);
+  if (b.size() < kPngSignature.size() + kPngEnd.size() ||
+      b.substr(0, kPngSignature.size()) != kPngSignature ||
+      b.substr(b.size() - kPngEnd.size()) != kPngEnd) {
+    throw io::FileError(fmt::format(
+        "cannot write '{}': gnuplot wrote an incomplete PNG ({} bytes){}", png, b.size(), why));
   }
 }
 
+}  // namespace
+
+std::string RunGnuplot(const std::string& script, const std::string& what) {
+  std::string path = WriteScript(script);
+  // gnuplot from PATH, its stdin /dev/null, its stdout and stderr into one pipe; no shell
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(path.c_str());
+    throw std::runtime_error("cannot draw " + what + ": cannot start gnuplot: " + reason);
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
+  char name[] = "gnuplot";
+  char* argv[] = {name, path.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, name, &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[1]);
+  if (spawned != 0) {
+    close(fds[0]);
+    std::remove(path.c_str());
+    if (spawned == ENOENT) {
+      throw std::runtime_error("cannot draw " + what +
+                               ": gnuplot not found (apt-get install gnuplot-nox; "
+                               "scripts/setup.sh installs it)");
+    }
+    throw std::runtime_error("cannot draw " + what +
+                             ": cannot start gnuplot: " + std::strerror(spawned));
+  }
+  // its output until it closes the pipe, then its exit status
+  std::string output;
+  char buf[1024];
+  for (;;) {
+    const ssize_t n = read(fds[0], buf, sizeof buf);
+    if (n > 0) {
+      output.append(buf, static_cast<size_t>(n));
+    } else if (n == 0 || errno != EINTR) {
+      break;
+    }
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::remove(path.c_str());
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error("gnuplot failed to draw " + what + " (" + StatusText(status) +
+                             "): " + output);
+  }
+  return output;
+}
+
+void DrawPng(const std::string& terminal, const std::string& script, const std::string& png) {
+  const std::string temp = io::TemporaryPathFor(png);
+  const std::string target = temp.empty() ? png : temp;
+  // opened here first, so that a missing folder or a denied one is named with its reason
+  errno = 0;
+  FILE* file = std::fopen(target.c_str(), "wb");
+  if (file == nullptr) throw io::ErrorOf("cannot write", png);
+  std::fclose(file);
+  // `set output` at the end closes the file: gnuplot has written all it will
+  try {
+    const std::string said = RunGnuplot("set terminal " + terminal + "\nset output " +
+                                            GnuplotPath(target) + "\n" + script + "\nset output\n",
+                                        png);
+    if (!temp.empty()) CheckPng(temp, png, said);
+  } catch (...) {
+    if (!temp.empty()) std::remove(temp.c_str());
+    throw;
+  }
+  io::PlaceFile(temp, png);
+}
+
 std::string GnuplotQuote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
+  // 'text', a ' doubled; a control character c as '."\ooo".' (octal), outside the quotes
+  std::string out = "'";
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      out += fmt::format("'.\"\\{:03o}\".'", u);
+      continue;
+    }
+    if (c == '\'') out += '\'';
     out += c;
   }
-  return out + "\"";
+  return out + "'";
+}
+
+std::string GnuplotPath(const std::string& path) {
+  const bool relative = path.empty() || path.front() != '/';
+  return GnuplotQuote(relative ? "./" + path : path);
 }
 
 }  // namespace poise::app

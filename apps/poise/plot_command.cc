@@ -3,10 +3,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +18,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "gnuplot.h"
+#include "poise/io/files.h"
 
 namespace poise::app {
 
@@ -26,120 +30,248 @@ struct PlotArgs {
   std::string title;
 };
 
-std::vector<std::string> ReadHeader(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read log '" + path + "'");
+const char* kAxes[3] = {"x", "y", "z"};
+
+// One figure and the log columns it draws.
+struct Figure {
+  std::string name;                  // "contact forces"
+  std::vector<std::string> columns;  // every column its series read
+};
+
+std::vector<std::string> SplitCells(const std::string& line) {
+  std::vector<std::string> cells;
+  size_t begin = 0;
+  for (;;) {
+    const size_t comma = line.find(',', begin);
+    cells.push_back(line.substr(begin, comma - begin));
+    if (comma == std::string::npos) return cells;
+    begin = comma + 1;
+  }
+}
+
+// the line without its end ('\n' taken by getline, a '\r' of a CRLF file)
+bool ReadLine(std::ifstream& in, std::string* line) {
+  if (!std::getline(in, *line)) return false;
+  if (!line->empty() && line->back() == '\r') line->pop_back();
+  return true;
+}
+
+// Opens the log: a path that names nothing is bad input; a directory or a file that may
+// not be read is a file error naming the reason.
+std::ifstream OpenLog(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw std::invalid_argument("log '" + path + "' does not exist");
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    throw io::FileError("log '" + path + "' is a directory, not a file");
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw io::ErrorOf("cannot read log", path);
+  return in;
+}
+
+// The header's column names, checked to be a poise run log's.
+std::vector<std::string> ReadHeader(std::ifstream& in, const std::string& path) {
   std::string line;
-  std::getline(in, line);
-  std::vector<std::string> cols;
-  std::stringstream s(line);
-  std::string c;
-  while (std::getline(s, c, ',')) cols.push_back(c);
-  if (cols.empty() || cols.front() != "t" || cols.size() < 8) {
-    throw std::runtime_error("'" + path + "' is not a poise run log (no t,phase,com_... header)");
+  if (!ReadLine(in, &line)) {
+    if (in.bad()) throw io::ErrorOf("cannot read log", path);
+    throw std::runtime_error("log '" + path + "' is empty, not a poise run log");
+  }
+  const std::vector<std::string> cols = SplitCells(line);
+  if (cols.size() < 2 || cols[0] != "t" || cols[1] != "phase") {
+    throw std::runtime_error("'" + path +
+                             "' is not a poise run log: its first line is not a header "
+                             "beginning t,phase,com_x,...");
   }
   return cols;
 }
 
-bool Has(const std::vector<std::string>& cols, const std::string& c) {
-  return std::find(cols.begin(), cols.end(), c) != cols.end();
-}
-
-// contact names from the plan_<name>_fx columns
+// contact names from the plan_<name>_f? and meas_<name>_f? columns, in the header's order
 std::vector<std::string> ContactNames(const std::vector<std::string>& cols) {
   std::vector<std::string> names;
   for (const std::string& c : cols) {
-    if (c.rfind("plan_", 0) == 0 && c.size() > 8 && c.substr(c.size() - 3) == "_fx") {
-      names.push_back(c.substr(5, c.size() - 8));
-    }
+    const bool force = c.size() > 8 && c.compare(c.size() - 3, 2, "_f") == 0 &&
+                       std::string("xyz").find(c.back()) != std::string::npos;
+    if (!force || (c.rfind("plan_", 0) != 0 && c.rfind("meas_", 0) != 0)) continue;
+    const std::string name = c.substr(5, c.size() - 8);
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
   }
   return names;
 }
 
-std::string Header(const std::string& png, int width, int height) {
-  return fmt::format(
-      "set terminal pngcairo size {},{} font 'DejaVu Sans,11'\nset output {}\n"
-      "set datafile separator ','\nset grid lc rgb '#dddddd'\nset key outside right top\n"
-      "set xlabel 'time (s)'\n",
-      width, height, GnuplotQuote(png));
+// The three figures and their columns; throws naming the columns the header lacks.
+std::vector<Figure> Figures(const std::vector<std::string>& cols,
+                            const std::vector<std::string>& contacts, const std::string& path) {
+  std::vector<Figure> figures(3);
+  figures[0].name = "COM error";
+  figures[1].name = "COM wrench";
+  figures[2].name = "contact forces";
+  for (const char* a : kAxes) {
+    figures[0].columns.push_back(std::string("com_err_") + a);
+    figures[1].columns.push_back(std::string("Fd_f") + a);
+  }
+  for (const char* a : kAxes) figures[1].columns.push_back(std::string("Fd_m") + a);
+  for (const std::string& c : contacts) {
+    for (const char* a : kAxes) figures[2].columns.push_back("plan_" + c + "_f" + a);
+    for (const char* a : kAxes) figures[2].columns.push_back("meas_" + c + "_f" + a);
+  }
+  // every figure's missing columns, in one message
+  std::string missing;
+  for (const Figure& f : figures) {
+    std::string names;
+    for (const std::string& c : f.columns) {
+      if (std::find(cols.begin(), cols.end(), c) != cols.end()) continue;
+      names += (names.empty() ? "" : ", ") + c;
+    }
+    if (f.columns.empty()) names = "plan_<contact>_fx, ... (no contact has any)";
+    if (names.empty()) continue;
+    missing += fmt::format("{}the {} figure needs {}", missing.empty() ? "" : "; ", f.name, names);
+  }
+  if (!missing.empty()) throw std::runtime_error("log '" + path + "' lacks columns: " + missing);
+  return figures;
 }
 
-std::string Series(const std::string& log, const std::string& col, const std::string& title,
-                   const std::string& style) {
-  return fmt::format("{} using (column('t')):(column('{}')) every ::1 with lines {} title {}",
-                     GnuplotQuote(log), col, style, GnuplotQuote(title));
+// Checks every row: as many cells as the header, each cell that a figure draws a finite
+// number. Throws naming the line and column; also when there is no row at all.
+void CheckRows(std::ifstream& in, const std::string& path, const std::vector<std::string>& cols,
+               const std::vector<Figure>& figures) {
+  std::vector<size_t> drawn = {0};  // t
+  for (const Figure& f : figures) {
+    for (const std::string& c : f.columns) {
+      drawn.push_back(static_cast<size_t>(std::find(cols.begin(), cols.end(), c) - cols.begin()));
+    }
+  }
+  std::string line;
+  int rows = 0;
+  for (int number = 2; ReadLine(in, &line); ++number) {
+    if (line.empty()) continue;  // gnuplot's break between blocks
+    // gnuplot joins "a,b" into one cell; a poise log has no quotes
+    if (line.find('"') != std::string::npos) {
+      throw std::runtime_error(
+          fmt::format("log '{}' line {}: a '\"' (a poise run log has none)", path, number));
+    }
+    const std::vector<std::string> cells = SplitCells(line);
+    if (cells.size() != cols.size()) {
+      throw std::runtime_error(fmt::format("log '{}' line {}: {} cells, the header has {} columns",
+                                           path, number, cells.size(), cols.size()));
+    }
+    for (const size_t k : drawn) {
+      const std::string& cell = cells[k];
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      const char* problem = cell.empty()                        ? "is empty"
+                            : end != cell.c_str() + cell.size() ? "is not a number"
+                            : !std::isfinite(v)                 ? "is not finite"
+                                                                : nullptr;
+      if (problem != nullptr) {
+        throw std::runtime_error(fmt::format("log '{}' line {}, column '{}': '{}' {}", path, number,
+                                             cols[k], cell, problem));
+      }
+    }
+    ++rows;
+  }
+  if (in.bad()) throw io::ErrorOf("cannot read log", path);
+  if (rows == 0) throw std::runtime_error("log '" + path + "' has a header but no rows");
 }
+
+// the settings every figure shares, after `set terminal` and `set output`
+const char kSettings[] =
+    "set datafile separator ','\nset grid lc rgb '#dddddd'\nset key outside right top\n"
+    "set xlabel 'time (s)'\n";
+
+std::string Terminal(int width, int height) {
+  return fmt::format("pngcairo size {},{} font 'DejaVu Sans,11'", width, height);
+}
+
+// one column over time, by its number in the log (the header's names may hold anything)
+class Series {
+ public:
+  Series(const std::string& log, const std::vector<std::string>& cols)
+      : log_(GnuplotPath(log)), cols_(cols) {}
+  std::string operator()(const std::string& col, const std::string& title, const std::string& style,
+                         const std::string& scale = "") const {
+    return fmt::format("{} skip 1 using {}:({}${}) with lines {} title {}", log_, Number("t"),
+                       scale, Number(col), style, GnuplotQuote(title));
+  }
+
+ private:
+  size_t Number(const std::string& col) const {
+    return static_cast<size_t>(std::find(cols_.begin(), cols_.end(), col) - cols_.begin()) + 1;
+  }
+  std::string log_;
+  const std::vector<std::string>& cols_;
+};
 
 int RunPlot(const PlotArgs& a) {
-  const std::vector<std::string> cols = ReadHeader(a.log);
+  // the log checked whole before any figure is drawn
+  std::ifstream in = OpenLog(a.log);
+  const std::vector<std::string> cols = ReadHeader(in, a.log);
+  const std::vector<std::string> contacts = ContactNames(cols);
+  CheckRows(in, a.log, cols, Figures(cols, contacts, a.log));
+  in.close();
+
   const std::string prefix =
       a.out.empty() ? (std::filesystem::path(a.log).replace_extension("").string()) : a.out;
-  const std::string title = a.title.empty() ? std::filesystem::path(a.log).filename().string()
-                                            : a.title;
+  const std::string title =
+      a.title.empty() ? std::filesystem::path(a.log).filename().string() : a.title;
+  const Series series(a.log, cols);
   const char* colors[3] = {"lc rgb '#d62728'", "lc rgb '#2ca02c'", "lc rgb '#1f77b4'"};
-  const char* axes[3] = {"x", "y", "z"};
-  std::vector<std::string> written;
+  const auto draw = [](const std::string& terminal, const std::string& script,
+                       const std::string& png) {
+    DrawPng(terminal, script, png);
+    std::printf("wrote %s\n", png.c_str());
+  };
 
   // COM position error (report Fig. 16a / 18a), in mm
   {
-    const std::string png = prefix + "_com_error.png";
-    std::string s = Header(png, 1000, 500);
+    std::string s = kSettings;
     s += fmt::format("set title {} noenhanced\nset ylabel 'COM error, target - actual (mm)'\nplot ",
                      GnuplotQuote(title + ": COM position error"));
     for (int k = 0; k < 3; ++k) {
-      s += fmt::format(
-          "{}{} using (column('t')):(1000*column('com_err_{}')) every ::1 with lines lw 2 {} "
-          "title '{}'",
-          k ? ", " : "", GnuplotQuote(a.log), axes[k], colors[k], axes[k]);
+      s += (k ? ", " : "") + series(std::string("com_err_") + kAxes[k], kAxes[k],
+                                    std::string("lw 2 ") + colors[k], "1000*");
     }
-    RunGnuplot(s + "\n", png);
-    written.push_back(png);
+    draw(Terminal(1000, 500), s, prefix + "_com_error.png");
   }
   // desired COM wrench (report Fig. 16b / 18b): force and moment, two panels
   {
-    const std::string png = prefix + "_com_wrench.png";
-    std::string s = Header(png, 1000, 800);
+    std::string s = kSettings;
     s += fmt::format("set multiplot layout 2,1 title {} noenhanced\n",
                      GnuplotQuote(title + ": desired COM wrench (ground on robot)"));
     s += "set ylabel 'force (N)'\nplot ";
     for (int k = 0; k < 3; ++k) {
-      s += (k ? ", " : "") + Series(a.log, std::string("Fd_f") + axes[k], std::string("f_") + axes[k],
+      s += (k ? ", " : "") + series(std::string("Fd_f") + kAxes[k], std::string("f_") + kAxes[k],
                                     std::string("lw 2 ") + colors[k]);
     }
     s += "\nset ylabel 'moment (N m)'\nplot ";
     for (int k = 0; k < 3; ++k) {
-      s += (k ? ", " : "") + Series(a.log, std::string("Fd_m") + axes[k], std::string("m_") + axes[k],
+      s += (k ? ", " : "") + series(std::string("Fd_m") + kAxes[k], std::string("m_") + kAxes[k],
                                     std::string("lw 2 ") + colors[k]);
     }
-    RunGnuplot(s + "\nunset multiplot\n", png);
-    written.push_back(png);
+    draw(Terminal(1000, 800), s + "\nunset multiplot", prefix + "_com_wrench.png");
   }
   // contact forces, planned (solid) vs measured (dashed), per foot (report Fig. 16c / 18c)
-  const std::vector<std::string> contacts = ContactNames(cols);
-  if (!contacts.empty()) {
-    const std::string png = prefix + "_contact_forces.png";
-    std::string s = Header(png, 1000, 380 * static_cast<int>(contacts.size()) + 60);
+  {
+    std::string s = kSettings;
     s += fmt::format("set multiplot layout {},1 title {} noenhanced\n", contacts.size(),
                      GnuplotQuote(title + ": contact forces, planned (solid) and measured "
                                           "by MuJoCo (dashed)"));
     for (const std::string& c : contacts) {
-      s += fmt::format("set ylabel '{} foot force (N)'\nplot ", c);
+      s += fmt::format("set ylabel {} noenhanced\nplot ", GnuplotQuote(c + " foot force (N)"));
       for (int k = 0; k < 3; ++k) {
-        s += (k ? ", " : "") + Series(a.log, "plan_" + c + "_f" + axes[k],
-                                      std::string("planned f_") + axes[k],
+        s += (k ? ", " : "") + series("plan_" + c + "_f" + kAxes[k],
+                                      std::string("planned f_") + kAxes[k],
                                       std::string("lw 2 ") + colors[k]);
-        if (Has(cols, "meas_" + c + "_f" + axes[k])) {
-          s += ", " + Series(a.log, "meas_" + c + "_f" + axes[k],
-                             std::string("measured f_") + axes[k],
-                             std::string("lw 1 dt 2 ") + colors[k]);
-        }
+        s += ", " + series("meas_" + c + "_f" + kAxes[k], std::string("measured f_") + kAxes[k],
+                           std::string("lw 1 dt 2 ") + colors[k]);
       }
       s += "\n";
     }
-    RunGnuplot(s + "unset multiplot\n", png);
-    written.push_back(png);
+    draw(Terminal(1000, 380 * static_cast<int>(contacts.size()) + 60), s + "unset multiplot",
+         prefix + "_contact_forces.png");
   }
-  for (const std::string& w : written) std::printf("wrote %s\n", w.c_str());
   return kExitOk;
 }
 
