@@ -119,6 +119,14 @@ void AddLimitOptions(CLI::App* cmd, LimitArgs* a) {
 
 void FillTrialScenario(const LimitArgs& a, sim::PushTrial* trial) {
   trial->faults = ParseFaults(a.faults);
+  // the trial holds the stance until its end, without a return: those fields are its own
+  for (const std::string& field : sim::SplitFields(a.one_foot, ',')) {
+    const std::string key = field.substr(0, field.find('='));
+    if (key == "hold" || key == "return") {
+      throw std::invalid_argument("--one-foot '" + a.one_foot + "': " + key +
+                                  "= is the push trial's own (it holds the stance to its end)");
+    }
+  }
   if (!a.one_foot.empty()) trial->one_foot = sim::ParseOneFootStance(a.one_foot);
 }
 
@@ -177,6 +185,16 @@ void RefuseClashingFiles(const std::vector<NamedFile>& outputs,
                                     out.path + "'");
       }
     }
+  }
+}
+
+std::vector<NamedFile> RobotInputs(const config::RobotConfig& config) {
+  return {{"the robot config", config.config_path}, {"the robot's model", config.model_path}};
+}
+
+void RequireFileName(const std::string& option, const std::string& path) {
+  if (path.empty() || path == "-" || path.back() == '/') {
+    throw std::invalid_argument(option + " '" + path + "': expected the name of a file");
   }
 }
 

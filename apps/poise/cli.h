@@ -92,6 +92,11 @@ struct NamedFile {
 // named by several outputs. Empty paths are skipped.
 void RefuseClashingFiles(const std::vector<NamedFile>& outputs,
                          const std::vector<NamedFile>& inputs);
+// The files a robot config brings: the config itself and its model.
+std::vector<NamedFile> RobotInputs(const config::RobotConfig& config);
+// Throws std::invalid_argument when `path`, given to `option`, cannot name a file: empty,
+// "-" (no command writes this output to stdout), or ending in a folder separator.
+void RequireFileName(const std::string& option, const std::string& path);
 // Parses --fault specs; throws std::invalid_argument naming the bad one.
 sim::Faults ParseFaults(const std::vector<std::string>& specs);
 // "0.1" -> 0.1 s, "sustained" -> infinity; throws std::invalid_argument.

@@ -44,6 +44,10 @@ int RunFaultMatrix(const MatrixArgs& a) {
   }
   const double T = ParseDuration(a.duration);
   const config::RobotConfig config = config::LoadRobotConfig(a.limit.robot);
+  if (!a.out.empty()) {
+    RequireFileName("--out", a.out);
+    RefuseClashingFiles({{"--out", a.out}, {"--out's JSON", a.out + ".json"}}, RobotInputs(config));
+  }
   const mujoco::Robot robot(config);
   const control::Preset preset =
       sim::FindPreset(robot, a.preset);
@@ -125,6 +129,8 @@ void AddFaultMatrixCommand(CLI::App& app, std::function<int()>* action) {
                   "the nominal one. ") +
           kRecoveryHelp);
   AddLimitOptions(cmd, &a->limit);
+  // the matrix runs its own faults, one at a time: a fault of the user's has no place
+  cmd->remove_option(cmd->get_option("--fault"));
   cmd->add_option("--preset,-p", a->preset, "controller preset (default: the robot's default)");
   cmd->add_option("--stand", a->stand, "quiet standing time per fault, s")->default_val(10.0);
   cmd->add_option("--duration,-T", a->duration, "push duration in s, or 'sustained'")

@@ -30,8 +30,7 @@ struct PushLimitArgs {
 int RunPushLimit(const PushLimitArgs& a) {
   ValidateLimitOptions(a.limit.options);
   const config::RobotConfig config = config::LoadRobotConfig(a.limit.robot);
-  RefuseClashingFiles({{"--json", a.json}},
-                      {{"the robot config", a.limit.robot}, {"the robot's model", config.model_path}});
+  RefuseClashingFiles({{"--json", a.json}}, RobotInputs(config));
   const mujoco::Robot robot(config);
   const control::Preset preset =
       sim::FindPreset(robot, a.preset);

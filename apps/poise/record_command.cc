@@ -27,6 +27,9 @@ struct RecordArgs {
 
 int Record(const RecordArgs& a) {
   Scenario scenario = LoadScenario(a.scenario);
+  if (!a.record.video.empty()) RequireFileName("--output", a.record.video);
+  RefuseClashingFiles({{"--output", a.record.video}, {"--frames-dir", a.record.frames_dir}},
+                      RobotInputs(scenario.robot->config()));
   // the video shows a fall to the end of the requested duration
   scenario.options.stop_on_fall = false;
   sim::Runner runner(*scenario.robot, scenario.preset, scenario.options);

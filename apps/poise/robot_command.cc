@@ -52,6 +52,10 @@ int Init(const InitArgs& a) {
     const fs::path dir = fs::absolute(a.out).parent_path();
     ref = fs::absolute(a.model).lexically_normal().lexically_relative(dir).string();
   }
+  if (!a.out.empty()) {
+    RequireFileName("--output", a.out);
+    RefuseClashingFiles({{"--output", a.out}}, {{"the model", a.model}});
+  }
   const std::string yaml = mujoco::InitialConfig(a.model, ref);
   if (a.out.empty()) {
     std::fputs(yaml.c_str(), stdout);

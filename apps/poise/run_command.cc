@@ -37,9 +37,10 @@ struct RunArgs {
 
 int Run(const RunArgs& a) {
   const Scenario scenario = LoadScenario(a.scenario);
+  if (!a.log.empty()) RequireFileName("--log", a.log);
+  if (!a.summary.empty()) RequireFileName("--summary", a.summary);
   RefuseClashingFiles({{"--log", a.log}, {"--summary", a.summary}},
-                      {{"the robot config", a.scenario.robot},
-                       {"the robot's model", scenario.robot->config().model_path}});
+                      RobotInputs(scenario.robot->config()));
   const sim::RunOptions& options = scenario.options;
   sim::Runner runner(*scenario.robot, scenario.preset, options);
 

@@ -87,21 +87,20 @@ void DrawPolar(const std::vector<sim::PushLimitResult>& results,
     table += "\n\n";
   }
   WriteOutputFile(data, table);
+  // names and paths as gnuplot text (GnuplotQuote, GnuplotPath): they may hold anything
   std::string plots;
   for (size_t p = 0; p <= presets.size(); ++p) {
     const bool bound = p == presets.size();
-    plots += fmt::format("{}{} index {} using 1:2 with {} title {}", p ? ", " : "",
-                         GnuplotQuote(data), p, bound ? "lines dt 2 lw 2 lc rgb 'black'"
-                                                      : "linespoints lw 2 pt 7 ps 0.8",
+    plots += fmt::format("{}{} index {} using 1:2 with {} title {} noenhanced", p ? ", " : "",
+                         GnuplotPath(data), p, bound ? "lines dt 2 lw 2 lc rgb 'black'"
+                                                     : "linespoints lw 2 pt 7 ps 0.8",
                          GnuplotQuote(bound ? "ankle-strategy bound" : presets[p].name));
   }
   const std::string title = fmt::format(
       "{}: force push capacity at the COM, duration {} (N; x forward, y left)",
       results.front().robot, std::isinf(T) ? std::string("sustained") : fmt::format("{:g} s", T));
   const std::string script = fmt::format(
-      "set terminal pngcairo size 900,860 font 'DejaVu Sans,11'\n"
-      "set output {}\n"
-      "set title {}\n"
+      "set title {} noenhanced\n"
       "set polar\nset angles degrees\nset size square\n"
       "unset border\nunset xtics\nunset ytics\nset border polar\n"
       "set rrange [0:{:.4g}]\nset xrange [-{:.4g}:{:.4g}]\nset yrange [-{:.4g}:{:.4g}]\n"
@@ -109,8 +108,14 @@ void DrawPolar(const std::vector<sim::PushLimitResult>& results,
       "set ttics 0,30 format '%g°' font ',10'\n"
       "set key outside bottom center horizontal\n"
       "plot {}\n",
-      GnuplotQuote(png), GnuplotQuote(title), r_max, r_max, r_max, r_max, r_max, plots);
-  RunGnuplot(script, png);
+      GnuplotQuote(title), r_max, r_max, r_max, r_max, r_max, plots);
+  // the data file goes whether or not the plot was drawn
+  try {
+    DrawPng("pngcairo size 900,860 font 'DejaVu Sans,11'", script, png);
+  } catch (...) {
+    std::filesystem::remove(data);
+    throw;
+  }
   std::filesystem::remove(data);
 }
 
@@ -133,7 +138,26 @@ struct SweepSetup {
         robot(config),
         presets(FindPresets(robot, preset_names)) {  // with the derived gains
     for (const std::string& d : duration_texts) durations.push_back(ParseDuration(d));
+    RefuseRepeats("--presets", preset_names);
+    RefuseRepeats("--durations", duration_texts);
+    for (size_t i = 0; i < durations.size(); ++i) {
+      for (size_t j = 0; j < i; ++j) {
+        if (DurationLabel(durations[i]) == DurationLabel(durations[j])) {
+          throw std::invalid_argument("--durations: '" + duration_texts[j] + "' and '" +
+                                      duration_texts[i] + "' are the same duration");
+        }
+      }
+    }
     FillTrialScenario(limit, &scenario);
+  }
+  static void RefuseRepeats(const std::string& option, const std::vector<std::string>& values) {
+    for (size_t i = 0; i < values.size(); ++i) {
+      for (size_t j = 0; j < i; ++j) {
+        if (values[i] == values[j]) {
+          throw std::invalid_argument(option + ": '" + values[i] + "' given twice");
+        }
+      }
+    }
   }
   static config::RobotConfig LoadValidated(const LimitArgs& limit) {
     ValidateLimitOptions(limit.options);
@@ -152,10 +176,14 @@ int RunPushSweep(const SweepArgs& a) {
                                 std::to_string(kMaxSweepDirections) + "], got " +
                                 std::to_string(a.directions));
   }
+  RequireFileName("--out", a.out);
   const SweepSetup setup(a.limit, a.presets, a.durations);
   const mujoco::Robot& robot = setup.robot;
   const std::vector<control::Preset>& presets = setup.presets;
   const std::vector<double>& durations = setup.durations;
+  std::vector<NamedFile> outputs = {{"--out's CSV", a.out + ".csv"}, {"--out's JSON", a.out + ".json"}};
+  for (double T : durations) outputs.push_back({"--out's plot", a.out + "_" + DurationLabel(T) + ".png"});
+  RefuseClashingFiles(outputs, RobotInputs(setup.config));
 
   std::vector<sim::SweepJob> jobs;
   for (size_t p = 0; p < presets.size(); ++p) {
@@ -202,6 +230,9 @@ int RunPushSweep(const SweepArgs& a) {
       DrawPolar(results, presets, T, png);
       std::printf("wrote %s\n", png.c_str());
     }
+  } else if (!a.no_plot) {
+    std::printf("no polar plot drawn: a polar plot needs --directions 3 or more, got %d\n",
+                a.directions);
   }
   return kExitOk;
 }
@@ -216,6 +247,11 @@ struct TableArgs {
 
 int RunReportTable(const TableArgs& a) {
   const SweepSetup setup(a.limit, a.presets, a.durations);
+  if (!a.out.empty()) {
+    RequireFileName("--out", a.out);
+    RefuseClashingFiles({{"--out", a.out}, {"--out's JSON", a.out + ".json"}},
+                        RobotInputs(setup.config));
+  }
   const mujoco::Robot& robot = setup.robot;
   const std::vector<control::Preset>& presets = setup.presets;
   const std::vector<double>& durations = setup.durations;

@@ -39,6 +39,15 @@ int View(ViewArgs& a) {
     a.view.script = viewer::LoadScript(a.script);
     a.view.scripted = true;
   }
+  // screenshots (several may name one file: each replaces the last) spare the inputs
+  std::vector<NamedFile> inputs = RobotInputs(scenario.robot->config());
+  if (!a.script.empty()) inputs.push_back({"the script", a.script});
+  std::vector<NamedFile> shots;
+  if (!a.view.screenshot.empty()) shots.push_back({"--screenshot", a.view.screenshot});
+  for (const viewer::ScriptEvent& e : a.view.script) {
+    if (e.kind == viewer::ScriptEvent::Kind::kScreenshot) shots.push_back({"a script's screenshot", e.path});
+  }
+  for (const NamedFile& shot : shots) RefuseClashingFiles({shot}, inputs);
   viewer::ViewSummary s;
   try {
     s = viewer::RunViewer(runner, a.view);

@@ -36,6 +36,7 @@ RobotPresets ResolvePresets(const RobotConfig& config, const control::ModelScale
     try {
       control::CopyGainFields(control::DeriveGains(s, p), derived, &p);
       control::ValidatePreset(p);
+      control::ValidatePresetForTimestep(p, s.timestep);
     } catch (const std::invalid_argument& e) {
       throw ConfigError(config.config_path + ": presets." + p.name + ": " + e.what());
     }

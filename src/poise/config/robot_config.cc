@@ -24,6 +24,10 @@ namespace {
 constexpr double kLargest = 1e9;
 // Largest sole side, m: a typo in the units (mm for m) rather than a foot.
 constexpr double kLargestSole = 2.0;
+// Smallest sole side, m: below it a foot is a point (and a typo in the units, m for mm).
+constexpr double kSmallestSole = 0.005;
+// Longest settle phase, s: the joint PD holds the keyframe for a moment, not for hours.
+constexpr double kLongestSettle = 60.0;
 
 // Error helper: "<file>: <key>: <what>".
 class Reader {
@@ -56,7 +60,10 @@ class Reader {
 
   std::string String(const YAML::Node& node, const std::string& key) const {
     if (!node || !node.IsScalar()) Fail(key, "expected a string");
-    return node.as<std::string>();
+    // every string of a config names something (a file, a body, a preset)
+    const std::string s = node.as<std::string>();
+    if (s.empty()) Fail(key, "an empty name names nothing");
+    return s;
   }
 
   double Number(const YAML::Node& node, const std::string& key) const {
@@ -227,7 +234,12 @@ namespace {
 RobotConfig ParseRoot(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      throw ConfigError(path + ": " + std::to_string(documents.size()) +
+                        " YAML documents ('---'): a robot config is one");
+    }
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own guard against a stack overflow; its message says only "bad file"
     throw ConfigError(path + ": malformed YAML: nested more than " + std::to_string(e.depth() - 1) +
@@ -286,6 +298,9 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
       if (cc.sole->x() > kLargestSole || cc.sole->y() > kLargestSole) {
         r.Fail(where + ".sole", "a sole side above 2 m (sizes are in metres)");
       }
+      if (cc.sole->x() < kSmallestSole || cc.sole->y() < kSmallestSole) {
+        r.Fail(where + ".sole", "a sole side below 5 mm (sizes are in metres)");
+      }
     }
     for (const ContactConfig& other : c.contacts) {
       if (other.name == cc.name) r.Fail(where + ".name", "duplicate contact '" + cc.name + "'");
@@ -298,6 +313,9 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
   if (const YAML::Node s = root["settle"]) {
     r.CheckKeys(s, "settle", {"duration", "kp", "kd"});
     if (s["duration"]) c.settle.duration = r.NonNegative(s["duration"], "settle.duration");
+    if (c.settle.duration > kLongestSettle) {
+      r.Fail("settle.duration", "at most 60 s (the settle phase holds the keyframe a moment)");
+    }
     if (s["kp"]) c.settle.kp = r.NonNegative(s["kp"], "settle.kp");
     if (s["kd"]) c.settle.kd = r.NonNegative(s["kd"], "settle.kd");
   }

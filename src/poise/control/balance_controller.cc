@@ -97,6 +97,7 @@ BalanceController::BalanceController(RobotInfo info, Preset preset, SettleConfig
   ValidateInfo(info_);
   ValidatePreset(preset_);
   ValidateSettle(settle_);
+  ValidatePresetForTimestep(preset_, info_.timestep);
   distributor_ = MakeDistributor(preset_.distribution, info_);
   const int m = static_cast<int>(info_.contacts.size());
   G_.setZero(6, 6 * m);

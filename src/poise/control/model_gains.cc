@@ -1,9 +1,11 @@
 #include "poise/control/model_gains.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "poise/control/preset_fields.h"
+#include "poise/control/push_observer.h"
 
 namespace poise::control {
 
@@ -102,6 +104,10 @@ Preset DeriveGains(const ModelScale& s, Preset p) {
       for (Eigen::Index i = 0; i < v->size(); ++i) (*v)(i) = RoundToThreeDigits(scale(f.scaling, (*v)(i)));
     }
     f.set(v, &p);
+  }
+  if (s.timestep > 0 && p.push_observer_gain) {
+    p.push_observer_gain =
+        std::min(*p.push_observer_gain, RoundToThreeDigits(0.5 * kMaxObserverGainSteps / s.timestep));
   }
   return p;
 }

@@ -32,6 +32,7 @@ struct ModelScale {
   double gravity = 9.81;          // |g|, m/s^2
   double rotational_inertia = 0;  // mean roll/pitch inertia about the COM, kg m^2
   double leg_inertia = 0;         // mean M_ii of the leg joints, kg m^2
+  double timestep = 0;            // the physics (and control) step, s; 0: not known
   // w = sqrt(g / h), 1/s
   double NaturalFrequency() const;
 };
@@ -47,7 +48,8 @@ Preset DodoTunedGains();
 const std::vector<std::string>& DerivedGainFields();
 
 // The preset with the fields of DerivedGainFields() replaced by their values scaled from
-// Dodo's tuned gains to s. Throws std::invalid_argument naming the quantity when one of s
+// Dodo's tuned gains to s, the push observer's kept to half its stable limit at s's
+// timestep (kMaxObserverGainSteps: a coarse step slows it). Throws std::invalid_argument naming the quantity when one of s
 // is not finite and positive.
 Preset DeriveGains(const ModelScale& s, Preset preset);
 

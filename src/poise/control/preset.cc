@@ -1,9 +1,11 @@
 #include "poise/control/preset.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "poise/control/preset_fields.h"
+#include "poise/control/push_observer.h"
 
 namespace poise::control {
 
@@ -116,6 +118,19 @@ void ValidatePreset(const Preset& p) {
   }
   if (p.distribution.method == Distribution::kReportQp && !p.distribution.fixed_mu) {
     throw std::invalid_argument("preset '" + p.name + "': report-qp needs a fixed mu > 0");
+  }
+}
+
+void ValidatePresetForTimestep(const Preset& preset, double timestep) {
+  // the observer's discrete update r += K dt (f - r) overshoots for K dt > 1 and diverges
+  // past 2: its gain must be slower than the tick
+  const double k = preset.push_observer_gain.value_or(0.0);
+  if (timestep > 0 && k * timestep > kMaxObserverGainSteps) {
+    std::ostringstream msg;
+    msg << "push_observer_gain " << k << " 1/s: at a " << timestep
+        << " s timestep it must be at most " << kMaxObserverGainSteps / timestep
+        << " 1/s (gain x timestep <= " << kMaxObserverGainSteps << "; the observer diverges past 2)";
+    throw std::invalid_argument(msg.str());
   }
 }
 

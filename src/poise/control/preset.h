@@ -45,4 +45,9 @@ inline constexpr const char* kDefaultPreset = "qp";
 // its range (preset_fields.h) or the method's required weights are missing.
 void ValidatePreset(const Preset& preset);
 
+// Throws std::invalid_argument when a gain is too fast for the control tick `timestep` (s):
+// the push observer's gain times the timestep above kMaxObserverGainSteps. timestep 0: no
+// check.
+void ValidatePresetForTimestep(const Preset& preset, double timestep);
+
 }  // namespace poise::control

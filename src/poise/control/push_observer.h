@@ -21,6 +21,10 @@
 
 namespace poise::control {
 
+// The largest push-observer gain times the timestep a controller takes: the discrete update
+// r += K dt (f_ext - r) follows f_ext without overshoot up to K dt = 1, diverges past 2.
+inline constexpr double kMaxObserverGainSteps = 1.0;
+
 class PushObserver {
  public:
   // Forgets the history; the next Update starts from zero force.

@@ -19,6 +19,10 @@ std::string ReadTextFile(const std::string& path, const std::string& what) {
   if (std::filesystem::is_directory(path, ec)) {
     throw FileError(what + " '" + path + "' is a directory, not a file");
   }
+  // a FIFO blocks, a device (/dev/zero) never ends: inputs are files
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw FileError(what + " '" + path + "' is not a regular file (a device, FIFO or socket)");
+  }
   errno = 0;
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) throw ErrorOf("cannot read " + what, path);

@@ -17,7 +17,8 @@ class FileError : public std::runtime_error {
 };
 
 // The whole file. what names it in messages ("robot config"). Throws FileError: the file
-// does not exist, is a directory, may not be read, or a read fails.
+// does not exist, is a directory or not a regular file (a FIFO, a device), may not be
+// read, or a read fails.
 std::string ReadTextFile(const std::string& path, const std::string& what = "file");
 
 // Writes text to the file (replacing it) as OutputFile does. Throws FileError naming the

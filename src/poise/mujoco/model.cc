@@ -9,6 +9,7 @@
 
 #include <mujoco/mjxmacro.h>
 
+#include "poise/io/files.h"
 #include "poise/mujoco/error_handlers.h"
 
 namespace poise::mujoco {
@@ -16,8 +17,14 @@ namespace poise::mujoco {
 ModelPtr LoadModel(const std::string& path) {
   InstallMujocoHandlers();
   std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw std::runtime_error("model file '" + path + "' does not exist");
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    throw io::FileError("model file '" + path + "' is a directory, not a file");
+  }
   if (!std::filesystem::is_regular_file(path, ec)) {
-    throw std::runtime_error("model file '" + path + "' does not exist or is not a file");
+    throw io::FileError("model file '" + path + "' is not a regular file (a device, FIFO or socket)");
   }
   char error[1024] = "";
   const bool binary = path.size() > 4 && path.substr(path.size() - 4) == ".mjb";
@@ -117,12 +124,32 @@ void CheckModelFinite(const mjModel* m, const std::string& path) {
 void CheckModelForControl(const mjModel* m, const std::string& path) {
   CheckModelFinite(m, path);
   const double dt = m->opt.timestep;
-  if (dt <= 0 || dt > kMaxTimestep) {
+  if (dt < kMinTimestep || dt > kMaxTimestep) {
     std::ostringstream msg;
-    msg << "model file '" << path << "': timestep " << dt << " s: must be > 0 and at most "
-        << kMaxTimestep << " s (poise runs one control tick per physics step)";
+    msg << "model file '" << path << "': timestep " << dt << " s: must be in [" << kMinTimestep
+        << ", " << kMaxTimestep << "] s (poise runs one control tick per physics step)";
     throw std::runtime_error(msg.str());
   }
+  // what no physical joint or body has: negative damping feeds energy in, and so on
+  const auto negative = [&](const mjtNum* values, int n, const char* array, mjtObj type,
+                            const int* object_of_row) {
+    for (int k = 0; k < n; ++k) {
+      if (values[k] < 0) {
+        const int id = object_of_row ? object_of_row[k] : k;
+        const char* name = mj_id2name(m, type, id);
+        std::ostringstream msg;
+        msg << "model file '" << path << "': " << array << " of " << mju_type2Str(type) << " '"
+            << (name ? name : "#" + std::to_string(id)) << "' is " << values[k]
+            << ": must be >= 0";
+        throw std::runtime_error(msg.str());
+      }
+    }
+  };
+  negative(m->dof_damping, m->nv, "dof_damping", mjOBJ_JOINT, m->dof_jntid);
+  negative(m->dof_armature, m->nv, "dof_armature", mjOBJ_JOINT, m->dof_jntid);
+  negative(m->dof_frictionloss, m->nv, "dof_frictionloss", mjOBJ_JOINT, m->dof_jntid);
+  negative(m->jnt_stiffness, m->njnt, "jnt_stiffness", mjOBJ_JOINT, nullptr);
+  negative(m->body_mass, m->nbody, "body_mass", mjOBJ_BODY, nullptr);
 }
 
 bool HasFloorFor(const mjModel* m, const std::vector<bool>& foot_body) {

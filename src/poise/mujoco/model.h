@@ -31,10 +31,13 @@ void CheckModelFinite(const mjModel* m, const std::string& path);
 // The longest physics step poise balances with, s: the controller runs one tick per
 // step, and at 50 Hz a biped's balance is already coarse.
 inline constexpr double kMaxTimestep = 0.02;
+// The shortest, s: 100 kHz; a shorter step is a typo, and a second of it a million ticks.
+inline constexpr double kMinTimestep = 1e-5;
 
 // What every model must be for poise to run a controller on it, whatever the config:
-// every real number finite (CheckModelFinite) and a timestep finite, > 0 and at most
-// kMaxTimestep (0 never advances, a negative one runs backwards). Throws
+// every real number finite (CheckModelFinite), a timestep in [kMinTimestep, kMaxTimestep]
+// (0 never advances, a negative one runs backwards), and no negative damping, armature,
+// dry friction, stiffness or mass. Throws
 // std::runtime_error naming the file and what is wrong.
 void CheckModelForControl(const mjModel* m, const std::string& path);
 

@@ -240,6 +240,11 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
 
   // the model's size, which the qp preset's default gains are derived from
   scale_ = MeasureScale(data.get());
+  if (!(scale_.com_height > 0)) {
+    Fail(config_, key_ >= 0 ? "keyframe" : "base",
+         "the COM is not above the soles at the keyframe (height " + std::to_string(scale_.com_height) +
+             " m): is the robot upside down or its feet above the base?");
+  }
   // each joint's own inertia M_jj (qM's diagonal) and the period, for the per-joint caps
   // (and its dry friction, which qp feeds forward)
   info_.joint_inertia.resize(info_.nu);
@@ -262,6 +267,7 @@ control::ModelScale Robot::MeasureScale(mjData* d) const {
   control::ModelScale s;
   s.mass = m->body_subtreemass[base_body_];
   s.gravity = info_.gravity;
+  s.timestep = m->opt.timestep;
   const Eigen::Vector3d com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * base_body_);
   // COM height above the mean contact frame origin
   double ground = 0;

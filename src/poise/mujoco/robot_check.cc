@@ -106,6 +106,7 @@ const char* ToString(CheckItem item) {
     case CheckItem::kStaticResidual: return "static residual";
     case CheckItem::kContactCreep: return "contact creep";
     case CheckItem::kActuationReach: return "actuation reach";
+    case CheckItem::kDoesNotStand: return "does not stand";
   }
   return "?";
 }

@@ -28,6 +28,7 @@ enum class CheckItem {
   kStaticResidual,     // a static load on the unactuated rows that nothing holds
   kContactCreep,       // soft friction: the feet creep under a steady horizontal load
   kActuationReach,     // the torque limits hold the centre of pressure short of the soles
+  kDoesNotStand,       // balanced by the default preset, the robot does not stand
 };
 const char* ToString(CheckItem item);
 

@@ -44,10 +44,15 @@ CreepMeasurement MeasureCreep(const mujoco::Robot& robot, const control::Preset&
     for (size_t i = 0; i < feet; ++i) start[i] = r.state().contacts[i].p_WC;
     opened = true;
   });
-  if (s.fell || !opened) {
-    throw std::runtime_error("robot '" + robot.config().name + "' does not stand a steady push of " +
-                             std::to_string(push.magnitude) + " N with preset '" + preset.name +
-                             "'");
+  if (s.fell || !opened || s.simulation_reset_time >= 0) {
+    const std::string what =
+        s.simulation_reset_time >= 0
+            ? fmt::format("its simulation went unstable at {:.3f} s", s.simulation_reset_time)
+            : fmt::format("it fell at {:.3f} s", s.sim_time);
+    throw std::runtime_error(fmt::format(
+        "robot '{}' does not stand a steady push of {:.3g} N ({:.0f}% of its weight) with preset "
+        "'{}': {}",
+        robot.config().name, push.magnitude, 100 * share, preset.name, what));
   }
   double travel = 0;
   for (size_t i = 0; i < feet; ++i) {
@@ -63,7 +68,17 @@ CreepMeasurement MeasureCreep(const mujoco::Robot& robot, const control::Preset&
 void ReportCreep(const mujoco::Robot& robot, mujoco::RobotReport* report) {
   const control::Preset preset = FindPreset(robot, "");
   constexpr double kShare = 0.05;
-  const CreepMeasurement c = MeasureCreep(robot, preset, kShare);
+  CreepMeasurement c;
+  try {
+    c = MeasureCreep(robot, preset, kShare);
+  } catch (const std::runtime_error& e) {
+    // a check's finding, not bad input: the report stands, with this as its problem
+    report->problems.push_back(
+        {mujoco::CheckItem::kDoesNotStand, preset.name,
+         std::string(e.what()) + ": the preset's gains, the model's joint damping or its "
+                                 "actuators keep it from balancing (try `poise run` and its log)"});
+    return;
+  }
   const SettledStance stance = MeasureSettledStance(robot, preset);
   const double bound = stance.ForceBound(Eigen::Vector3d::UnitX(), math::kSustained);
   const double slide = c.per_newton * bound * 1.0;
