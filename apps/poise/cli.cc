@@ -93,8 +93,10 @@ double ParseDuration(const std::string& text) {
   if (text == "sustained" || text == "inf") return math::kSustained;
   const std::string what = "duration '" + text + "'";
   const double v = sim::ParseNumber(text, what);
-  if (!std::isfinite(v) || v <= 0) {
-    throw std::invalid_argument("duration '" + text + "': expected seconds > 0 or 'sustained'");
+  if (!std::isfinite(v) || v <= 0 || v > kMaxSearchPushDuration) {
+    throw std::invalid_argument(fmt::format(
+        "duration '{}': expected seconds > 0 and at most {:g} (longer is 'sustained')", text,
+        kMaxSearchPushDuration));
   }
   return v;
 }
@@ -153,6 +155,9 @@ sim::Faults ParseFaults(const std::vector<std::string>& specs) {
     }
     sim::ParseFault(s, &f);
   }
+  if (seen.count("payload-offset") && !(f.payload_mass > 0)) {
+    throw std::invalid_argument("--fault payload-offset: places a payload; give payload=KG too");
+  }
   return f;
 }
 
@@ -204,6 +209,12 @@ void ValidateLimitOptions(const sim::PushLimitOptions& o) {
       !std::isfinite(o.step_fraction + o.resolution_fraction + o.max_factor)) {
     throw std::invalid_argument(
         "--step, --resolution, --max-factor: need 0 < resolution <= step < max-factor");
+  }
+  if (o.resolution_fraction < kMinSearchResolution) {
+    throw std::invalid_argument(fmt::format(
+        "--resolution {:g}: at least {:g} of the bound (a finer bracket is below what a push "
+        "trial can tell apart)",
+        o.resolution_fraction, kMinSearchResolution));
   }
   if (o.max_factor > kMaxSearchFactor || o.max_factor / o.step_fraction > kMaxScanSteps) {
     throw std::invalid_argument(fmt::format(

@@ -54,11 +54,15 @@ struct LimitArgs {
   std::string one_foot;  // --one-foot spec, or empty
 };
 void AddLimitOptions(CLI::App* cmd, LimitArgs* args);
-// 0 < resolution <= step < max_factor <= kMaxSearchFactor, and at most kMaxScanSteps scan
-// steps; throws std::invalid_argument naming the options.
+// kMinSearchResolution <= resolution <= step < max_factor <= kMaxSearchFactor, and at most
+// kMaxScanSteps scan steps; throws std::invalid_argument naming the options.
 void ValidateLimitOptions(const sim::PushLimitOptions& options);
 inline constexpr double kMaxSearchFactor = 20.0;
 inline constexpr int kMaxScanSteps = 10000;
+inline constexpr double kMinSearchResolution = 1e-4;
+// The longest push a search takes, s: past the sustained trial's 4 s hold a push is
+// sustained, and every trial simulates it whole.
+inline constexpr double kMaxSearchPushDuration = 60.0;
 // The trial fields of those commands (faults, one foot); throws std::invalid_argument
 // naming a bad spec.
 void FillTrialScenario(const LimitArgs& args, sim::PushTrial* trial);

@@ -50,7 +50,7 @@ int RunPushLimit(const PushLimitArgs& a) {
       io::WriteTextFile(a.json, text);
     }
   }
-  return kExitOk;
+  return r.stands ? kExitOk : kExitFailure;
 }
 
 }  // namespace

@@ -68,7 +68,8 @@ void AddRecordCommand(CLI::App& app, std::function<int()>* action) {
   AddScenarioOptions(cmd, &args->scenario);
   cmd->add_option("--output,-o", args->record.video, "MP4 file to write (needs ffmpeg on PATH)");
   cmd->add_option("--frames-dir", args->record.frames_dir,
-                  "folder for PNG frames frame_00000.png, ... (created if missing)");
+                  "folder for PNG frames frame_00000.png, ... (created if missing; frames of an "
+                  "earlier recording there are removed)");
   cmd->add_option("--width", args->record.width, "pixels (even for an MP4)")->default_val(1280);
   cmd->add_option("--height", args->record.height, "pixels (even for an MP4)")->default_val(720);
   cmd->add_option("--fps", args->record.fps, "frames per simulated second")->default_val(30);

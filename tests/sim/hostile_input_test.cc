@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -59,6 +60,14 @@ class Fixtures {
     Model("nan_damping", Edit(xml, "damping=\"0.05\"", "damping=\"nan\""));
     Model("nan_key", Edit(xml, "qpos=\"0 0 0.5221346", "qpos=\"0 nan 0.5221346"));
     Model("inf_timestep", Edit(xml, dt, "timestep=\"inf\""));
+    Model("tiny_timestep", Edit(xml, dt, "timestep=\"1e-9\""));
+    Model("negative_damping", Edit(xml, "damping=\"0.05\"", "damping=\"-5\""));
+    Write("two_documents.yaml", base_ + "---\nname: second\n");
+    Write("empty_keyframe.yaml", Edit(base_, "keyframe: stand", "keyframe: \"\""));
+    Write("observer_1e4.yaml", Edit(base_, "push_observer_gain: 100 ", "push_observer_gain: 1e4 "));
+    Write("settle_1e9.yaml", Edit(base_, "duration: 0.2", "duration: 1e9"));
+    Write("tiny_sole.yaml", Edit(base_, "sole: [0.150, 0.075]}   #", "sole: [1e-300, 0.075]}   #"));
+    mkfifo((dir_ + "/fifo.yaml").c_str(), 0600);
   }
   ~Fixtures() {
     std::error_code ec;
@@ -137,6 +146,16 @@ const std::vector<Case>& Cases() {
       {"robot check {T}/nan_damping.yaml", 2, "dof_damping of joint 'l_hip_yaw' is not finite"},
       {"run -q -t 0.2 -r {T}/nan_key.yaml", 2, "key_qpos of key 'stand' is not finite"},
       {"run -q -t 0.2 -r {T}/inf_timestep.yaml", 2, "option timestep is not finite"},
+      {"run -q -t 0.2 -r {T}/tiny_timestep.yaml", 2, "timestep 1e-09 s: must be in"},
+      {"run -q -t 0.2 -r {T}/negative_damping.yaml", 2, "dof_damping of joint 'l_hip_yaw' is -5"},
+      {"run -q -t 0.2 -r {T}/two_documents.yaml", 2, "2 YAML documents"},
+      {"run -q -t 0.2 -r {T}/empty_keyframe.yaml", 2, "keyframe: an empty name"},
+      {"run -q -t 0.2 -r {T}/observer_1e4.yaml", 2, "presets.qp: push_observer_gain 10000"},
+      {"run -q -t 0.2 -r {T}/settle_1e9.yaml", 2, "settle.duration: at most 60 s"},
+      {"run -q -t 0.2 -r {T}/tiny_sole.yaml", 2, "below 5 mm"},
+      {"run -q -t 0.2 -r {T}/fifo.yaml", 5, "not a regular file"},
+      {"run -q -t 0.2 -r /dev/zero", 5, "not a regular file"},
+      {"run -q -t 0.2 -r {T}", 5, "is a directory"},
       // robot init writes no config that a model's own defect would make useless
       {"robot init {T}/nan_key.xml", 2, "key_qpos of key 'stand' is not finite"},
       {"robot init {T}/dt_zero.xml", 2, "timestep 0 s"},
@@ -181,7 +200,13 @@ const std::vector<Case>& Cases() {
       {"record -r {R} -t 0.2 --fps 5 -o {T}", 5, "is a directory"},
       // push searches
       {"push-limit -r {R} --max-factor 1e300", 2, "--max-factor"},
-      {"push-limit -r {R} --step 1e-9 --resolution 1e-9", 2, "--step"},
+      {"push-limit -r {R} --step 1e-3 --resolution 1e-4 --max-factor 20", 2, "--step"},
+      {"push-limit -r {R} --step 0.5 --resolution 1e-17", 2, "--resolution 1e-17: at least"},
+      {"push-limit -r {R} -T 1e308", 2, "at most 60"},
+      {"push-limit -r {T}/base.yaml -T 0.1 --one-foot left,hold=1", 2, "hold= is the push trial's own"},
+      {"push-sweep -r {R} --durations 0.1,0.1 --directions 1", 2, "'0.1' given twice"},
+      {"report-table -r {R} --presets qp,qp", 2, "'qp' given twice"},
+      {"fault-matrix -r {R} --fault delay=1", 2, "--fault"},
       {"push-limit -r {R} --step 0 --resolution 0", 2, "--step"},
       {"push-limit -r {R} --step 0.1 --resolution 0.2", 2, "resolution <= step"},
       {"push-limit -r {R} -k torque -d 1:1:1", 2, "horizontal or vertical"},
@@ -197,6 +222,29 @@ const std::vector<Case>& Cases() {
       {"run -q -r {R} -t 3 --one-foot left,hold=1e300", 2, "hold must be >= 0 and at most 86400"},
       {"run -q -r {R} -t 1e12", 2, "at most 86400 s"},
       {"run -q -r {R} -t 1e-9", 2, "shorter than one physics step"},
+      {"run -q -r {R} -t 1 --push force,dir=x,mag=100,start=0.5005,dur=0.0001", 2,
+       "less than one physics step"},
+      {"run -q -r {R} -t 1 --push force,dir=x,mag=0x10,start=0.5,dur=0.1", 2, "'0x10' is not a number"},
+      {"run -q -r {R} -t 1 --fault \"delay= 1\"", 2, "' 1' is not a number"},
+      {"run -q -r {R} -t 1 --fault payload-offset=1:1:1", 2, "give payload=KG too"},
+      {"run -q -r {R} -t 1 --fault friction=0", 2, "friction = 0: must be in (0, 10]"},
+      {"run -q -r {R} -t 1 --push force,dir=1e-300:1e-300:0,mag=10,start=0.5,dur=0.1 --summary /dev/null",
+       0, ""},
+      {"run -q -r {R} -t 0.3 --log -", 2, "--log '-': expected the name of a file"},
+      {"run -q -r {R} -t 0.3 -p \"\"", 2, "an empty value names nothing"},
+      {"run -q -r \"\" -t 0.3", 2, "an empty value names nothing"},
+      {"robot frob", 2, "unknown command 'robot frob'"},
+      {"robot init " + poise::testing::SourcePath("models/dodo/dodo.xml") + " > /dev/full", 5,
+       "cannot write standard output"},
+      {"push-limit -r {R} -T 0.1 --step 0.5 --resolution 0.5 --fault floor-tilt=44", 1, "DOES NOT STAND"},
+      {"record -r {R} -t 0.05 --fps 5 --frames-dir {T}/frames", 2, "shorter than one frame"},
+      {"report-table -r {T}/base.yaml --durations 0.1 --presets qp -o {T}/base.yaml", 2,
+       "is the robot config"},
+      {"fault-matrix -r {T}/base.yaml -o " + poise::testing::SourcePath("models/dodo/dodo.xml"), 2,
+       "is the robot's model"},
+      {"push-sweep -r {T}/base.yaml --directions 1 -o {T}/", 2, "expected the name of a file"},
+      {"robot init {T}/nan_key.xml -o {T}/nan_key.xml -f", 2, "is the model"},
+      {"view -r {T}/base.yaml --screenshot {T}/base.yaml", 2, "is the robot config"},
       {"fault-matrix -r {R} --stand 1e6", 2, "--stand"},
       {"push-sweep -r {R} -j -1", 2, "--jobs"},
       {"report-table -r {R} -j 1000", 2, "--jobs"},
@@ -212,9 +260,10 @@ class Hostile : public ::testing::TestWithParam<size_t> {};
 TEST_P(Hostile, RefusedWithTheRightCodeAndAMessageNamingTheInput) {
   const Case& c = Cases()[GetParam()];
   const std::string args = Expand(c.args);
-  // a hang is a failure too: no case may need more than a minute
+  // a hang is a failure too: no case may need more than a minute; in a subshell, so that a
+  // case may send its stdout elsewhere (a full device) and its messages still come back
   const Outcome o =
-      poise::testing::Shell("timeout 60 " + std::string(POISE_BINARY) + " " + args);
+      poise::testing::Shell("(timeout 60 " + std::string(POISE_BINARY) + " " + args + ")");
   EXPECT_EQ(o.code, c.code) << args << "\n" << o.output;
   EXPECT_NE(o.output.find(c.needle), std::string::npos) << args << "\n" << o.output;
 }

@@ -106,7 +106,11 @@ void ParseFault(const std::string& spec, Faults* f) {
                                        ParseNumber(value.substr(b + 1), what));
   } else if (name == "friction") {
     g.floor_friction = ParseNumber(value, what);
-    if (g.floor_friction == 0) throw std::invalid_argument(what + ": friction must be > 0");
+    // 0 stands for "the model's" inside Faults; given, it must be a friction
+    if (!(g.floor_friction > 0 && g.floor_friction <= 10)) {
+      throw std::invalid_argument(fmt::format("{}: fault friction = {}: must be in (0, 10]", what,
+                                              g.floor_friction));
+    }
   } else if (name == "floor-tilt") {
     g.floor_tilt_deg = ParseNumber(value, what);
   } else if (name == "torque-scale") {

@@ -1,6 +1,8 @@
 #include "poise/sim/push.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -17,16 +19,16 @@ PushKind ParsePushKind(const std::string& text) {
 }
 
 double ParseNumber(const std::string& text, const std::string& what) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) {
+  // decimal only, as YAML configs are: no spaces, no hexadecimal ("0x10")
+  const bool plain = !text.empty() && text.find_first_of(" \t\n\r\f\vxX") == std::string::npos;
+  errno = 0;
+  char* end = nullptr;
+  const double v = plain ? std::strtod(text.c_str(), &end) : 0.0;
+  if (!plain || end == text.c_str() || *end != '\0') {
     throw std::invalid_argument(what + ": '" + text + "' is not a number");
   }
+  // an overflow is out of every range (as inf is); an underflow is the tiny number it is
+  if (errno == ERANGE && std::abs(v) > 1) return v > 0 ? HUGE_VAL : -HUGE_VAL;
   return v;
 }
 
@@ -77,9 +79,11 @@ Eigen::Vector3d ParseDirection(const std::string& text) {
   if (parts.size() == 3) {
     Eigen::Vector3d v(ParseNumber(parts[0], what), ParseNumber(parts[1], what),
                       ParseNumber(parts[2], what));
-    if (!v.allFinite() || v.norm() < 1e-12) {
+    if (!v.allFinite() || v.isZero(0)) {
       throw std::invalid_argument(what + ": vector must be finite and non-zero");
     }
+    // scaled first: the norm of 1e-300:1e-300:0 underflows, its direction does not
+    v /= v.cwiseAbs().maxCoeff();
     return v.normalized();
   }
   throw std::invalid_argument(what + ": expected x, -x, y, -y, z, -z, <angle>deg or ax:ay:az");

@@ -115,11 +115,16 @@ TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& pre
   out.peak_tilt_deg = s.max_tilt_deg;
   out.max_cone_violation = s.max_cone_violation;
   out.saturated_ticks = s.saturated_ticks;
+  const double end_time = s.simulation_reset_time >= 0 ? s.simulation_reset_time : s.fall_time;
+  out.before_push = (s.simulation_reset_time >= 0 || s.fell) && end_time < push.start;
+  const std::string before =
+      out.before_push ? fmt::format(", before the push (at {:.3f} s)", push.start) : "";
   if (s.simulation_reset_time >= 0) {
     out.fell = true;
-    out.failure = fmt::format("the simulation went unstable at {:.3f} s", s.simulation_reset_time);
+    out.failure =
+        fmt::format("the simulation went unstable at {:.3f} s{}", s.simulation_reset_time, before);
   } else if (s.fell) {
-    out.failure = fmt::format("fell at {:.3f} s", s.fall_time);
+    out.failure = fmt::format("fell at {:.3f} s{}", s.fall_time, before);
   } else if (s.max_foot_slip > c.max_slip) {
     out.failure = fmt::format("a foot slid {:.1f} mm", 1e3 * s.max_foot_slip);
   } else if (s.max_foot_lift > c.max_lift) {
@@ -170,6 +175,7 @@ PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Pres
         const TrialOutcome o = RunPushTrial(robot, preset, trial, magnitude, options.criteria);
         peak_tilt[magnitude] = o.peak_tilt_deg;
         failure[magnitude] = o.failure;
+        if (o.before_push) r.stands = false;
         return o.recovered;
       },
       search);
@@ -208,7 +214,9 @@ std::string ToJson(const PushLimitResult& r) {
   j["above_bound"] = r.above_bound;
   j["peak_base_rotation_deg"] = r.peak_tilt_deg;
   j["bracketed"] = r.bracketed;
-  j["first_failure"] = r.first_failure;
+  j["first_failure"] =
+      r.first_failure >= 0 ? nlohmann::ordered_json(r.first_failure) : nlohmann::ordered_json();
+  j["stands"] = r.stands;
   j["limited_by"] = r.limited_by;
   j["simulations"] = r.simulations;
   j["stance"] = {{"mass_kg", r.stance.geometry.mass},
@@ -249,6 +257,7 @@ std::string ToText(const PushLimitResult& r) {
   if (r.first_failure >= 0) {
     out += fmt::format("; at {:.2f} {} {}", r.first_failure, unit, r.limited_by);
   }
+  if (!r.stands) out += "; DOES NOT STAND: a trial fell before its push, no capacity to measure";
   if (r.above_bound) {
     out += fmt::format("; ABOVE the bound, peak base rotation {:.1f} deg", r.peak_tilt_deg);
   }

@@ -73,6 +73,7 @@ struct TrialOutcome {
   double max_cone_violation = 0;      // see RunSummary
   int saturated_ticks = 0;
   std::string failure;                // why it did not recover ("" if it did)
+  bool before_push = false;           // it fell (or went unstable) before the push began
 };
 
 // Simulates settle, quiet stance (on one foot: after the schedule has lifted the other
@@ -103,6 +104,9 @@ struct PushLimitResult {
   double peak_tilt_deg = 0;   // base rotation during the largest recovered push
   double first_failure = -1;  // smallest magnitude that failed (-1: none did)
   std::string limited_by;     // why it failed ("a foot slid 12.3 mm", "fell at 1.2 s", ...)
+  // false when a trial fell before its push: the robot does not stand in this scenario
+  // (its faults, its stance), and the capacity means nothing
+  bool stands = true;
   int simulations = 0;
   SettledStance stance;
   PushLimitOptions options;

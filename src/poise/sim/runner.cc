@@ -61,6 +61,14 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
         "run duration {:g} s is shorter than one physics step ({:g} s): nothing would run",
         options_.duration, robot_.info().timestep));
   }
+  // a push acts for whole physics steps: a shorter one would act for one, or for none
+  for (size_t k = 0; k < options_.pushes.size(); ++k) {
+    if (options_.pushes[k].duration < robot_.info().timestep) {
+      throw std::invalid_argument(fmt::format(
+          "push {} lasts {:g} s, less than one physics step ({:g} s)", k + 1,
+          options_.pushes[k].duration, robot_.info().timestep));
+    }
+  }
   options_.one_foot = scheduler_.schedule();  // its start resolved
   if (!options_.one_foot.foot.empty() && options_.one_foot.start >= options_.duration) {
     throw std::invalid_argument(fmt::format(

@@ -1,10 +1,13 @@
 #include "poise/viewer/recorder.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <system_error>
 #include <vector>
 
@@ -22,6 +25,19 @@ namespace {
 
 // larger frames than this are refused rather than left to fail inside the GL driver
 constexpr int kMaxSide = 8192;
+
+// frame_00012.png (and frame_123456.png past 99999 frames), as Record names them
+bool IsFrameName(const std::string& name) {
+  const std::string prefix = "frame_", suffix = ".png";
+  if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+    return false;
+  }
+  for (size_t i = prefix.size(); i < name.size() - suffix.size(); ++i) {
+    if (name[i] < '0' || name[i] > '9') return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -50,6 +66,12 @@ void ValidateRecordOptions(const RecordOptions& o) {
 
 RecordResult Record(sim::Runner& runner, const RecordOptions& o) {
   ValidateRecordOptions(o);
+  const int frames = static_cast<int>(std::lround(runner.options().duration * o.fps));
+  if (frames < 1) {
+    throw std::invalid_argument(fmt::format(
+        "a {:g} s run at --fps {} is shorter than one frame: nothing to record",
+        runner.options().duration, o.fps));
+  }
   const CameraChoice camera = ParseCamera(o.camera, runner.model());
   if (!o.frames_dir.empty()) {
     std::error_code ec;
@@ -57,6 +79,12 @@ RecordResult Record(sim::Runner& runner, const RecordOptions& o) {
     if (ec || !std::filesystem::is_directory(o.frames_dir)) {
       throw io::FileError("--frames-dir '" + o.frames_dir + "': cannot create it" +
                           (ec ? ": " + ec.message() : std::string()));
+    }
+    // the folder holds this recording's frames only: an earlier, longer one's are removed
+    for (const auto& entry : std::filesystem::directory_iterator(o.frames_dir, ec)) {
+      if (IsFrameName(entry.path().filename().string())) {
+        std::filesystem::remove(entry.path(), ec);
+      }
     }
   }
   // ffmpeg before the GL context: the cheaper failure first
@@ -70,7 +98,6 @@ RecordResult Record(sim::Runner& runner, const RecordOptions& o) {
   const mjrRect viewport = {0, 0, o.width, o.height};
   std::vector<unsigned char> rgb(static_cast<size_t>(o.width) * o.height * 3);
   const double dt = runner.model()->opt.timestep;
-  const int frames = static_cast<int>(std::lround(runner.options().duration * o.fps));
   SessionStatus session;
   RecordResult result;
   for (int k = 0; k < frames; ++k) {
