@@ -130,6 +130,15 @@ void CheckModelForControl(const mjModel* m, const std::string& path) {
         << ", " << kMaxTimestep << "] s (poise runs one control tick per physics step)";
     throw std::runtime_error(msg.str());
   }
+  // gravity down the world z axis (the feet stand on a level floor), and motors to drive
+  const mjtNum* g = m->opt.gravity;
+  if (!(g[2] < 0) || std::abs(g[0]) + std::abs(g[1]) > 1e-9 * std::abs(g[2])) {
+    std::ostringstream msg;
+    msg << "model file '" << path << "': gravity (" << g[0] << ", " << g[1] << ", " << g[2]
+        << ") must point along -z";
+    throw std::runtime_error(msg.str());
+  }
+  if (m->nu == 0) throw std::runtime_error("model file '" + path + "': the model has no actuators");
   // what no physical joint or body has: negative damping feeds energy in, and so on
   const auto negative = [&](const mjtNum* values, int n, const char* array, mjtObj type,
                             const int* object_of_row) {

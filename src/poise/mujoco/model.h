@@ -36,8 +36,8 @@ inline constexpr double kMinTimestep = 1e-5;
 
 // What every model must be for poise to run a controller on it, whatever the config:
 // every real number finite (CheckModelFinite), a timestep in [kMinTimestep, kMaxTimestep]
-// (0 never advances, a negative one runs backwards), and no negative damping, armature,
-// dry friction, stiffness or mass. Throws
+// (0 never advances, a negative one runs backwards), gravity along -z, actuators, and no
+// negative damping, armature, dry friction, stiffness or mass. Throws
 // std::runtime_error naming the file and what is wrong.
 void CheckModelForControl(const mjModel* m, const std::string& path);
 

@@ -74,11 +74,6 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
   }
   ResetToKeyframe(data.get());
 
-  // gravity must point down the world z axis
-  const Eigen::Vector3d g(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
-  if (g.norm() <= 0 || std::abs(g.x()) + std::abs(g.y()) > 1e-9 * g.norm() || g.z() >= 0) {
-    throw config::ConfigError(config_.model_path + ": gravity must point along -z");
-  }
 
   // actuators: torque motors on hinge or slide joints
   std::vector<int> ids;
@@ -236,7 +231,7 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
   }
 
   info_.mass = m->body_subtreemass[base_body_];
-  info_.gravity = g.norm();
+  info_.gravity = std::abs(m->opt.gravity[2]);  // along -z (CheckModelForControl)
 
   // the model's size, which the qp preset's default gains are derived from
   scale_ = MeasureScale(data.get());

@@ -128,6 +128,16 @@ std::string ToJson(const RunSummary& s) {
                                                          : nlohmann::json(nullptr);
   j["pushes"] = nlohmann::ordered_json::array();
   for (const Push& p : s.pushes) j["pushes"].push_back(PushJson(p));
+  // what else made the scenario: a faulted or one-foot run's summary says so
+  j["faults"] = s.faults.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(s.faults);
+  if (s.one_foot.foot.empty()) {
+    j["one_foot"] = nullptr;
+  } else {
+    const OneFootStance& f = s.one_foot;
+    j["one_foot"] = {{"foot", f.foot},          {"start_s", f.start},     {"shift_s", f.shift},
+                     {"ramp_s", f.ramp},        {"lift_m", f.lift},       {"lift_time_s", f.lift_time},
+                     {"hold_s", f.hold},        {"return", f.return_to_double}};
+  }
   j["criteria"] = {
       {"fall", {{"base_height_ratio", s.fall_criteria.height_ratio},
                 {"max_tilt_deg", s.fall_criteria.max_tilt_deg}}},
@@ -159,7 +169,7 @@ std::string ToText(const RunSummary& s) {
     out += "result: stood, but not back within the recovery bounds by the end\n";
   }
   out += fmt::format(
-      "COM error: max {:.1f} mm, final {:.1f} mm; tilt max {:.2f} deg; foot slip max {:.1f} mm, "
+      "COM error: max {:.1f} mm, final {:.1f} mm; base rotation from its target max {:.2f} deg; foot slip max {:.1f} mm, "
       "lift max {:.1f} mm\n",
       1e3 * s.max_com_error, 1e3 * s.final_com_error, s.max_tilt_deg, 1e3 * s.max_foot_slip,
       1e3 * s.max_foot_lift);

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "poise/sim/push.h"
+#include "poise/sim/stance_schedule.h"
 
 namespace poise::sim {
 
@@ -53,6 +54,8 @@ struct RunSummary {
   // back to 0) or the state stopped being finite; the run stopped there. -1: never
   double simulation_reset_time = -1;
   std::vector<Push> pushes;
+  std::string faults;         // the simulated world's faults (sim::ToString), "" for none
+  OneFootStance one_foot;     // the one-foot stance, its start resolved; foot "": none
   FallCriteria fall_criteria;
   RecoveryCriteria recovery_criteria;
 };

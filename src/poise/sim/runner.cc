@@ -207,6 +207,8 @@ RunSummary Runner::Summary() const {
   RunSummary s = copy.Summary();
   s.sim_time = reset_time_ >= 0 ? reset_time_ : data_->time;  // the start of the last tick
   s.simulation_reset_time = reset_time_;
+  s.faults = options_.faults.Any() ? ToString(options_.faults) : "";
+  s.one_foot = options_.one_foot;
   return s;
 }
 
