@@ -164,8 +164,11 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
       mu = std::max(mu, GeomFriction(m, gid));
     }
     if (mu <= 0) {
-      Fail(config_, key, element + " is on body '" + Name(m, mjOBJ_BODY, foot) +
-                             "', which has no collision geometry with friction");
+      const std::string where =
+          by_site ? element + " is on body '" + Name(m, mjOBJ_BODY, foot) + "', which"
+                  : element;
+      Fail(config_, key, where + " has no collision geometry with friction (every friction "
+                                 "coefficient of its geoms is 0)");
     }
     for (int b = 0; b < m->nbody; ++b) {
       if (!InSubtree(m, b, foot)) continue;
