@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "poise/math/support_polygon.h"
@@ -188,6 +189,81 @@ TEST(AnkleStrategyForceBound, SeparatesCaughtFromFallingInTheIntegratedPendulum)
       EXPECT_GT(end.x, 0.0);
       EXPECT_GT(end.v, 0.0);
     }
+  }
+}
+
+// --- one step: the lever grows by the reach, discounted by the touchdown time ---------
+
+// The hand case again with a step of reach L = 0.1 m landing t_td = 0.3 s after the push
+// began: e^(-w t_td) = 0.264786 (w t_td = w T above), lever d + L e^(-w t_td) = 0.0764786 m,
+//   F_max = m w^2 lever / (1 - e^(-wT)) = 39.24 * 0.0764786 / 0.735214 = 4.08183 N
+//   impulse m w lever = 2 * 4.429447 * 0.0764786                     = 0.677516 N s
+constexpr double kHandReach = 0.1;       // m
+constexpr double kHandTouchdown = 0.3;   // s
+constexpr double kHandStepForce = 4.08183;
+constexpr double kHandStepImpulse = 0.677516;
+
+TEST(StepStrategyForceBound, MatchesTheHandComputedCase) {
+  const StanceGeometry s = HandStance();
+  EXPECT_NEAR(StepStrategyForceBound(s, kHandD, kHandReach, kHandTouchdown, kHandT),
+              kHandStepForce, kHandTol);
+  EXPECT_NEAR(StepStrategyImpulseBound(s, kHandD, kHandReach, kHandTouchdown), kHandStepImpulse,
+              kHandTol);
+}
+
+TEST(StepStrategyForceBound, IsTheAnkleBoundWithoutReachOrForALateStep) {
+  const StanceGeometry s = HandStance();
+  for (double T : {0.05, kHandT, kSustained}) {
+    EXPECT_NEAR(StepStrategyForceBound(s, kHandD, 0.0, kHandTouchdown, T),
+                AnkleStrategyForceBound(s, kHandD, T),
+                kFormulaRelTol * AnkleStrategyForceBound(s, kHandD, T));
+    // a step 10 s later adds L e^(-44) ~ 1e-20 m: nothing
+    EXPECT_NEAR(StepStrategyForceBound(s, kHandD, kHandReach, 10.0, T),
+                AnkleStrategyForceBound(s, kHandD, T),
+                kFormulaRelTol * AnkleStrategyForceBound(s, kHandD, T));
+    // an earlier step, a longer reach: a larger bound
+    EXPECT_GT(StepStrategyForceBound(s, kHandD, kHandReach, 0.2, T),
+              StepStrategyForceBound(s, kHandD, kHandReach, kHandTouchdown, T));
+    EXPECT_GT(StepStrategyForceBound(s, kHandD, 2 * kHandReach, kHandTouchdown, T),
+              StepStrategyForceBound(s, kHandD, kHandReach, kHandTouchdown, T));
+  }
+}
+
+// The pendulum again, its centre of pressure at the stance edge until the touchdown, then
+// at the new polygon's edge `reach` further; the push on for T (shorter or longer than the
+// step). At 1% below the bound it is caught (the divergent component never passes the new
+// edge and the COM stays short of it), at 1% above it falls past the new polygon.
+TEST(StepStrategyForceBound, SeparatesCaughtFromFallingInTheIntegratedPendulum) {
+  const StanceGeometry s = HandStance();
+  const double w = PendulumFrequency(s);
+  struct Case {
+    double T, t_td, reach;
+  };
+  for (const Case c : {Case{0.05, 0.3, 0.1}, Case{0.3, 0.2, 0.05}, Case{1.0, 0.25, 0.1},
+                       Case{0.1, 0.1, 0.08}}) {
+    const double f_max = StepStrategyForceBound(s, kHandD, c.reach, c.t_td, c.T);
+    // the state measured from the new edge once the coast after push and step is over
+    auto end_state = [&](double force) {
+      const double a = force / s.mass;
+      PendulumState y{-kHandD, 0.0};
+      // from the stance edge: the push, and the flight of the foot, whichever ends first
+      const double first = std::min(c.T, c.t_td);
+      y = Integrate(y, w, a, first, kRk4Step);
+      if (c.T < c.t_td) y = Integrate(y, w, 0.0, c.t_td - c.T, kRk4Step);
+      // touchdown: the centre of pressure jumps to the new edge, `reach` ahead
+      y.x -= c.reach;
+      if (c.T > c.t_td) y = Integrate(y, w, a, c.T - c.t_td, kRk4Step);
+      const double xi = y.x + y.v / w;
+      return std::make_pair(xi, Integrate(y, w, 0.0, kCoast, kRk4Step));
+    };
+    EXPECT_NEAR(end_state(f_max).first, 0.0, kXiAtBoundTol) << c.T << " " << c.t_td;
+    const auto [xi_below, caught] = end_state(0.99 * f_max);
+    EXPECT_LT(xi_below, 0.0) << c.T << " " << c.t_td;
+    EXPECT_LT(caught.x, 0.0);
+    const auto [xi_above, fallen] = end_state(1.01 * f_max);
+    EXPECT_GT(xi_above, 0.0) << c.T << " " << c.t_td;
+    EXPECT_GT(fallen.x, 0.0);
+    EXPECT_GT(fallen.v, 0.0);
   }
 }
 

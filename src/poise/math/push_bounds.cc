@@ -18,6 +18,26 @@ double AnkleStrategyImpulseBound(const StanceGeometry& s, double d) {
   return s.mass * PendulumFrequency(s) * d;
 }
 
+namespace {
+
+// The lever a step adds to d: the reach, shrunk by the capture point's growth e^(w t_td)
+// while the foot is in the air (the divergent component the new polygon must stop grows
+// by that factor from the push's start to the touchdown).
+double StepLever(const StanceGeometry& s, double d, double reach, double t_td) {
+  return d + reach * std::exp(-PendulumFrequency(s) * t_td);
+}
+
+}  // namespace
+
+double StepStrategyForceBound(const StanceGeometry& s, double d, double reach, double t_td,
+                              double T) {
+  return AnkleStrategyForceBound(s, StepLever(s, d, reach, t_td), T);
+}
+
+double StepStrategyImpulseBound(const StanceGeometry& s, double d, double reach, double t_td) {
+  return AnkleStrategyImpulseBound(s, StepLever(s, d, reach, t_td));
+}
+
 double FrictionForceBound(const StanceGeometry& s, double mu) { return mu * s.mass * s.gravity; }
 
 double StaticTorqueBound(const StanceGeometry& s, double d) { return s.mass * s.gravity * d; }

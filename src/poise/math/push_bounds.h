@@ -1,5 +1,6 @@
 #pragma once
-// Physical limits of push recovery without stepping (docs/push_bounds.md derives them).
+// Physical limits of push recovery, without stepping and with one step
+// (docs/push_bounds.md derives them).
 
 #include <limits>
 
@@ -26,6 +27,20 @@ double AnkleStrategyForceBound(const StanceGeometry& s, double d, double T);
 
 // Its short-push limit: the largest impulse F T, m w d (N s).
 double AnkleStrategyImpulseBound(const StanceGeometry& s, double d);
+
+// One-step bound on the same push (N-step capturability, Koolen et al. 2012, for N = 1):
+// the centre of pressure at the stance polygon's edge (d ahead of the COM) until a step
+// touches down t_td (s) after the push began, then at the edge of the new polygon, which
+// reaches `reach` (m) beyond the stance edge. The capture point must be inside the new
+// polygon when the push ends (or at touchdown, if later); for every T:
+//     F_max(T) = m w^2 (d + reach e^(-w t_td)) / (1 - exp(-w T))
+// the ankle bound with d grown by the step's reach, discounted by how long it takes.
+// reach 0 (or t_td -> inf) gives AnkleStrategyForceBound.
+double StepStrategyForceBound(const StanceGeometry& s, double d, double reach, double t_td,
+                              double T);
+
+// Its short-push limit: the largest impulse, m w (d + reach e^(-w t_td)) (N s).
+double StepStrategyImpulseBound(const StanceGeometry& s, double d, double reach, double t_td);
 
 // Friction caps the ground's horizontal reaction at mu m g (N). In the pendulum model that
 // reaction is m g (x - p) / z, so friction limits the COM-to-CoP lever to mu z; a sustained
