@@ -220,6 +220,17 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
     info_.contacts.push_back(ci);
   }
 
+  // the legs: the base's child limbs that carry a foot, each body tagged with its limb
+  leg_of_body_.assign(m->nbody, -1);
+  for (int b = 1; b < m->nbody; ++b) {
+    int limb = b;
+    while (limb > 0 && m->body_parentid[limb] != base_body_) limb = m->body_parentid[limb];
+    if (limb <= 0) continue;  // not below the base
+    for (int foot : foot_bodies_) {
+      if (InSubtree(m, foot, limb)) leg_of_body_[b] = limb;
+    }
+  }
+
   // a keyframe whose soles sink into the floor (or float) starts with a contact impulse:
   // stand it on the floor, with the lowest sole centre (contact frame origin) at z = 0 (for
   // a flat sole its lowest point; a tilted one rocks flat about its centre)
@@ -390,6 +401,45 @@ void Robot::ApplyControls(const control::Command& cmd, mjData* d) const {
 void Robot::ApplyControls(const Eigen::VectorXd& ctrl, mjData* d) const {
   for (int a = 0; a < model_->nu; ++a) d->ctrl[a] = 0;
   for (int k = 0; k < info_.nu; ++k) d->ctrl[actuator_ids_[k]] = ctrl(k);
+}
+
+int Robot::LegContacts(const mjData* d) const {
+  const mjModel* m = model_.get();
+  int n = 0;
+  for (int j = 0; j < d->ncon; ++j) {
+    const int leg1 = leg_of_body_[m->geom_bodyid[d->contact[j].geom1]];
+    const int leg2 = leg_of_body_[m->geom_bodyid[d->contact[j].geom2]];
+    if (leg1 >= 0 && leg2 >= 0 && leg1 != leg2) ++n;
+  }
+  return n;
+}
+
+bool Robot::LegsCanCollide() const {
+  const mjModel* m = model_.get();
+  const auto excluded = [m](int b1, int b2) {
+    for (int k = 0; k < m->nexclude; ++k) {
+      const int sig = m->exclude_signature[k];
+      if (sig == ((std::min(b1, b2) + 1) << 16) + std::max(b1, b2) + 1) return true;
+    }
+    return false;
+  };
+  for (int g1 = 0; g1 < m->ngeom; ++g1) {
+    const int b1 = m->geom_bodyid[g1], leg1 = leg_of_body_[b1];
+    if (leg1 < 0) continue;
+    for (int g2 = g1 + 1; g2 < m->ngeom; ++g2) {
+      const int b2 = m->geom_bodyid[g2], leg2 = leg_of_body_[b2];
+      if (leg2 < 0 || leg2 == leg1) continue;
+      const bool bits = (m->geom_contype[g1] & m->geom_conaffinity[g2]) ||
+                        (m->geom_contype[g2] & m->geom_conaffinity[g1]);
+      if (bits && !excluded(b1, b2)) return true;
+    }
+  }
+  for (int k = 0; k < m->npair; ++k) {
+    const int leg1 = leg_of_body_[m->geom_bodyid[m->pair_geom1[k]]];
+    const int leg2 = leg_of_body_[m->geom_bodyid[m->pair_geom2[k]]];
+    if (leg1 >= 0 && leg2 >= 0 && leg1 != leg2) return true;
+  }
+  return false;
 }
 
 void Robot::MeasureContactWrenches(const mjData* d, Eigen::VectorXd* wrenches,

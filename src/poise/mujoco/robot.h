@@ -77,6 +77,14 @@ class Robot {
   // The same for a control vector (nu) of the config's actuators.
   void ApplyControls(const Eigen::VectorXd& ctrl, mjData* d) const;
 
+  // How many of d's contacts are between two legs (bodies below the base on two different
+  // limbs that carry a foot): legs passing through each other, or a swing foot that clips
+  // the stance leg.
+  int LegContacts(const mjData* d) const;
+  // Whether the model lets two legs' geoms collide at all (contype/conaffinity bits, no
+  // <exclude>, or an explicit pair): if not, legs pass through each other unseen.
+  bool LegsCanCollide() const;
+
   // The ground reactions MuJoCo's contact solver produced at each foot, as wrenches
   // (force; moment about the contact frame origin) in W, (6m). Also returns, in
   // *contact_points (m), how many contact points each foot has.
@@ -96,6 +104,7 @@ class Robot {
   std::vector<int> foot_bodies_;
   std::vector<int> actuator_ids_;
   std::vector<int> foot_of_body_;  // (nbody) contact index whose foot subtree holds the body
+  std::vector<int> leg_of_body_;   // (nbody) the limb (base child) of a leg holding it, or -1
   std::vector<Eigen::Vector3d> p_FC_;
   std::vector<Eigen::Matrix3d> R_FC_;
   Eigen::VectorXd standing_qpos_;

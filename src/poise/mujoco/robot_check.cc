@@ -107,6 +107,7 @@ const char* ToString(CheckItem item) {
     case CheckItem::kContactCreep: return "contact creep";
     case CheckItem::kActuationReach: return "actuation reach";
     case CheckItem::kDoesNotStand: return "does not stand";
+    case CheckItem::kLegsPassThrough: return "legs pass through each other";
   }
   return "?";
 }
@@ -249,6 +250,17 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
     r.problems.push_back({CheckItem::kComOutsidePolygon, "",
                           "the COM's ground projection is not inside the support polygon "
                           "(or the feet give no area)"});
+  }
+
+  // legs against each other: a step must not pass one leg through the other unseen
+  const bool legs_collide = robot.LegsCanCollide();
+  line("legs collide with each other")
+      << (legs_collide ? "yes" : "no (no pair of geoms on two legs passes the collision filter)");
+  if (!legs_collide) {
+    r.notes.push_back({CheckItem::kLegsPassThrough, "",
+                       "the legs' geoms cannot collide with each other (contype/conaffinity "
+                       "bits or <exclude>): legs may pass through each other unseen; give the "
+                       "legs collision geoms that collide between legs (not with the floor)"});
   }
 
   // joints: actuated, passive, coupled

@@ -29,6 +29,7 @@ enum class CheckItem {
   kContactCreep,       // soft friction: the feet creep under a steady horizontal load
   kActuationReach,     // the torque limits hold the centre of pressure short of the soles
   kDoesNotStand,       // balanced by the default preset, the robot does not stand
+  kLegsPassThrough,    // no geoms of two legs can collide: legs pass through each other
 };
 const char* ToString(CheckItem item);
 

@@ -53,6 +53,7 @@ struct RunSummary {
   // s: when MuJoCo reset its data (it does so after an instability, and simulated time goes
   // back to 0) or the state stopped being finite; the run stopped there. -1: never
   double simulation_reset_time = -1;
+  int leg_contact_ticks = 0;      // ticks with a contact between two legs (Robot::LegContacts)
   std::vector<Push> pushes;
   std::string faults;         // the simulated world's faults (sim::ToString), "" for none
   OneFootStance one_foot;     // the one-foot stance, its start resolved; foot "": none

@@ -96,6 +96,7 @@ void Runner::SetPerturbation(int body, const Eigen::Vector3d& force_W,
 
 void Runner::Reset() {
   reset_time_ = -1;
+  leg_contact_ticks_ = 0;
   // the scenario's pushes only, no perturbation
   disturbances_.Reset();
   options_.pushes.resize(disturbances_.pushes().size());
@@ -182,6 +183,7 @@ void Runner::Step() {
   for (int i = 0; i < m->nq && finite; ++i) finite = std::isfinite(d->qpos[i]);
   for (int i = 0; i < m->nv && finite; ++i) finite = std::isfinite(d->qvel[i]);
   if (!finite && reset_time_ < 0) reset_time_ = before;
+  if (robot_.LegContacts(d) > 0) ++leg_contact_ticks_;
   robot_.MeasureContactWrenches(d, &measured_, &contact_points_);
 
   t.solver_failed = command_.status == control::ControlStatus::kSolverFailed;
@@ -207,6 +209,7 @@ RunSummary Runner::Summary() const {
   RunSummary s = copy.Summary();
   s.sim_time = reset_time_ >= 0 ? reset_time_ : data_->time;  // the start of the last tick
   s.simulation_reset_time = reset_time_;
+  s.leg_contact_ticks = leg_contact_ticks_;
   s.faults = options_.faults.Any() ? ToString(options_.faults) : "";
   s.one_foot = options_.one_foot;
   return s;

@@ -122,6 +122,7 @@ class Runner {
   Eigen::Quaterniond keyframe_base_ = Eigen::Quaterniond::Identity();
   std::vector<Eigen::Vector3d> contact_positions_;  // (m) for the metrics
   double reset_time_ = -1;  // RunSummary::simulation_reset_time
+  int leg_contact_ticks_ = 0;  // RunSummary::leg_contact_ticks
   MetricsTracker metrics_;
 };
 
