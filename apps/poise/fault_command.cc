@@ -131,6 +131,7 @@ void AddFaultMatrixCommand(CLI::App& app, std::function<int()>* action) {
   AddLimitOptions(cmd, &a->limit);
   // the matrix runs its own faults, one at a time: a fault of the user's has no place
   cmd->remove_option(cmd->get_option("--fault"));
+  cmd->remove_option(cmd->get_option("--one-foot"));  // its stands are in double support
   cmd->add_option("--preset,-p", a->preset, "controller preset (default: the robot's default)");
   cmd->add_option("--stand", a->stand, "quiet standing time per fault, s")->default_val(10.0);
   cmd->add_option("--duration,-T", a->duration, "push duration in s, or 'sustained'")

@@ -22,6 +22,14 @@ void RefuseEmptyValues(CLI::App* app) {
                                        "screenshot", "script", "camera", "kind", "dir",
                                        "durations", "title"};
   for (CLI::Option* o : app->get_options()) {
+    // numbers are decimal, as in configs and specs: CLI11 would also read 0x10 as 16
+    const std::string type = o->get_type_name();
+    if (type == "INT" || type == "UINT" || type == "FLOAT") {
+      o->check([](const std::string& v) {
+        return v.find_first_of("xX \t") != std::string::npos ? "'" + v + "' is not a decimal number"
+                                                           : std::string();
+      });
+    }
     for (const char* name : kNamed) {
       if (o->check_lname(name)) {
         o->check([](const std::string& v) {

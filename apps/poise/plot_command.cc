@@ -66,6 +66,10 @@ std::ifstream OpenLog(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw io::FileError("log '" + path + "' is a directory, not a file");
   }
+  // a FIFO blocks, a device (/dev/zero) never ends
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw io::FileError("log '" + path + "' is not a regular file (a device, FIFO or socket)");
+  }
   errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw io::ErrorOf("cannot read log", path);
@@ -205,6 +209,13 @@ class Series {
 };
 
 int RunPlot(const PlotArgs& a) {
+  // the figures may not overwrite the log they are drawn from
+  const std::string prefix =
+      a.out.empty() ? (std::filesystem::path(a.log).replace_extension("").string()) : a.out;
+  RefuseClashingFiles({{"the COM error figure", prefix + "_com_error.png"},
+                       {"the COM wrench figure", prefix + "_com_wrench.png"},
+                       {"the contact forces figure", prefix + "_contact_forces.png"}},
+                      {{"the log", a.log}});
   // the log checked whole before any figure is drawn
   std::ifstream in = OpenLog(a.log);
   const std::vector<std::string> cols = ReadHeader(in, a.log);
@@ -212,8 +223,6 @@ int RunPlot(const PlotArgs& a) {
   CheckRows(in, a.log, cols, Figures(cols, contacts, a.log));
   in.close();
 
-  const std::string prefix =
-      a.out.empty() ? (std::filesystem::path(a.log).replace_extension("").string()) : a.out;
   const std::string title =
       a.title.empty() ? std::filesystem::path(a.log).filename().string() : a.title;
   const Series series(a.log, cols);

@@ -5,6 +5,9 @@
 
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
 #include <memory>
 #include <string>
 
@@ -27,7 +30,32 @@ struct RecordArgs {
 
 int Record(const RecordArgs& a) {
   Scenario scenario = LoadScenario(a.scenario);
-  if (!a.record.video.empty()) RequireFileName("--output", a.record.video);
+  if (!a.record.video.empty()) {
+    RequireFileName("--output", a.record.video);
+    const std::string ext = std::filesystem::path(a.record.video).extension().string();
+    std::error_code ec;
+    const auto st = std::filesystem::status(a.record.video, ec);
+    const bool file = !std::filesystem::exists(st) || std::filesystem::is_regular_file(st);
+    if (file && ext != ".mp4" && ext != ".MP4") {
+      throw std::invalid_argument("--output '" + a.record.video +
+                                  "': the video is an MP4; name it NAME.mp4 (PNG frames: --frames-dir)");
+    }
+  }
+  if (!a.record.frames_dir.empty()) {
+    // the frames (and the clearing of an earlier recording's) must spare the inputs
+    for (const NamedFile& in : RobotInputs(scenario.robot->config())) {
+      const std::filesystem::path p = std::filesystem::absolute(in.path).lexically_normal();
+      const std::filesystem::path dir =
+          std::filesystem::absolute(a.record.frames_dir).lexically_normal();
+      std::error_code ec;
+      if (viewer::IsFrameFileName(p.filename().string()) &&
+          std::filesystem::equivalent(p.parent_path(), dir, ec)) {
+        throw std::invalid_argument("--frames-dir '" + a.record.frames_dir + "' holds " + in.role +
+                                    " '" + in.path + "' under a frame's name: the recording "
+                                    "would overwrite or remove it");
+      }
+    }
+  }
   RefuseClashingFiles({{"--output", a.record.video}, {"--frames-dir", a.record.frames_dir}},
                       RobotInputs(scenario.robot->config()));
   // the video shows a fall to the end of the requested duration

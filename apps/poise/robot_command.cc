@@ -42,10 +42,6 @@ int Check(const std::string& path) {
 
 int Init(const InitArgs& a) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_regular_file(a.model, ec)) {
-    throw std::runtime_error("model '" + a.model + "' does not exist or is not a file");
-  }
   // the model as the config will name it: relative to the config's folder
   std::string ref = fs::absolute(a.model).lexically_normal().string();
   if (!a.out.empty()) {
@@ -57,16 +53,27 @@ int Init(const InitArgs& a) {
     RefuseClashingFiles({{"--output", a.out}}, {{"the model", a.model}});
   }
   const std::string yaml = mujoco::InitialConfig(a.model, ref);
+  // the config as every command will load it: one that does not load is said so (exit 1)
+  std::string load_error;
+  try {
+    const std::string as = a.out.empty() ? (fs::current_path() / "robot.yaml").string() : a.out;
+    const mujoco::Robot robot(config::ParseRobotConfig(yaml, as));
+  } catch (const std::exception& e) {
+    load_error = e.what();
+  }
   if (a.out.empty()) {
     std::fputs(yaml.c_str(), stdout);
-    return kExitOk;
+  } else {
+    if (fs::exists(a.out) && !a.force) {
+      throw std::runtime_error("'" + a.out + "' exists (use --force to overwrite)");
+    }
+    io::WriteTextFile(a.out, yaml);
+    fmt::print("wrote {}; check it with: poise robot check {}\n", a.out, a.out);
   }
-  if (fs::exists(a.out) && !a.force) {
-    throw std::runtime_error("'" + a.out + "' exists (use --force to overwrite)");
-  }
-  io::WriteTextFile(a.out, yaml);
-  fmt::print("wrote {}; check it with: poise robot check {}\n", a.out, a.out);
-  return kExitOk;
+  if (load_error.empty()) return kExitOk;
+  std::fprintf(stderr, "poise: the config does not load as written, edit it: %s\n",
+               load_error.c_str());
+  return kExitFailure;
 }
 
 }  // namespace

@@ -38,6 +38,9 @@ struct RunArgs {
 int Run(const RunArgs& a) {
   const Scenario scenario = LoadScenario(a.scenario);
   if (!a.log.empty()) RequireFileName("--log", a.log);
+  if (a.log.empty() && (a.log_every != 1 || a.log_no_timing)) {
+    throw std::invalid_argument("--log-every and --log-no-timing shape the log: give --log FILE");
+  }
   if (!a.summary.empty()) RequireFileName("--summary", a.summary);
   RefuseClashingFiles({{"--log", a.log}, {"--summary", a.summary}},
                       RobotInputs(scenario.robot->config()));

@@ -68,6 +68,8 @@ class Fixtures {
     Write("settle_1e9.yaml", Edit(base_, "duration: 0.2", "duration: 1e9"));
     Write("tiny_sole.yaml", Edit(base_, "sole: [0.150, 0.075]}   #", "sole: [1e-300, 0.075]}   #"));
     mkfifo((dir_ + "/fifo.yaml").c_str(), 0600);
+    Write("comma_contact.yaml", Edit(base_, "name: left", "name: \"le,ft\""));
+    Write("log_com_error.png", "t\n");
   }
   ~Fixtures() {
     std::error_code ec;
@@ -223,7 +225,7 @@ const std::vector<Case>& Cases() {
       {"run -q -r {R} -t 1e12", 2, "at most 86400 s"},
       {"run -q -r {R} -t 1e-9", 2, "shorter than one physics step"},
       {"run -q -r {R} -t 1 --push force,dir=x,mag=100,start=0.5005,dur=0.0001", 2,
-       "less than one physics step"},
+       "not a whole number of physics steps"},
       {"run -q -r {R} -t 1 --push force,dir=x,mag=0x10,start=0.5,dur=0.1", 2, "'0x10' is not a number"},
       {"run -q -r {R} -t 1 --fault \"delay= 1\"", 2, "' 1' is not a number"},
       {"run -q -r {R} -t 1 --fault payload-offset=1:1:1", 2, "give payload=KG too"},
@@ -245,6 +247,14 @@ const std::vector<Case>& Cases() {
       {"push-sweep -r {T}/base.yaml --directions 1 -o {T}/", 2, "expected the name of a file"},
       {"robot init {T}/nan_key.xml -o {T}/nan_key.xml -f", 2, "is the model"},
       {"view -r {T}/base.yaml --screenshot {T}/base.yaml", 2, "is the robot config"},
+      {"view -r {R} --script /dev/zero", 5, "not a regular file"},
+      {"plot {T}/log_com_error.png -o {T}/log", 2, "is the log"},
+      {"record -r {R} -t 0.2 --fps 5 -o {T}/clip.png", 2, "name it NAME.mp4"},
+      {"fault-matrix -r {R} --one-foot left", 2, "--one-foot"},
+      {"run -q -t 0.3 -r {T}/comma_contact.yaml", 2, "holds a comma"},
+      {"run -q -r {R} -t 0x10", 2, "'0x10' is not a decimal number"},
+      {"run -q -r {R} -t 0.3 --log-every 5", 2, "give --log FILE"},
+      {"push-limit -r {R} -T 0.0015", 2, "not a whole number of physics steps"},
       {"fault-matrix -r {R} --stand 1e6", 2, "--stand"},
       {"push-sweep -r {R} -j -1", 2, "--jobs"},
       {"report-table -r {R} -j 1000", 2, "--jobs"},

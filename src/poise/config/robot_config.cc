@@ -66,6 +66,24 @@ class Reader {
     return s;
   }
 
+  // A name that goes into logs and tables (CSV column names, JSON, terminals): no comma,
+  // quote or control character.
+  std::string Label(const YAML::Node& node, const std::string& key) const {
+    const std::string s = String(node, key);
+    for (const char c : s) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u < 0x20 || u == 0x7f || c == ',' || c == '"') {
+        const std::string what = c == ',' ? "a comma"
+                                 : c == '"' ? "a quote"
+                                            : "control character " + std::to_string(u);
+        Fail(key, "'" + s + "' holds " + what +
+                      ": a name goes into logs and tables, and may not hold commas, quotes or "
+                      "control characters");
+      }
+    }
+    return s;
+  }
+
   double Number(const YAML::Node& node, const std::string& key) const {
     if (!node || !node.IsScalar()) Fail(key, "expected a number");
     double v = 0;
@@ -213,7 +231,7 @@ RobotConfig LoadRobotConfig(const std::string& path) {
   // a path that names nothing is bad input; a file that cannot be read, a file error
   std::error_code ec;
   if (!fs::exists(path, ec)) throw ConfigError("robot config '" + path + "' does not exist");
-  return ParseRobotConfig(io::ReadTextFile(path, "robot config"), path);
+  return ParseRobotConfig(io::ReadTextFile(path, "robot config", io::kMaxInputBytes), path);
 }
 
 namespace {
@@ -257,7 +275,7 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
 
   RobotConfig c;
   c.config_path = path;
-  c.name = root["name"] ? r.String(root["name"], "name") : fs::path(path).stem().string();
+  c.name = root["name"] ? r.Label(root["name"], "name") : fs::path(path).stem().string();
   // the model path is relative to the config file unless absolute
   const std::string model = ExpandEnv(r, "model", r.String(root["model"], "model"));
   const fs::path model_path = fs::path(model).is_absolute()
@@ -283,7 +301,7 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
     const YAML::Node n = contacts[i];
     r.CheckKeys(n, where, {"name", "site", "body", "sole"});
     ContactConfig cc;
-    cc.name = r.String(n["name"], where + ".name");
+    cc.name = r.Label(n["name"], where + ".name");
     if (n["site"] && n["body"]) r.Fail(where, "give either site or body, not both");
     if (!n["site"] && !n["body"]) r.Fail(where, "expected a site or a body");
     if (n["site"]) cc.site = r.String(n["site"], where + ".site");

@@ -11,7 +11,8 @@ FileError ErrorOf(const std::string& action, const std::string& path) {
   return FileError(action + " '" + path + "': " + (e != 0 ? std::strerror(e) : "I/O error"));
 }
 
-std::string ReadTextFile(const std::string& path, const std::string& what) {
+std::string ReadTextFile(const std::string& path, const std::string& what,
+                         std::uintmax_t max_bytes) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     throw FileError(what + " '" + path + "' does not exist");
@@ -22,6 +23,11 @@ std::string ReadTextFile(const std::string& path, const std::string& what) {
   // a FIFO blocks, a device (/dev/zero) never ends: inputs are files
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw FileError(what + " '" + path + "' is not a regular file (a device, FIFO or socket)");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    throw FileError(what + " '" + path + "' is " + std::to_string(size) + " bytes: more than the " +
+                    std::to_string(max_bytes) + " a " + what + " may have");
   }
   errno = 0;
   std::FILE* f = std::fopen(path.c_str(), "rb");

@@ -3,6 +3,7 @@
 // system's reason: a write that fails (a full disk, a directory, no permission) is an
 // error, never reported as done, and a file that cannot be read is not called missing.
 
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -19,7 +20,12 @@ class FileError : public std::runtime_error {
 // The whole file. what names it in messages ("robot config"). Throws FileError: the file
 // does not exist, is a directory or not a regular file (a FIFO, a device), may not be
 // read, or a read fails.
-std::string ReadTextFile(const std::string& path, const std::string& what = "file");
+// max_bytes: a larger file is refused (FileError) before it is read.
+std::string ReadTextFile(const std::string& path, const std::string& what = "file",
+                         std::uintmax_t max_bytes = UINTMAX_MAX);
+
+// The largest config or script poise reads, bytes: a robot config is a few kilobytes.
+inline constexpr std::uintmax_t kMaxInputBytes = 1 << 20;
 
 // Writes text to the file (replacing it) as OutputFile does. Throws FileError naming the
 // file and the reason when that fails.

@@ -336,8 +336,9 @@ void Robot::ResetToKeyframe(mjData* d, const mjModel* m) const {
   } else {
     mj_resetData(m, d);
   }
-  // the keyframe's qpos, set on the floor
+  // the keyframe's qpos, set on the floor; a run's time starts at 0 whatever the key's is
   for (int i = 0; i < m->nq; ++i) d->qpos[i] = standing_qpos_(i);
+  d->time = 0;
   mj_forward(m, d);
 }
 

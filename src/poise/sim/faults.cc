@@ -40,7 +40,7 @@ void ValidateFaults(const Faults& f) {
           "in [0, 1] rad", f.base_orientation_noise);
   Require(f.control_delay >= 0 && f.control_delay <= kMaxControlDelay, "delay", "in [0, 1000] ticks",
           f.control_delay);
-  Require(f.mass_scale > 0 && f.mass_scale <= 10, "mass-scale", "in (0, 10]", f.mass_scale);
+  Require(f.mass_scale >= 0.01 && f.mass_scale <= 10, "mass-scale", "in [0.01, 10]", f.mass_scale);
   Require(f.payload_mass >= 0 && f.payload_mass <= 1000, "payload", "in [0, 1000] kg",
           f.payload_mass);
   Require(f.payload_offset.allFinite() && f.payload_offset.norm() <= 10, "payload-offset",
@@ -49,7 +49,7 @@ void ValidateFaults(const Faults& f) {
           "in [0, 10] (0: the model's)", f.floor_friction);
   Require(std::abs(f.floor_tilt_deg) < 45, "floor-tilt", "within (-45, 45) deg",
           f.floor_tilt_deg);
-  Require(f.torque_scale > 0 && f.torque_scale <= 10, "torque-scale", "in (0, 10]",
+  Require(f.torque_scale >= 0.01 && f.torque_scale <= 10, "torque-scale", "in [0.01, 10]",
           f.torque_scale);
 }
 

@@ -15,6 +15,13 @@ namespace {
 
 double RadToDeg(double r) { return r * 180.0 / M_PI; }
 
+// MuJoCo's count of the warnings it resets the data for: a position, velocity or
+// acceleration that is not finite or too large.
+int BadStateWarnings(const mjData* d) {
+  return d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number +
+         d->warning[mjWARN_BADQACC].number;
+}
+
 }  // namespace
 
 RunOptions Runner::Validated(RunOptions options) {
@@ -61,12 +68,16 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
         "run duration {:g} s is shorter than one physics step ({:g} s): nothing would run",
         options_.duration, robot_.info().timestep));
   }
-  // a push acts for whole physics steps: a shorter one would act for one, or for none
+  const double dt = robot_.info().timestep;
+  // a push acts for whole physics steps: a shorter one would act for one, or for none, and
+  // a fraction of a step for a whole one (more impulse than it says)
   for (size_t k = 0; k < options_.pushes.size(); ++k) {
-    if (options_.pushes[k].duration < robot_.info().timestep) {
+    const double steps = options_.pushes[k].duration / dt;
+    const bool whole = std::abs(steps - std::round(steps)) <= 1e-6 * steps;
+    if (steps < 1 - 1e-9 || (std::isfinite(steps) && !whole)) {
       throw std::invalid_argument(fmt::format(
-          "push {} lasts {:g} s, less than one physics step ({:g} s)", k + 1,
-          options_.pushes[k].duration, robot_.info().timestep));
+          "push {} lasts {:g} s: not a whole number of physics steps ({:g} s)", k + 1,
+          options_.pushes[k].duration, dt));
     }
   }
   options_.one_foot = scheduler_.schedule();  // its start resolved
@@ -159,6 +170,7 @@ void Runner::Step() {
   // MuJoCo's checks reset the data in mj_step1 (a bad position or velocity) or mj_step2 (a
   // bad acceleration): either way the time at the end is not after this one
   const double before = d->time;
+  const int bad_before = BadStateWarnings(d);
   // positions and velocities of this tick
   mj_step1(m, d);
   // what the controller senses, which feet carry load, its command, the control applied
@@ -179,7 +191,8 @@ void Runner::Step() {
   // accelerations, contact forces, integration
   mj_step2(m, d);
   // MuJoCo resets its data after an instability (time back to 0): the run cannot go on
-  bool finite = d->time > before;
+  // (a reset at the first step keeps the time at 0 < dt: MuJoCo's warnings tell it too)
+  bool finite = d->time > before && BadStateWarnings(d) == bad_before;
   for (int i = 0; i < m->nq && finite; ++i) finite = std::isfinite(d->qpos[i]);
   for (int i = 0; i < m->nv && finite; ++i) finite = std::isfinite(d->qvel[i]);
   if (!finite && reset_time_ < 0) reset_time_ = before;

@@ -26,8 +26,9 @@ namespace {
 // larger frames than this are refused rather than left to fail inside the GL driver
 constexpr int kMaxSide = 8192;
 
-// frame_00012.png (and frame_123456.png past 99999 frames), as Record names them
-bool IsFrameName(const std::string& name) {
+}  // namespace
+
+bool IsFrameFileName(const std::string& name) {
   const std::string prefix = "frame_", suffix = ".png";
   if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
       name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
@@ -38,8 +39,6 @@ bool IsFrameName(const std::string& name) {
   }
   return true;
 }
-
-}  // namespace
 
 void ValidateRecordOptions(const RecordOptions& o) {
   if (o.video.empty() && o.frames_dir.empty()) {
@@ -82,7 +81,7 @@ RecordResult Record(sim::Runner& runner, const RecordOptions& o) {
     }
     // the folder holds this recording's frames only: an earlier, longer one's are removed
     for (const auto& entry : std::filesystem::directory_iterator(o.frames_dir, ec)) {
-      if (IsFrameName(entry.path().filename().string())) {
+      if (IsFrameFileName(entry.path().filename().string())) {
         std::filesystem::remove(entry.path(), ec);
       }
     }

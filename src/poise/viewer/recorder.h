@@ -30,6 +30,9 @@ struct RecordResult {
 // offscreen GL or no ffmpeg.
 void ValidateRecordOptions(const RecordOptions& options);
 
+// Whether a file name is a recorded frame's: frame_00012.png (frame_123456.png past 99999).
+bool IsFrameFileName(const std::string& name);
+
 // Renders round(duration * fps) frames, frame k showing the state at t = k / fps (s), and
 // runs the runner to its duration. Throws as ValidateRecordOptions, std::runtime_error when
 // a frame cannot be written.

@@ -4,11 +4,13 @@
 
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include "poise/io/files.h"
 #include "poise/sim/push.h"
 
 namespace poise::viewer {
@@ -141,11 +143,12 @@ std::vector<ScriptEvent> ParseScript(const std::string& text, const std::string&
 }
 
 std::vector<ScriptEvent> LoadScript(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read script '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseScript(text.str(), path);
+  // a path that names nothing is bad input; one that cannot be read, a file error
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw std::invalid_argument("script '" + path + "' does not exist");
+  }
+  return ParseScript(io::ReadTextFile(path, "script", io::kMaxInputBytes), path);
 }
 
 }  // namespace poise::viewer
