@@ -63,13 +63,7 @@ std::ifstream OpenLog(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) {
     throw std::invalid_argument("log '" + path + "' does not exist");
   }
-  if (std::filesystem::is_directory(path, ec)) {
-    throw io::FileError("log '" + path + "' is a directory, not a file");
-  }
-  // a FIFO blocks, a device (/dev/zero) never ends
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw io::FileError("log '" + path + "' is not a regular file (a device, FIFO or socket)");
-  }
+  io::RequireRegularFile(path, "log");
   errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw io::ErrorOf("cannot read log", path);

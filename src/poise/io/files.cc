@@ -11,19 +11,25 @@ FileError ErrorOf(const std::string& action, const std::string& path) {
   return FileError(action + " '" + path + "': " + (e != 0 ? std::strerror(e) : "I/O error"));
 }
 
+void RequireRegularFile(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(st)) return;
+  if (std::filesystem::is_directory(st)) {
+    throw FileError(what + " '" + path + "' is a directory, not a file");
+  }
+  if (!std::filesystem::is_regular_file(st)) {
+    throw FileError(what + " '" + path + "' is not a regular file (a device, FIFO or socket)");
+  }
+}
+
 std::string ReadTextFile(const std::string& path, const std::string& what,
                          std::uintmax_t max_bytes) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     throw FileError(what + " '" + path + "' does not exist");
   }
-  if (std::filesystem::is_directory(path, ec)) {
-    throw FileError(what + " '" + path + "' is a directory, not a file");
-  }
-  // a FIFO blocks, a device (/dev/zero) never ends: inputs are files
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw FileError(what + " '" + path + "' is not a regular file (a device, FIFO or socket)");
-  }
+  RequireRegularFile(path, what);
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size > max_bytes) {
     throw FileError(what + " '" + path + "' is " + std::to_string(size) + " bytes: more than the " +

@@ -20,6 +20,10 @@ class FileError : public std::runtime_error {
 // The whole file. what names it in messages ("robot config"). Throws FileError: the file
 // does not exist, is a directory or not a regular file (a FIFO, a device), may not be
 // read, or a read fails.
+// Throws FileError when an input `path` that exists is a directory or not a regular file
+// (a FIFO blocks, a device such as /dev/zero never ends); what names it ("model file").
+void RequireRegularFile(const std::string& path, const std::string& what);
+
 // max_bytes: a larger file is refused (FileError) before it is read.
 std::string ReadTextFile(const std::string& path, const std::string& what = "file",
                          std::uintmax_t max_bytes = UINTMAX_MAX);

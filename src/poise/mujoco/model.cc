@@ -20,12 +20,7 @@ ModelPtr LoadModel(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) {
     throw std::runtime_error("model file '" + path + "' does not exist");
   }
-  if (std::filesystem::is_directory(path, ec)) {
-    throw io::FileError("model file '" + path + "' is a directory, not a file");
-  }
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw io::FileError("model file '" + path + "' is not a regular file (a device, FIFO or socket)");
-  }
+  io::RequireRegularFile(path, "model file");
   char error[1024] = "";
   const bool binary = path.size() > 4 && path.substr(path.size() - 4) == ".mjb";
   mjModel* m = binary ? mj_loadModel(path.c_str(), nullptr)

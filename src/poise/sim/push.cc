@@ -1,5 +1,7 @@
 #include "poise/sim/push.h"
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -101,6 +103,15 @@ void ValidatePush(const Push& p, const std::string& what) {
   }
   if (!std::isfinite(p.duration) || p.duration <= 0) {
     throw std::invalid_argument(what + ": duration must be finite and > 0");
+  }
+}
+
+void RequireWholeSteps(double duration, double timestep, const std::string& what) {
+  const double steps = duration / timestep;
+  if (!std::isfinite(steps)) return;
+  if (steps < 1 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-6 * steps) {
+    throw std::invalid_argument(fmt::format(
+        "{} lasts {:g} s: not a whole number of physics steps ({:g} s)", what, duration, timestep));
   }
 }
 

@@ -34,6 +34,12 @@ Push ParsePush(const std::string& spec);
 // Throws std::invalid_argument when a field is non-finite or out of range.
 void ValidatePush(const Push& push, const std::string& what);
 
+// Throws std::invalid_argument, "<what> lasts D s: not a whole number of physics steps",
+// unless a push of `duration` (s; an infinite one passes) acts for a whole number (>= 1) of
+// steps of `timestep`: the simulation applies a push per step, so a fraction of one would
+// act for a whole one (more impulse than it says) or for none.
+void RequireWholeSteps(double duration, double timestep, const std::string& what);
+
 // "force" or "torque"; throws std::invalid_argument "push kind '<text>': ...".
 PushKind ParsePushKind(const std::string& text);
 

@@ -70,13 +70,7 @@ void ValidateTrial(const mujoco::Robot& robot, const PushTrial& t) {
     throw std::invalid_argument("push duration must be > 0 s (or sustained), got " +
                                 std::to_string(t.duration));
   }
-  const double steps = t.duration / robot.info().timestep;
-  if (std::isfinite(steps) &&
-      (steps < 1 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-6 * steps)) {
-    throw std::invalid_argument(fmt::format(
-        "push duration {:g} s: not a whole number of physics steps ({:g} s)", t.duration,
-        robot.info().timestep));
-  }
+  RequireWholeSteps(t.duration, robot.info().timestep, "the push");
   if (!t.body.empty()) {
     const int body = mj_name2id(robot.model(), mjOBJ_BODY, t.body.c_str());
     if (body < 0) throw std::invalid_argument("no body named '" + t.body + "' to push");

@@ -69,16 +69,8 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
         options_.duration, robot_.info().timestep));
   }
   const double dt = robot_.info().timestep;
-  // a push acts for whole physics steps: a shorter one would act for one, or for none, and
-  // a fraction of a step for a whole one (more impulse than it says)
   for (size_t k = 0; k < options_.pushes.size(); ++k) {
-    const double steps = options_.pushes[k].duration / dt;
-    const bool whole = std::abs(steps - std::round(steps)) <= 1e-6 * steps;
-    if (steps < 1 - 1e-9 || (std::isfinite(steps) && !whole)) {
-      throw std::invalid_argument(fmt::format(
-          "push {} lasts {:g} s: not a whole number of physics steps ({:g} s)", k + 1,
-          options_.pushes[k].duration, dt));
-    }
+    RequireWholeSteps(options_.pushes[k].duration, dt, fmt::format("push {}", k + 1));
   }
   options_.one_foot = scheduler_.schedule();  // its start resolved
   if (!options_.one_foot.foot.empty() && options_.one_foot.start >= options_.duration) {
