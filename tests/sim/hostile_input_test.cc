@@ -150,7 +150,7 @@ const std::vector<Case>& Cases() {
       {"run -q -t 0.2 -r {T}/inf_timestep.yaml", 2, "option timestep is not finite"},
       {"run -q -t 0.2 -r {T}/tiny_timestep.yaml", 2, "timestep 1e-09 s: must be in"},
       {"run -q -t 0.2 -r {T}/negative_damping.yaml", 2, "dof_damping of joint 'l_hip_yaw' is -5"},
-      {"run -q -t 0.2 -r {T}/two_documents.yaml", 2, "2 YAML documents"},
+      {"run -q -t 0.2 -r {T}/two_documents.yaml", 2, "a second YAML document"},
       {"run -q -t 0.2 -r {T}/empty_keyframe.yaml", 2, "keyframe: an empty name"},
       {"run -q -t 0.2 -r {T}/observer_1e4.yaml", 2, "presets.qp: push_observer_gain 10000"},
       {"run -q -t 0.2 -r {T}/settle_1e9.yaml", 2, "settle.duration: at most 60 s"},

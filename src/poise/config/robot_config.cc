@@ -252,12 +252,21 @@ namespace {
 RobotConfig ParseRoot(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      throw ConfigError(path + ": " + std::to_string(documents.size()) +
-                        " YAML documents ('---'): a robot config is one");
+    // one document: a '---' line after content starts a second, which Load would drop
+    // (yaml-cpp's LoadAll is not used: on some inputs it never ends)
+    std::istringstream lines(text);
+    bool content = false;
+    for (std::string line; std::getline(lines, line);) {
+      const bool start = line.rfind("---", 0) == 0 &&
+                         (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+      if (start && content) {
+        throw ConfigError(path + ": a second YAML document ('---' after content): a robot "
+                                 "config is one");
+      }
+      const size_t first = line.find_first_not_of(" \t\r");
+      if (!start && first != std::string::npos && line[first] != '#') content = true;
     }
-    if (!documents.empty()) root = documents.front();
+    root = YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own guard against a stack overflow; its message says only "bad file"
     throw ConfigError(path + ": malformed YAML: nested more than " + std::to_string(e.depth() - 1) +
