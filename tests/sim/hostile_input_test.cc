@@ -265,6 +265,14 @@ const std::vector<Case>& Cases() {
   return cases;
 }
 
+// Commands that open OpenGL (record, view) run without LeakSanitizer under the sanitizers:
+// Mesa's software driver leaves 112 bytes from code it has unloaded, which no suppression
+// can name (docs/robustness.md); the other sanitizer checks stay on.
+std::string LeakCheckFor(const std::string& args) {
+  const bool gl = args.rfind("record", 0) == 0 || args.rfind("view", 0) == 0;
+  return gl ? "ASAN_OPTIONS=detect_leaks=0 " : "";
+}
+
 class Hostile : public ::testing::TestWithParam<size_t> {};
 
 TEST_P(Hostile, RefusedWithTheRightCodeAndAMessageNamingTheInput) {
@@ -273,7 +281,8 @@ TEST_P(Hostile, RefusedWithTheRightCodeAndAMessageNamingTheInput) {
   // a hang is a failure too: no case may need more than a minute; in a subshell, so that a
   // case may send its stdout elsewhere (a full device) and its messages still come back
   const Outcome o =
-      poise::testing::Shell("(timeout 60 " + std::string(POISE_BINARY) + " " + args + ")");
+      poise::testing::Shell("(" + LeakCheckFor(args) + "timeout 60 " + std::string(POISE_BINARY) +
+                            " " + args + ")");
   EXPECT_EQ(o.code, c.code) << args << "\n" << o.output;
   EXPECT_NE(o.output.find(c.needle), std::string::npos) << args << "\n" << o.output;
 }
