@@ -42,11 +42,20 @@
   </asset>
 
   <default>
-    <!-- No geom collides unless enabled below (legs never self-collide). -->
+    <!-- No geom collides unless enabled below. -->
     <geom contype="0" conaffinity="0" condim="3" friction="0.9 0.005 0.0001"/>
     <joint type="hinge" limited="true" damping="0.05" armature="0.01"/>
     <default class="ankle">
       <joint armature="0.005"/>
+    </default>
+    <!-- The legs collide with each other, not with themselves or the floor: the left leg's geoms
+         are contype 2 / conaffinity 4, the right leg's contype 4 / conaffinity 2, so a swing foot
+         that reaches across meets the stance leg instead of passing through it. -->
+    <default class="left_leg">
+      <geom contype="2" conaffinity="4"/>
+    </default>
+    <default class="right_leg">
+      <geom contype="4" conaffinity="2"/>
     </default>
     <!-- Colliding geoms: contype 1 / conaffinity 0, so they only touch the floor (conaffinity 1). -->
     <!-- solimp 0.99-0.999 (MuJoCo's default 0.9-0.95): a harder contact impedance, so that a
@@ -55,6 +64,13 @@
     <default class="collider">
       <geom contype="1" conaffinity="0" condim="3" friction="0.9 0.005 0.0001"
             solimp="0.99 0.999 0.001"/>
+      <!-- the soles touch the floor and the other leg -->
+      <default class="left_sole">
+        <geom contype="3" conaffinity="4"/>
+      </default>
+      <default class="right_sole">
+        <geom contype="5" conaffinity="2"/>
+      </default>
     </default>
   </default>
 
@@ -80,7 +96,7 @@
       <site name="imu" pos="0 0 0" size="0.01" rgba="1 0 0 0.5"/>
 
       <!-- ================= left leg (+y) ================= -->
-      <body name="l_hip_yaw_link" pos="0 0.055 -0.065">
+      <body name="l_hip_yaw_link" childclass="left_leg" pos="0 0.055 -0.065">
         <joint name="l_hip_yaw" axis="0 0 1" range="-0.5 0.8"/>
         <geom name="l_hip_yaw_bracket" type="box" size="0.02 0.02 0.02" pos="0 0 -0.02" mass="0.05"
               material="link"/>
@@ -114,7 +130,7 @@
                   <joint name="l_ankle_roll" class="ankle" axis="1 0 0" range="-0.4 0.4"/>
                   <geom name="l_foot_bracket" type="box" size="0.02 0.012 0.012" pos="0 0 -0.015"
                         mass="0.03" material="link"/>
-                  <geom name="l_sole_geom" class="collider" type="box" size="0.075 0.0375 0.004"
+                  <geom name="l_sole_geom" class="left_sole" type="box" size="0.075 0.0375 0.004"
                         pos="0.01 0 -0.031" mass="0.10" material="foot"/>
                   <site name="l_sole" pos="0.01 0 -0.035" size="0.005" rgba="0 1 0 0.5"/>
                 </body>
@@ -125,7 +141,7 @@
       </body>
 
       <!-- ================= right leg (-y) ================= -->
-      <body name="r_hip_yaw_link" pos="0 -0.055 -0.065">
+      <body name="r_hip_yaw_link" childclass="right_leg" pos="0 -0.055 -0.065">
         <joint name="r_hip_yaw" axis="0 0 1" range="-0.8 0.5"/>
         <geom name="r_hip_yaw_bracket" type="box" size="0.02 0.02 0.02" pos="0 0 -0.02" mass="0.05"
               material="link"/>
@@ -155,7 +171,7 @@
                   <joint name="r_ankle_roll" class="ankle" axis="1 0 0" range="-0.4 0.4"/>
                   <geom name="r_foot_bracket" type="box" size="0.02 0.012 0.012" pos="0 0 -0.015"
                         mass="0.03" material="link"/>
-                  <geom name="r_sole_geom" class="collider" type="box" size="0.075 0.0375 0.004"
+                  <geom name="r_sole_geom" class="right_sole" type="box" size="0.075 0.0375 0.004"
                         pos="0.01 0 -0.031" mass="0.10" material="foot"/>
                   <site name="r_sole" pos="0.01 0 -0.035" size="0.005" rgba="0 1 0 0.5"/>
                 </body>

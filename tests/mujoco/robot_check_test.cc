@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "poise/mujoco/robot.h"
 #include "poise/mujoco/robot_check.h"
 #include "poise/config/robot_config.h"
 #include "support/paths.h"
@@ -200,6 +201,54 @@ TEST(RobotInit, AModelWithoutAFreeJointIsRefused) {
   const std::string xml = testing::WriteTempFile(
       "fixed.xml", "<mujoco><worldbody><body><joint/><geom size=\"0.1\"/></body></worldbody></mujoco>");
   EXPECT_THROW(InitialConfig(xml, xml), std::runtime_error);
+}
+
+// The legs of Dodo collide with each other (and robot check says so); with the leg classes'
+// collision bits cleared they cannot, and the check notes it.
+TEST(RobotCheck, LegsThatCannotCollideAreNoted) {
+  EXPECT_NE(Text(CheckRobot(config::LoadRobotConfig(testing::DodoConfig())))
+                .find("legs collide with each other: yes"),
+            std::string::npos);
+  // the left leg's class and its sole's class taken off: it has no leg bits at all
+  std::string xml = testing::ReadTextFile(testing::SourcePath("models/dodo/dodo.xml"));
+  xml = Replace(Replace(xml, "childclass=\"left_leg\" ", ""), "class=\"left_sole\" type", "class=\"collider\" type");
+  const std::string model = testing::WriteTempFile("apart.xml", xml);
+  const std::string yaml = Replace(testing::ReadTextFile(testing::DodoConfig()), "model: dodo.xml", "model: " + model);
+  const Robot robot(config::LoadRobotConfig(testing::WriteTempFile("apart.yaml", yaml)));
+  EXPECT_FALSE(robot.LegsCanCollide());
+  EXPECT_TRUE(Robot(config::LoadRobotConfig(testing::DodoConfig())).LegsCanCollide());
+}
+
+// A foot pressed into the other leg: the contacts between the legs are counted, and the
+// foot's measured ground reaction holds only its contacts with the floor.
+TEST(Robot, LegContactsAreCountedAndAreNoGroundReaction) {
+  const Robot robot(config::LoadRobotConfig(testing::DodoConfig()));
+  const mjModel* m = robot.model();
+  mjData* d = mj_makeData(m);
+  robot.ResetToKeyframe(d);
+  EXPECT_EQ(robot.LegContacts(d), 0);
+  // the left hip rolled inward to its limit (-0.3 rad) swings the left foot about 0.13 m
+  // towards -y, through the right leg, 3.5 cm away
+  const int roll = mj_name2id(m, mjOBJ_JOINT, "l_hip_roll");
+  d->qpos[m->jnt_qposadr[roll]] = -0.3;
+  d->qpos[2] -= 0.001;  // 1 mm into the floor: the right sole's four corners touch it
+  mj_forward(m, d);
+  EXPECT_GT(robot.LegContacts(d), 0);
+  const int floor = mj_name2id(m, mjOBJ_GEOM, "floor");
+  Eigen::VectorXi with_floor = Eigen::VectorXi::Zero(2);
+  for (int j = 0; j < d->ncon; ++j) {
+    const int g = d->contact[j].geom1 == floor ? d->contact[j].geom2 : d->contact[j].geom1;
+    if (d->contact[j].geom1 != floor && d->contact[j].geom2 != floor) continue;
+    const int foot = robot.FootOfBody(m->geom_bodyid[g]);
+    if (foot >= 0) ++with_floor(foot);
+  }
+  Eigen::VectorXd wrenches = Eigen::VectorXd::Zero(12);
+  Eigen::VectorXi points;
+  points.setZero(2);
+  robot.MeasureContactWrenches(d, &wrenches, &points);
+  EXPECT_EQ(with_floor(1), 4);
+  EXPECT_EQ(points, with_floor);
+  mj_deleteData(d);
 }
 
 }  // namespace

@@ -453,6 +453,9 @@ void Robot::MeasureContactWrenches(const mjData* d, Eigen::VectorXd* wrenches,
     const int foot1 = foot_of_body_[m->geom_bodyid[con.geom1]];
     const int foot2 = foot_of_body_[m->geom_bodyid[con.geom2]];
     if ((foot1 < 0) == (foot2 < 0)) continue;  // not a foot, or foot against foot
+    // a foot against the robot's own body (the other leg, a hand) is no ground reaction
+    const int other = m->geom_bodyid[foot1 >= 0 ? con.geom2 : con.geom1];
+    if (m->body_rootid[other] == m->body_rootid[base_body_]) continue;
     // force and torque in the contact frame; the frame's rows are its axes in W, the
     // first along the normal from geom1 to geom2, and the force acts on geom2
     mjtNum local[6];

@@ -85,7 +85,8 @@ class Robot {
   // <exclude>, or an explicit pair): if not, legs pass through each other unseen.
   bool LegsCanCollide() const;
 
-  // The ground reactions MuJoCo's contact solver produced at each foot, as wrenches
+  // The ground reactions MuJoCo's contact solver produced at each foot (its contacts with
+  // anything outside the robot: a foot pressed on the other leg is not counted), as wrenches
   // (force; moment about the contact frame origin) in W, (6m). Also returns, in
   // *contact_points (m), how many contact points each foot has.
   void MeasureContactWrenches(const mjData* d, Eigen::VectorXd* wrenches,
