@@ -32,7 +32,7 @@ void AddScenarioOptions(CLI::App* cmd, ScenarioArgs* args) {
   cmd->add_option("--robot,-r", args->robot, "robot config (YAML)")
       ->default_str(DefaultRobotConfig());
   cmd->add_option("--preset,-p", args->preset,
-                  "controller preset: qp (default), qp-hip, report-pinv, report-qp; see `poise presets`");
+                  "controller preset: qp (default), qp-hip, qp-step, report-pinv, report-qp; see `poise presets`");
   cmd->add_option("--duration,-t", args->duration, "simulated time, s (> 0)")
       ->default_val(args->duration);
   cmd->add_option(

@@ -116,10 +116,15 @@ TEST(RobotCheck, CoupledLegJointsAreRefused) {
 }
 
 TEST(RobotCheck, AFootWithoutCollisionGeometryIsRefusedByName) {
-  // the sole geom's class gives it collisions; without them the foot has none
+  // the sole geom's class and the left leg's give the foot's geoms collisions; without them
+  // the foot has none
+  std::string xml = testing::ReadTextFile(testing::SourcePath("models/dodo/dodo.xml"));
+  xml = Replace(Replace(xml, "childclass=\"left_leg\" ", ""), "name=\"l_sole_geom\" class=\"left_sole\"",
+                "name=\"l_sole_geom\" contype=\"0\" conaffinity=\"0\"");
+  const std::string model = testing::WriteTempFile("no_collision.xml", xml);
+  const std::string yaml = Replace(testing::ReadTextFile(testing::DodoConfig()), "model: dodo.xml", "model: " + model);
   try {
-    CheckRobot(DodoWithModel("no_collision", "name=\"l_sole_geom\" class=\"collider\"",
-                             "name=\"l_sole_geom\" contype=\"0\" conaffinity=\"0\""));
+    CheckRobot(config::LoadRobotConfig(testing::WriteTempFile("no_collision.yaml", yaml)));
     ADD_FAILURE() << "a foot without collision geometry was accepted";
   } catch (const config::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("no collision geometry"), std::string::npos) << e.what();
@@ -141,11 +146,11 @@ void ExpectInitLoadsAndChecks(const std::string& model, const std::string& name)
 TEST(RobotCheck, ASoleOfTwoCylindersOneMisalignedIsDerivedWhole) {
   std::string xml = testing::ReadTextFile(testing::SourcePath("models/dodo/dodo.xml"));
   xml = Replace(xml,
-                "<geom name=\"l_sole_geom\" class=\"collider\" type=\"box\" size=\"0.075 0.0375 0.004\"\n"
+                "<geom name=\"l_sole_geom\" class=\"left_sole\" type=\"box\" size=\"0.075 0.0375 0.004\"\n"
                 "                        pos=\"0.01 0 -0.031\" mass=\"0.10\" material=\"foot\"/>",
-                "<geom name=\"l_sole_a\" class=\"collider\" type=\"cylinder\" size=\"0.008 0.075\" "
+                "<geom name=\"l_sole_a\" class=\"left_sole\" type=\"cylinder\" size=\"0.008 0.075\" "
                 "pos=\"0.01 0.028 -0.027\" euler=\"0 1.5708 0\" mass=\"0.05\"/>"
-                "<geom name=\"l_sole_b\" class=\"collider\" type=\"cylinder\" size=\"0.008 0.075\" "
+                "<geom name=\"l_sole_b\" class=\"left_sole\" type=\"cylinder\" size=\"0.008 0.075\" "
                 "pos=\"0.01 -0.028 -0.027\" euler=\"0 1.6 0\" mass=\"0.05\"/>");
   const std::string model = testing::WriteTempFile("cylinder_sole.xml", xml);
   std::string yaml = testing::ReadTextFile(testing::DodoConfig());

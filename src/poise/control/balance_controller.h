@@ -83,6 +83,14 @@ class BalanceController {
   void SetFootReference(int contact, const FootReference& reference) {
     inverse_dynamics_.SetFootReference(contact, reference);
   }
+  // A foot that has stepped holds the pose it landed in (inverse-dynamics torque mapping).
+  void CaptureFoot(int contact, const RobotState& state) {
+    inverse_dynamics_.CaptureFoot(contact, state);
+  }
+  // The position foot `contact` holds (captured when balancing began, or when it landed), W.
+  const Eigen::Vector3d& foot_hold_position(int contact) const {
+    return inverse_dynamics_.hold_position(contact);
+  }
   const Eigen::Vector3d& com_offset() const { return com_offset_; }
   // The COM target of this tick: the captured one plus the schedule's offset, W.
   Eigen::Vector3d com_target() const { return targets_.p_WCom + com_offset_; }

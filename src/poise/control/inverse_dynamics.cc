@@ -67,6 +67,12 @@ void InverseDynamics::Capture(const RobotState& state) {
   have_previous_ = false;
 }
 
+void InverseDynamics::CaptureFoot(int contact, const RobotState& state) {
+  // the orientation stays the one captured flat on the ground: a foot that lands tilted is
+  // turned flat, not held on its edge
+  p_hold_[contact] = state.contacts[contact].p_WC;
+}
+
 void InverseDynamics::SetFootReference(int contact, const FootReference& reference) {
   feet_[contact] = reference;
 }
@@ -104,7 +110,7 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
     if (cs.active || f.swing) {
       const Vector6d velocity = cs.J_WC * state.v;
       const Eigen::AngleAxisd rotation(R_hold_[c] * cs.R_WC.transpose());
-      a_.head<3>() = gains.foot_hold_kp * (p_hold_[c] + f.offset - cs.p_WC) +
+      a_.head<3>() = f.acceleration + gains.foot_hold_kp * (p_hold_[c] + f.offset - cs.p_WC) +
                      gains.foot_hold_kd * (f.velocity - velocity.head<3>());
       a_.tail<3>() = gains.foot_hold_kp * rotation.angle() * rotation.axis() -
                      gains.foot_hold_kd * velocity.tail<3>();

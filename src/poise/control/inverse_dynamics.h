@@ -17,8 +17,9 @@
 // robot with two 6-D feet has exactly 12 actuated joints the equations fix vdot, and the
 // posture term has no effect in double support; on one foot it moves the free leg.
 // A foot a contact schedule has lifted (inactive, with swing set) keeps its 6 rows, driven to
-// its captured pose plus the schedule's offset, with the offset's velocity fed forward:
-//     a_i = kp (pose + offset - p) + kd (offset velocity - frame velocity)
+// its captured pose plus the schedule's offset, with the offset's velocity and acceleration
+// fed forward:
+//     a_i = offset acceleration + kp (pose + offset - p) + kd (offset velocity - frame velocity)
 // and carries no wrench. Any other inactive foot has no rows (the posture term moves it).
 // Jdot_i v comes from differencing J_i between ticks (zero on the first tick).
 // Only the unactuated rows' right-hand side depends on F, so vdot = vdot0 + P F and
@@ -85,6 +86,7 @@ struct FootReference {
   bool swing = false;                                 // track it even while inactive
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();   // m, added to the captured position
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero(); // m/s, the offset's rate
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero(); // m/s^2, fed forward (a swing)
 };
 
 // The joint torques are affine in the planned wrenches F: tau = t0 + T F. Prepare() builds
@@ -97,6 +99,11 @@ class InverseDynamics {
   // Captures every contact frame's pose as the pose its foot holds, and forgets the
   // Jacobian history.
   void Capture(const RobotState& state);
+  // Captures one contact frame's position again (a foot that has stepped holds where it
+  // landed); its orientation stays the captured one.
+  void CaptureFoot(int contact, const RobotState& state);
+  // The position foot `contact` holds, W (its reference's offset not included).
+  const Eigen::Vector3d& hold_position(int contact) const { return p_hold_[contact]; }
 
   // Where foot `contact` goes (kept until changed; Capture() does not reset it).
   void SetFootReference(int contact, const FootReference& reference);

@@ -86,6 +86,17 @@ std::vector<Preset> BuiltinPresets() {
   hip.capture_point->hip = HipStrategy{0.02, 0.35};
   presets.push_back(hip);
 
+  // qp that steps: when the capture point leaves the support polygon, a foot steps where it
+  // can be stopped (sim/step_planner.h)
+  Preset step = qp;
+  step.name = "qp-step";
+  step.base = "qp";
+  step.description = "qp that steps: when a push takes the capture point out of the support "
+                     "polygon, the foot on its side (or the trailing one) unloads, swings and "
+                     "lands where the capture point will be, up to two steps";
+  step.stepping = SteppingParams{};
+  presets.push_back(step);
+
   return presets;
 }
 

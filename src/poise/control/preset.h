@@ -7,6 +7,7 @@
 
 #include "poise/control/capture_point.h"
 #include "poise/control/distributor.h"
+#include "poise/control/stepping.h"
 #include "poise/control/torque_mapper.h"
 #include "poise/control/wrench_law.h"
 
@@ -29,10 +30,14 @@ struct Preset {
   std::optional<double> push_observer_gain;
   DistributionParams distribution;  // step 2 (eq. 9-13)
   TorqueMappingParams torques;      // step 3 (eq. 14, or inverse dynamics)
+  // take a step when a push makes the robot uncapturable in place (sim/step_planner.h;
+  // none: never step)
+  std::optional<SteppingParams> stepping;
 };
 
 // The presets poise ships: report-pinv, report-qp (both the report's values as printed),
-// qp (the default, with the gains tuned on Dodo), and qp-hip (qp with the hip strategy).
+// qp (the default, with the gains tuned on Dodo), qp-hip (qp with the hip strategy) and
+// qp-step (qp that steps).
 std::vector<Preset> BuiltinPresets();
 // The preset of that name in the list; throws std::invalid_argument listing the known names:
 // "unknown preset 'x' (known: a, b)".

@@ -58,6 +58,12 @@ class Robot {
   // The quantities the qp preset's default gains are derived from (model_gains.h), measured
   // at the standing keyframe.
   const control::ModelScale& scale() const { return scale_; }
+  // The longest step at the standing height, m: how far apart the two feet's sole centres
+  // can be with both legs straight (the hips at their keyframe height), 2 sqrt(l^2 - h^2)
+  // for the shorter leg, l its length from the hip pitch joint (the joint nearest the base
+  // whose axis is within 30 degrees of y) along its joints to the sole centre, h the hip's
+  // height above the sole. 0 when a leg has no such joint.
+  double step_reach() const { return step_reach_; }
   // Index of the contact whose foot (the site's body and its subtree) holds the body, or -1.
   int FootOfBody(int body) const { return foot_of_body_[body]; }
   // Actuator id (in the model) of each controlled actuator, (nu).
@@ -95,6 +101,7 @@ class Robot {
  private:
   // The model's size at the keyframe (d) for the derived gains.
   control::ModelScale MeasureScale(mjData* d) const;
+  double MeasureStepReach(const mjData* d) const;
 
   config::RobotConfig config_;
   ModelPtr model_;
@@ -110,6 +117,7 @@ class Robot {
   std::vector<Eigen::Matrix3d> R_FC_;
   Eigen::VectorXd standing_qpos_;
   double floor_offset_ = 0;
+  double step_reach_ = 0;
   control::ModelScale scale_;
 };
 

@@ -1,9 +1,13 @@
 #include "poise/sim/contact_scheduler.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "poise/math/support_polygon.h"
 
 namespace poise::sim {
 
@@ -11,7 +15,15 @@ ContactScheduler::ContactScheduler(const control::RobotInfo& info, double settle
                                    OneFootStance schedule)
     : schedule_(std::move(schedule)),
       weight_(info.mass * info.gravity),
-      planted_(info.contacts.size(), true) {
+      planted_(info.contacts.size(), true),
+      mass_(info.mass),
+      gravity_(info.gravity) {
+  for (const control::ContactInfo& c : info.contacts) {
+    contact_names_.push_back(c.name);
+    soles_.push_back(c.sole);
+  }
+  corners_.reserve(4 * info.contacts.size());
+  hull_.reserve(8 * info.contacts.size());
   if (schedule_.foot.empty()) return;
   ValidateOneFootStance(schedule_);
   // the stance foot, by contact name
@@ -35,9 +47,19 @@ void ContactScheduler::Reset(control::BalanceController* controller) {
   }
   shift_captured_ = false;
   swing_reference_ = control::FootReference{};
+  phase_ = StepPhase::kStanding;
+  swing_contact_ = -1;
+  steps_since_rest_ = 0;
+  feet_captured_ = false;
+  steps_.clear();
 }
 
-void ContactScheduler::Apply(control::RobotState* state, control::BalanceController* controller) {
+void ContactScheduler::Apply(control::RobotState* state, control::BalanceController* controller,
+                             const Eigen::Vector2d& push_estimate) {
+  if (stepping_) {
+    ApplyStep(state, controller, push_estimate);
+    return;
+  }
   if (stance_contact_ < 0) return;
   StanceSetpoint sp = Evaluate(schedule_, state->time);
   if (sp.scheduled && !shift_captured_ && controller->balancing()) {
@@ -62,6 +84,187 @@ void ContactScheduler::Apply(control::RobotState* state, control::BalanceControl
         sp.load_share >= 1 ? std::numeric_limits<double>::infinity() : sp.load_share * weight_;
     controller->SetFootReference(static_cast<int>(i), foot);
     planted_[i] = !sp.lifted;
+  }
+}
+
+
+void ContactScheduler::EnableStepping(const control::SteppingParams& params, double reach,
+                                      double sole_margin) {
+  if (contact_names_.size() != 2) {
+    throw std::invalid_argument("stepping needs a robot with two feet (contacts); this one has " +
+                                std::to_string(contact_names_.size()));
+  }
+  if (stance_contact_ >= 0) {
+    throw std::invalid_argument("stepping and a one-foot stance cannot run together");
+  }
+  if (!std::isfinite(reach) || !(reach > 0)) {
+    throw std::invalid_argument("stepping: the leg's step reach must be finite and > 0");
+  }
+  stepping_ = true;
+  step_params_ = params;
+  reach_ = reach;
+  sole_margin_ = sole_margin;
+}
+
+void ContactScheduler::Land(control::RobotState* state, control::BalanceController* controller) {
+  const int c = swing_contact_;
+  controller->CaptureFoot(c, *state);
+  controller->SetFootReference(c, control::FootReference{});
+  StepRecord& r = steps_.back();
+  r.touchdown = state->time;
+  r.landed = state->contacts[c].p_WC.head<2>();
+  // the COM target moves with the feet's midpoint
+  const Eigen::Vector2d mid =
+      0.5 * (state->contacts[0].p_WC.head<2>() + state->contacts[1].p_WC.head<2>());
+  const Eigen::Vector2d shift = mid - feet_mid0_;
+  controller->SetComOffset(Eigen::Vector3d(shift.x(), shift.y(), 0.0));
+  phase_ = StepPhase::kLoad;
+  phase_start_ = state->time;
+}
+
+void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceController* controller,
+                                 const Eigen::Vector2d& push_estimate) {
+  if (!controller->balancing()) return;
+  const double t = state->time;
+  auto& contacts = state->contacts;
+  if (!feet_captured_) {
+    feet_mid0_ = 0.5 * (contacts[0].p_WC.head<2>() + contacts[1].p_WC.head<2>());
+    min_separation_ = (contacts[0].p_WC.head<2>() - contacts[1].p_WC.head<2>()).norm();
+    feet_captured_ = true;
+  }
+  // the pendulum over the loaded feet
+  double ground_z = 0;
+  int loaded = 0;
+  for (const control::ContactState& c : contacts) {
+    if (!c.active) continue;
+    ground_z += c.p_WC.z();
+    ++loaded;
+  }
+  if (loaded == 0) return;
+  ground_z /= loaded;
+  const double z = std::max(state->p_WCom.z() - ground_z, 0.05);
+  const double w = std::sqrt(gravity_ / z);
+  const Eigen::Vector2d xi = state->p_WCom.head<2>() + state->v_WCom.head<2>() / w;
+  const Eigen::Vector2d push_offset = push_estimate / (mass_ * w * w);
+  const auto sole_of = [&](int i) {
+    SoleRect s;
+    s.centre = contacts[i].p_WC.head<2>();
+    const Eigen::Vector3d x = contacts[i].R_WC.col(0);
+    s.axis = Eigen::Vector2d(x.x(), x.y());
+    if (s.axis.norm() < 1e-9) s.axis = Eigen::Vector2d::UnitX();
+    s.axis.normalize();
+    s.half_length = sole_margin_ * soles_[i].half_length;
+    s.half_width = sole_margin_ * soles_[i].half_width;
+    return s;
+  };
+
+  // a step may follow a landing at once (the other foot, while the landed one loads)
+  if (phase_ == StepPhase::kStanding || phase_ == StepPhase::kLoad) {
+    const int landed = phase_ == StepPhase::kLoad ? swing_contact_ : -1;
+    if (steps_since_rest_ > 0 && state->v_WCom.head<2>().norm() < kRestSpeed) steps_since_rest_ = 0;
+    if (steps_since_rest_ < step_params_.max_steps) {
+      // both soles' corners: is the capture point outside their polygon?
+      corners_.clear();
+      for (int i = 0; i < 2; ++i) {
+        const SoleRect s = sole_of(i);
+        const Eigen::Vector2d side(-s.axis.y(), s.axis.x());
+        for (const auto& [a, b] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
+          corners_.push_back(s.centre + a * s.half_length * s.axis + b * s.half_width * side);
+        }
+      }
+      math::ConvexHullInto(&corners_, &hull_);
+      // a foot the COM would come to rest out of one leg's reach of (reach / 2: a leg
+      // straight at the standing height) must step too, or its leg ends overstretched
+      int overreached = -1;
+      for (int i = 0; i < 2; ++i) {
+        const double far = (xi - contacts[i].p_WC.head<2>()).norm();
+        if (far > 0.5 * reach_ &&
+            (overreached < 0 || far > (xi - contacts[overreached].p_WC.head<2>()).norm())) {
+          overreached = i;
+        }
+      }
+      if (overreached >= 0 || DistanceOutside(hull_, xi) > kStepTriggerMargin) {
+        // the robot's sideways axis: the soles' mean y axis
+        const Eigen::Vector3d y = contacts[0].R_WC.col(1) + contacts[1].R_WC.col(1);
+        Eigen::Vector2d lateral(y.x(), y.y());
+        lateral = lateral.norm() > 1e-9 ? Eigen::Vector2d(lateral.normalized()) : Eigen::Vector2d::UnitY();
+        const double half_width = sole_margin_ * std::max(soles_[0].half_width, soles_[1].half_width);
+        const int chosen = overreached >= 0
+                             ? overreached
+                             : ChooseSwingFoot(contacts[0].p_WC.head<2>(),
+                                               contacts[1].p_WC.head<2>(), lateral, half_width, xi);
+        if (chosen != landed) {
+        swing_contact_ = chosen;
+        StepRecord r;
+        r.foot = contact_names_[swing_contact_];
+        r.trigger = t;
+        r.start = contacts[swing_contact_].p_WC.head<2>();
+        steps_.push_back(r);
+        ++steps_since_rest_;
+        phase_ = StepPhase::kUnload;
+        phase_start_ = t;
+        }
+      }
+    }
+  }
+  if (phase_ == StepPhase::kUnload && t - phase_start_ >= step_params_.unload_time) {
+    swing_plan_.start = contacts[swing_contact_].p_WC;
+    swing_plan_.target = swing_plan_.start;
+    swing_plan_.lift_off = t;
+    swing_plan_.duration = step_params_.swing_time;
+    swing_plan_.height = step_params_.step_height;
+    steps_.back().lift_off = t;
+    phase_ = StepPhase::kSwing;
+  }
+  const int sw = swing_contact_, st = 1 - swing_contact_;
+  if (phase_ == StepPhase::kSwing) {
+    const double s = (t - swing_plan_.lift_off) / swing_plan_.duration;
+    if (s < kReplanShare) {
+      // aim at the capture point predicted at touchdown, the CoP on the stance sole
+      const SoleRect stance = sole_of(st);
+      const Eigen::Vector2d cop = NearestPointOnSole(stance, xi);
+      const Eigen::Vector2d aim = PredictCapturePoint(
+          xi, cop, push_offset, w, swing_plan_.lift_off + swing_plan_.duration - t);
+      Eigen::Vector2d outward = contacts[sw].p_WC.head<2>() - stance.centre;
+      const Eigen::Vector2d across(-stance.axis.y(), stance.axis.x());
+      outward = outward.dot(across) >= 0 ? across : Eigen::Vector2d(-across);
+      const Eigen::Vector2d target =
+          StepTarget(aim, stance.centre, outward, min_separation_, reach_);
+      swing_plan_.target = Eigen::Vector3d(target.x(), target.y(),
+                                           contacts[st].p_WC.z() - kLandingDepth);
+      steps_.back().target = target;
+    }
+    const bool down = s >= 1 || (s >= 0.8 && contacts[sw].p_WC.z() - contacts[st].p_WC.z() < 1e-3);
+    if (down) Land(state, controller);
+  }
+  if (phase_ == StepPhase::kLoad && t - phase_start_ >= step_params_.load_time) {
+    phase_ = StepPhase::kStanding;
+  }
+
+  // the swing foot's part: load limit, contact, reference
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 2; ++i) {
+    contacts[i].active = true;
+    contacts[i].max_normal_force = inf;
+    planted_[i] = true;
+  }
+  if (phase_ == StepPhase::kStanding) return;
+  control::ContactState& c = contacts[sw];
+  if (phase_ == StepPhase::kUnload) {
+    const double share = 1.0 - std::clamp((t - phase_start_) / step_params_.unload_time, 0.0, 1.0);
+    c.max_normal_force = share * weight_;
+  } else if (phase_ == StepPhase::kLoad) {
+    c.max_normal_force =
+        std::clamp((t - phase_start_) / step_params_.load_time, 0.0, 1.0) * weight_;
+  } else {
+    c.active = false;
+    planted_[sw] = false;
+    const SwingPoint p = EvaluateSwing(swing_plan_, t);
+    swing_reference_.swing = true;
+    swing_reference_.offset = p.position - controller->foot_hold_position(sw);
+    swing_reference_.velocity = p.velocity;
+    swing_reference_.acceleration = p.acceleration;
+    controller->SetFootReference(sw, swing_reference_);
   }
 }
 

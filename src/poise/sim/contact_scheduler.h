@@ -9,16 +9,24 @@
 // Until then, and without a schedule, every foot is a contact with no load limit, the COM
 // offset is zero and the foot references are the captured poses. The other feet's load
 // limit is load_share times the weight m g (N, infinite at a share of 1).
+//
+// With stepping enabled (EnableStepping) it runs the steps of sim/step_planner.h instead,
+// through the same load limits, foot references and COM offset: the swing foot's limit
+// ramps down, it swings as a lifted foot with a moving reference, lands and is loaded again.
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "poise/control/balance_controller.h"
 #include "poise/control/robot_state.h"
+#include "poise/control/stepping.h"
 #include "poise/sim/stance_schedule.h"
+#include "poise/sim/step_planner.h"
 
 namespace poise::sim {
+
 
 class ContactScheduler {
  public:
@@ -35,7 +43,23 @@ class ContactScheduler {
   // and load limit in *state, and the COM offset and the other feet's references in
   // *controller (its targets captured when it balances). Does nothing without a schedule.
   // Does not allocate.
-  void Apply(control::RobotState* state, control::BalanceController* controller);
+  // push_estimate: the push observer's horizontal force of the last tick (W, N), for the
+  // step target.
+  void Apply(control::RobotState* state, control::BalanceController* controller,
+             const Eigen::Vector2d& push_estimate = Eigen::Vector2d::Zero());
+
+  // Steps with these parameters, within `reach` (m) of the stance foot, the capture point
+  // judged against the soles shrunk by sole_margin (the preset's). Throws
+  // std::invalid_argument unless the robot has exactly two contacts (feet) and no one-foot
+  // schedule, or for a reach that is not finite and positive.
+  void EnableStepping(const control::SteppingParams& params, double reach, double sole_margin);
+  bool stepping_enabled() const { return stepping_; }
+  // The steps taken since the last Reset().
+  const std::vector<StepRecord>& steps() const { return steps_; }
+  // The swing of a step in the air (valid while swinging()).
+  bool swinging() const { return phase_ == StepPhase::kSwing; }
+  const SwingPlan& swing() const { return swing_plan_; }
+  int swing_contact() const { return swing_contact_; }
 
   // The schedule with its start resolved.
   const OneFootStance& schedule() const { return schedule_; }
@@ -57,6 +81,29 @@ class ContactScheduler {
   bool shift_captured_ = false;
   Eigen::Vector2d stance_shift_ = Eigen::Vector2d::Zero();
   control::FootReference swing_reference_;
+
+  // stepping
+  enum class StepPhase { kStanding, kUnload, kSwing, kLoad };
+  void ApplyStep(control::RobotState* state, control::BalanceController* controller,
+                 const Eigen::Vector2d& push_estimate);
+  void Land(control::RobotState* state, control::BalanceController* controller);
+  bool stepping_ = false;
+  control::SteppingParams step_params_;
+  double reach_ = 0;
+  std::vector<std::string> contact_names_;
+  std::vector<math::SoleLimits> soles_;
+  double mass_ = 0, gravity_ = 9.81;
+  double sole_margin_ = 1;
+  StepPhase phase_ = StepPhase::kStanding;
+  double phase_start_ = 0;
+  int swing_contact_ = -1;
+  int steps_since_rest_ = 0;
+  double min_separation_ = 0;          // m, the feet's distance when balancing began
+  Eigen::Vector2d feet_mid0_ = Eigen::Vector2d::Zero();  // their midpoint then, W
+  bool feet_captured_ = false;
+  SwingPlan swing_plan_;
+  std::vector<StepRecord> steps_;
+  std::vector<Eigen::Vector2d> corners_, hull_;
 };
 
 }  // namespace poise::sim

@@ -139,6 +139,17 @@ std::string ToJson(const RunSummary& s) {
                      {"ramp_s", f.ramp},        {"lift_m", f.lift},       {"lift_time_s", f.lift_time},
                      {"hold_s", f.hold},        {"return", f.return_to_double}};
   }
+  j["steps"] = nlohmann::ordered_json::array();
+  for (const StepRecord& r : s.steps) {
+    j["steps"].push_back({{"foot", r.foot},
+                          {"trigger_s", r.trigger},
+                          {"lift_off_s", r.lift_off},
+                          {"touchdown_s", r.touchdown >= 0 ? nlohmann::ordered_json(r.touchdown)
+                                                           : nlohmann::ordered_json(nullptr)},
+                          {"start_m", {r.start.x(), r.start.y()}},
+                          {"landed_m", {r.landed.x(), r.landed.y()}},
+                          {"length_m", r.touchdown >= 0 ? (r.landed - r.start).norm() : 0.0}});
+  }
   j["criteria"] = {
       {"fall", {{"base_height_ratio", s.fall_criteria.height_ratio},
                 {"max_tilt_deg", s.fall_criteria.max_tilt_deg}}},
@@ -174,8 +185,20 @@ std::string ToText(const RunSummary& s) {
       "lift max {:.1f} mm\n",
       1e3 * s.max_com_error, 1e3 * s.final_com_error, s.max_tilt_deg, 1e3 * s.max_foot_slip,
       1e3 * s.max_foot_lift);
-  if (s.max_lifted_rise > 0) {
+  if (s.max_lifted_rise > 0 && s.steps.empty()) {
     out += fmt::format("one foot: the lifted foot rose {:.1f} mm\n", 1e3 * s.max_lifted_rise);
+  }
+  for (const StepRecord& r : s.steps) {
+    if (r.touchdown >= 0) {
+      out += fmt::format(
+          "step: {} foot, capture point out at {:.3f} s, lift-off {:.3f} s, touchdown {:.3f} s, "
+          "{:.3f} m from ({:.3f}, {:.3f}) to ({:.3f}, {:.3f})\n",
+          r.foot, r.trigger, r.lift_off, r.touchdown, (r.landed - r.start).norm(), r.start.x(),
+          r.start.y(), r.landed.x(), r.landed.y());
+    } else {
+      out += fmt::format("step: {} foot, capture point out at {:.3f} s, still in the air at the end\n",
+                         r.foot, r.trigger);
+    }
   }
   out += fmt::format(
       "control: {:.1f} us mean, {:.1f} us max per tick; solver failures {}; saturated ticks {}; "

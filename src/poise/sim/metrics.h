@@ -9,6 +9,7 @@
 
 #include "poise/sim/push.h"
 #include "poise/sim/stance_schedule.h"
+#include "poise/sim/step_planner.h"
 
 namespace poise::sim {
 
@@ -57,6 +58,7 @@ struct RunSummary {
   std::vector<Push> pushes;
   std::string faults;         // the simulated world's faults (sim::ToString), "" for none
   OneFootStance one_foot;     // the one-foot stance, its start resolved; foot "": none
+  std::vector<StepRecord> steps;  // the steps a stepping preset took
   FallCriteria fall_criteria;
   RecoveryCriteria recovery_criteria;
 };

@@ -78,6 +78,18 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
         "the one-foot stance starts at {:g} s, at or after the end of the {:g} s run",
         options_.one_foot.start, options_.duration));
   }
+  if (const auto& stepping = controller_.preset().stepping) {
+    if (!options_.one_foot.foot.empty()) {
+      throw std::invalid_argument("preset '" + controller_.preset().name +
+                                  "' steps: it cannot stand on one foot (--one-foot)");
+    }
+    if (!(robot_.step_reach() > 0)) {
+      throw std::invalid_argument("preset '" + controller_.preset().name +
+                                  "' steps, but the robot's legs have no hip pitch joint to step with");
+    }
+    scheduler_.EnableStepping(*stepping, robot_.step_reach(),
+                              controller_.preset().distribution.sole_margin);
+  }
   state_.Resize(robot_.info());
   command_ = controller_.MakeCommand();
   const Eigen::Index m6 = 6 * static_cast<Eigen::Index>(robot_.info().contacts.size());
@@ -174,7 +186,7 @@ void Runner::Step() {
   for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(state_.contacts.size()); ++i) {
     state_.measured_ground_force += measured_.segment<3>(6 * i);
   }
-  scheduler_.Apply(&state_, &controller_);
+  scheduler_.Apply(&state_, &controller_, command_.push_estimate);
   controller_.Compute(state_, &command_);
   robot_.ApplyControls(sensors_.Actuate(command_.ctrl), d);
   // metrics of this tick's state (before integration), then the push and the step
@@ -217,6 +229,7 @@ RunSummary Runner::Summary() const {
   s.leg_contact_ticks = leg_contact_ticks_;
   s.faults = options_.faults.Any() ? ToString(options_.faults) : "";
   s.one_foot = options_.one_foot;
+  s.steps = scheduler_.steps();
   return s;
 }
 

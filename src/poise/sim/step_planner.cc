@@ -1,0 +1,94 @@
+#include "poise/sim/step_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace poise::sim {
+
+SwingPoint EvaluateSwing(const SwingPlan& plan, double t) {
+  const double s = std::clamp((t - plan.lift_off) / plan.duration, 0.0, 1.0);
+  const double T = plan.duration;
+  // horizontal (and the start-to-target line): the quintic 10 s^3 - 15 s^4 + 6 s^5
+  const double q = s * s * s * (10 + s * (-15 + 6 * s));
+  const double dq = 30 * s * s * (1 - s) * (1 - s) / T;
+  const double ddq = 60 * s * (1 - s) * (1 - 2 * s) / (T * T);
+  // the rise: h 16 s^2 (1 - s)^2
+  const double b = 16 * s * s * (1 - s) * (1 - s);
+  const double db = 32 * s * (1 - s) * (1 - 2 * s) / T;
+  const double ddb = 32 * (1 - 6 * s + 6 * s * s) / (T * T);
+  const Eigen::Vector3d d = plan.target - plan.start;
+  SwingPoint p;
+  p.position = plan.start + q * d + Eigen::Vector3d(0, 0, plan.height * b);
+  if (s > 0 && s < 1) {
+    p.velocity = dq * d + Eigen::Vector3d(0, 0, plan.height * db);
+    p.acceleration = ddq * d + Eigen::Vector3d(0, 0, plan.height * ddb);
+  }
+  return p;
+}
+
+Eigen::Vector2d PredictCapturePoint(const Eigen::Vector2d& xi, const Eigen::Vector2d& cop,
+                                    const Eigen::Vector2d& push_offset, double w, double dt) {
+  const double e = std::exp(w * std::max(dt, 0.0));
+  return cop + (xi - cop) * e + push_offset * (e - 1);
+}
+
+Eigen::Vector2d NearestPointOnSole(const SoleRect& sole, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d side(-sole.axis.y(), sole.axis.x());
+  const Eigen::Vector2d r = p - sole.centre;
+  const double u = std::clamp(r.dot(sole.axis), -sole.half_length, sole.half_length);
+  const double v = std::clamp(r.dot(side), -sole.half_width, sole.half_width);
+  return sole.centre + u * sole.axis + v * side;
+}
+
+Eigen::Vector2d StepTarget(const Eigen::Vector2d& aim, const Eigen::Vector2d& stance,
+                           const Eigen::Vector2d& outward, double min_separation, double reach) {
+  Eigen::Vector2d r = aim - stance;
+  // at least the standing separation out to the swing side: never towards the stance leg
+  const double out = r.dot(outward);
+  if (out < min_separation) r += (min_separation - out) * outward;
+  if (r.norm() <= reach) return stance + r;
+  // beyond reach: back along the line to the nearest allowed point, the standing
+  // separation straight out (or to the reach's edge out there, if the separation exceeds it)
+  const Eigen::Vector2d base = std::min(min_separation, reach) * outward;
+  const Eigen::Vector2d d = r - base;
+  // |base + l d| = reach for the largest l in [0, 1]
+  const double a = d.squaredNorm(), b = 2 * base.dot(d), c = base.squaredNorm() - reach * reach;
+  const double l = a > 0 ? std::clamp((-b + std::sqrt(std::max(0.0, b * b - 4 * a * c))) / (2 * a), 0.0, 1.0) : 0.0;
+  return stance + base + l * d;
+}
+
+double DistanceOutside(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
+  const size_t n = polygon.size();
+  if (n < 3) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& v : polygon) best = std::min(best, (p - v).norm());
+    return n == 0 ? 0.0 : best;
+  }
+  double worst = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = polygon[i], b = polygon[(i + 1) % n];
+    const Eigen::Vector2d e = (b - a).normalized();
+    // counter-clockwise: the outward normal is the edge turned clockwise
+    const Eigen::Vector2d out(e.y(), -e.x());
+    worst = std::max(worst, (p - a).dot(out));
+  }
+  return worst;
+}
+
+int ChooseSwingFoot(const Eigen::Vector2d& foot0, const Eigen::Vector2d& foot1,
+                    const Eigen::Vector2d& lateral, double half_width, const Eigen::Vector2d& xi) {
+  const double l0 = foot0.dot(lateral), l1 = foot1.dot(lateral), lx = xi.dot(lateral);
+  const int outer = l0 >= l1 ? 0 : 1, inner = 1 - outer;
+  if (lx > std::max(l0, l1) + half_width) return outer;
+  if (lx < std::min(l0, l1) - half_width) return inner;
+  const int side = lx >= 0.5 * (l0 + l1) ? outer : inner;
+  // along the capture point's direction from the feet's midpoint: the foot farther behind
+  const Eigen::Vector2d mid = 0.5 * (foot0 + foot1);
+  const Eigen::Vector2d ahead = xi - mid;
+  const double s0 = (foot0 - mid).dot(ahead), s1 = (foot1 - mid).dot(ahead);
+  if (std::abs(s0 - s1) < 1e-3 * ahead.norm() || ahead.norm() < 1e-9) return side;
+  return s0 < s1 ? 0 : 1;
+}
+
+}  // namespace poise::sim

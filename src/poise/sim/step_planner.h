@@ -1,0 +1,114 @@
+#pragma once
+// Stepping to recover from a push (presets with `stepping`, e.g. qp-step): when a foot steps,
+// which one, where to, and the swing that takes it there. ContactScheduler (contact_scheduler.h)
+// runs it through the same load ramps and foot references as the one-foot stance.
+//
+// With the capture point xi = x + v / w (capture_point.h, w = sqrt(g / z)), the robot cannot
+// be stopped in place once xi lies outside the support polygon (the soles shrunk by the
+// preset's sole margin) by more than kStepTriggerMargin: the ankle strategy's centre of
+// pressure is at the edge and xi still runs away (docs/push_bounds.md). Then
+//   choose  the swing foot: the one on the capture point's side of the feet's midline when it
+//           is off to a side (a sideways step, never crossing the other leg), otherwise the
+//           one trailing behind it (a forward or backward step)
+//   unload  its load limit ramps to zero (unload_time): the capture-point law moves the
+//           centre of pressure onto the stance sole
+//   swing   it rises by step_height and moves to the target in swing_time: a quintic in the
+//           horizontal (no speed or acceleration at either end) and a bump h 16 s^2 (1 - s)^2
+//           in height, aimed again every tick for the first kReplanShare of the swing, as the
+//           capture point moves
+//   land    it is a contact again, held where it landed, its load ramping up (load_time); the
+//           COM target moves with the feet' midpoint
+// and if the capture point is still outside the new polygon, the other foot steps (at most
+// max_steps after one push).
+//
+// The target: the capture point predicted at touchdown with the centre of pressure at the
+// stance sole's point nearest to it,
+//     xi_td = p + (xi - p) e^(w dt) + a (e^(w dt) - 1),   a = f_push / (m w^2)
+// (the observed push taken to last until touchdown), with the swing foot kept at least its
+// standing distance from the stance foot along the feet's lateral axis and within the leg's
+// step reach (LegReach) of the stance foot.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace poise::sim {
+
+// One step taken (times in s of simulated time, positions of the contact frame in W, m).
+struct StepRecord {
+  std::string foot;             // the swing contact's name
+  double trigger = 0;           // the capture point left the polygon
+  double lift_off = 0;
+  double touchdown = -1;        // -1 while in the air
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();  // the last aim
+  Eigen::Vector2d landed = Eigen::Vector2d::Zero();
+};
+
+// How far (m) the capture point must be outside the polygon before a step starts: a margin
+// above sensor noise (a few mm/s of COM velocity moves xi by v / w ~ 1 mm on Dodo).
+inline constexpr double kStepTriggerMargin = 0.002;
+// The share of the swing during which the target follows the capture point.
+inline constexpr double kReplanShare = 0.7;
+// How far below the stance sole (m) the swing aims at touchdown: it lands pressing, not
+// hovering.
+inline constexpr double kLandingDepth = 0.002;
+// Below this COM speed (m/s) the robot is at rest again and may take max_steps new steps.
+inline constexpr double kRestSpeed = 0.02;
+
+// A swing from `start` to `target` (contact frame origins, W) beginning at lift_off.
+struct SwingPlan {
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  double lift_off = 0;  // s
+  double duration = 0;  // s, > 0
+  double height = 0;    // m, the highest rise above the straight line from start to target
+};
+
+struct SwingPoint {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();      // W, m
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // m/s
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  // m/s^2
+};
+
+// The swing's reference at time t (held at the ends outside [lift_off, lift_off + duration]).
+SwingPoint EvaluateSwing(const SwingPlan& plan, double t);
+
+// The capture point after dt (s) with the centre of pressure held at cop and a push's offset
+// a = f / (m w^2) (m) acting throughout: cop + (xi - cop) e^(w dt) + a (e^(w dt) - 1).
+Eigen::Vector2d PredictCapturePoint(const Eigen::Vector2d& xi, const Eigen::Vector2d& cop,
+                                    const Eigen::Vector2d& push_offset, double w, double dt);
+
+// A rectangular sole in the plane: centre, unit forward axis, half sizes (m).
+struct SoleRect {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  Eigen::Vector2d axis = Eigen::Vector2d::UnitX();
+  double half_length = 0;
+  double half_width = 0;
+};
+
+// The point of the sole nearest to p.
+Eigen::Vector2d NearestPointOnSole(const SoleRect& sole, const Eigen::Vector2d& p);
+
+// Where the swing foot's contact frame lands: `aim` (the predicted capture point), moved out
+// along `outward` (unit, from the stance foot towards the swing foot's side) until it is at
+// least min_separation from the stance contact; when that is beyond `reach` of it, pulled back
+// along the line towards the point min_separation straight out until within reach.
+Eigen::Vector2d StepTarget(const Eigen::Vector2d& aim, const Eigen::Vector2d& stance,
+                           const Eigen::Vector2d& outward, double min_separation, double reach);
+
+// How far p lies outside a convex counter-clockwise polygon: the largest distance beyond
+// one of its edges' lines (<= 0 inside; for a polygon of fewer than three points, the
+// distance to the nearest point).
+double DistanceOutside(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
+
+// Which of two feet (contact frame origins, horizontal) swings towards the capture point xi,
+// with `lateral` the robot's unit sideways axis and half_width the soles' half width (m): when
+// xi is out beyond a foot's outer side, that foot (a sideways step, never crossing the other
+// leg); otherwise the foot farther behind xi (a forward or backward step; ties: the foot on
+// xi's side). 0 or 1.
+int ChooseSwingFoot(const Eigen::Vector2d& foot0, const Eigen::Vector2d& foot1,
+                    const Eigen::Vector2d& lateral, double half_width, const Eigen::Vector2d& xi);
+
+}  // namespace poise::sim
