@@ -101,6 +101,23 @@ double ParseDuration(const std::string& text) {
   return v;
 }
 
+std::vector<std::string> SplitListOption(const std::string& option,
+                                         const std::vector<std::string>& values) {
+  // split here, not by CLI11's delimiter, which drops an empty item without a word
+  std::vector<std::string> items;
+  for (const std::string& value : values) {
+    const std::vector<std::string> split = sim::SplitFields(value, ',');
+    for (const std::string& item : split) {
+      if (item.empty()) {
+        throw std::invalid_argument(option + " '" + value + "': an empty item in the list");
+      }
+      items.push_back(item);
+    }
+    if (split.empty()) throw std::invalid_argument(option + " '': an empty item in the list");
+  }
+  return items;
+}
+
 void AddLimitOptions(CLI::App* cmd, LimitArgs* a) {
   cmd->add_option("--robot,-r", a->robot, "robot config (YAML)")->default_str(DefaultRobotConfig());
   cmd->add_option("--step", a->options.step_fraction,

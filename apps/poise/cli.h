@@ -105,6 +105,11 @@ void RequireFileName(const std::string& option, const std::string& path);
 sim::Faults ParseFaults(const std::vector<std::string>& specs);
 // "0.1" -> 0.1 s, "sustained" -> infinity; throws std::invalid_argument.
 double ParseDuration(const std::string& text);
+// The items of a comma-separated list option, each of its values split at the commas
+// ("qp,report-qp" -> qp, report-qp); throws std::invalid_argument naming the option and the
+// value when an item is empty ("0.1,", ",qp", "a,,b", "").
+std::vector<std::string> SplitListOption(const std::string& option,
+                                         const std::vector<std::string>& values);
 
 // A progress bar on stderr: [####....] done/total.
 void PrintProgress(int done, int total);

@@ -177,7 +177,8 @@ int RunPushSweep(const SweepArgs& a) {
                                 std::to_string(a.directions));
   }
   RequireFileName("--out", a.out);
-  const SweepSetup setup(a.limit, a.presets, a.durations);
+  const SweepSetup setup(a.limit, SplitListOption("--presets", a.presets),
+                         SplitListOption("--durations", a.durations));
   const mujoco::Robot& robot = setup.robot;
   const std::vector<control::Preset>& presets = setup.presets;
   const std::vector<double>& durations = setup.durations;
@@ -246,7 +247,8 @@ struct TableArgs {
 };
 
 int RunReportTable(const TableArgs& a) {
-  const SweepSetup setup(a.limit, a.presets, a.durations);
+  const SweepSetup setup(a.limit, SplitListOption("--presets", a.presets),
+                         SplitListOption("--durations", a.durations));
   if (!a.out.empty()) {
     RequireFileName("--out", a.out);
     RefuseClashingFiles({{"--out", a.out}, {"--out's JSON", a.out + ".json"}},
@@ -328,9 +330,9 @@ void AddPushSweepCommand(CLI::App& app, std::function<int()>* action) {
                   "Each capacity is a push-limit search (see poise push-limit --help). ") +
           kRecoveryHelp);
   AddLimitOptions(cmd, &a->limit);
-  cmd->add_option("--presets", a->presets, "presets to compare")->delimiter(',');
-  cmd->add_option("--durations", a->durations, "push durations in s, or 'sustained'")
-      ->delimiter(',');
+  cmd->add_option("--presets", a->presets, "presets to compare, comma-separated");
+  cmd->add_option("--durations", a->durations,
+                  "push durations in s, or 'sustained', comma-separated");
   cmd->add_option("--directions", a->directions,
                   "number of directions around the circle, 1 to 360")
       ->default_val(16);
@@ -349,9 +351,9 @@ void AddPushSweepCommand(CLI::App& app, std::function<int()>* action) {
       "about x that the robot recovers from, per preset and push duration, each with its "
       "share of the physical bound, as a Markdown table (and JSON with --out).");
   AddLimitOptions(table, &t->limit);
-  table->add_option("--presets", t->presets, "columns")->delimiter(',');
-  table->add_option("--durations", t->durations, "push durations in s, or 'sustained'")
-      ->delimiter(',');
+  table->add_option("--presets", t->presets, "columns, comma-separated");
+  table->add_option("--durations", t->durations,
+                    "push durations in s, or 'sustained', comma-separated");
   AddJobsOption(table, &t->jobs);
   table->add_option("--out,-o", t->out, "also write the table to this file (and <file>.json)");
   table->callback([t, action]() {

@@ -70,6 +70,7 @@ class Fixtures {
     mkfifo((dir_ + "/fifo.yaml").c_str(), 0600);
     Write("comma_contact.yaml", Edit(base_, "name: left", "name: \"le,ft\""));
     Write("log_com_error.png", "t\n");
+    Write("drag_twice.txt", "wait 1\ndrag body=torso dx=0.1 dx=5 dy=0 frames=5\n");
   }
   ~Fixtures() {
     std::error_code ec;
@@ -258,6 +259,15 @@ const std::vector<Case>& Cases() {
       {"fault-matrix -r {R} --stand 1e6", 2, "--stand"},
       {"push-sweep -r {R} -j -1", 2, "--jobs"},
       {"report-table -r {R} -j 1000", 2, "--jobs"},
+      // an empty item of a list option is a typo, not an item less
+      {"push-sweep -r {R} --directions 1 --durations 0.1,", 2, "--durations '0.1,': an empty item"},
+      {"push-sweep -r {R} --directions 1 --presets qp,", 2, "--presets 'qp,': an empty item"},
+      {"report-table -r {R} --presets ,qp", 2, "--presets ',qp': an empty item"},
+      {"report-table -r {R} --durations 0.1,,1", 2, "--durations '0.1,,1': an empty item"},
+      {"record -q -r {R} -t 0.2 --fps 5 --hide com, --frames-dir {T}/hide", 2,
+       "--hide 'com,': an empty item"},
+      // a script line's key given twice: the last value would win (a 997 N pull)
+      {"view -r {R} --script {T}/drag_twice.txt", 2, "drag_twice.txt:2: drag: 'dx' given twice"},
       // commands
       {"fly", 2, "fly"},
       {"run -q -r {R} --no-such-option", 2, "--no-such-option"},

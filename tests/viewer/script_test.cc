@@ -89,6 +89,13 @@ TEST(Script, RefusesNonsenseNamingTheLine) {
   ExpectRefused("drag body=torso dx=nan\n", "finite");
   ExpectRefused("drag body=torso dx=0.1 speed=3\n", "unknown field 'speed'");
   ExpectRefused("quit now\n", "'quit' takes 0 arguments");
+  // a line means one drag: a repeated key (the last would win) or flag is refused
+  ExpectRefused("wait 1\ndrag body=torso dx=0.1 dx=5 dy=0 frames=5\n",
+                "s.txt:2: drag: 'dx' given twice");
+  ExpectRefused("drag body=torso body=l_foot dx=0.1\n", "'body' given twice");
+  ExpectRefused("drag at=0.5:0.5 at=0.1:0.1 dx=0.1\n", "'at' given twice");
+  ExpectRefused("drag body=torso dx=0.1 frames=2 frames=3\n", "'frames' given twice");
+  ExpectRefused("drag body=torso dx=0.1 twist twist\n", "'twist' given twice");
   EXPECT_THROW(LoadScript("/no/such/script.txt"), std::invalid_argument);
 }
 

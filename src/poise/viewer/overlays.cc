@@ -1,9 +1,10 @@
 #include "poise/viewer/overlays.h"
 
-#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Core>
+
+#include "poise/sim/push.h"
 
 namespace poise::viewer {
 
@@ -51,8 +52,11 @@ void Connector(mjvScene* scn, int type, double width, const Eigen::Vector3d& a,
 }  // namespace
 
 void HideOverlays(const std::string& list, OverlayFlags* flags) {
-  std::stringstream in(list);
-  for (std::string name; std::getline(in, name, ',');) {
+  // every item, the empty ones too ("com," is a typo, not "com")
+  for (const std::string& name : sim::SplitFields(list, ',')) {
+    if (name.empty()) {
+      throw std::invalid_argument("--hide '" + list + "': an empty item in the list");
+    }
     if (name == "com") flags->com = false;
     else if (name == "polygon") flags->support_polygon = false;
     else if (name == "forces") flags->forces = false;

@@ -26,7 +26,8 @@ struct OverlayFlags {
 };
 
 // Turns off the overlays named in a comma-separated list: com, polygon, forces, cop,
-// capture, text, figures. Throws std::invalid_argument "--hide '<name>': ..." for others.
+// capture, text, figures. Throws std::invalid_argument "--hide '<name>': ..." for others,
+// and for an empty item ("com,").
 void HideOverlays(const std::string& list, OverlayFlags* flags);
 
 // Arrow length per newton of contact force, m/N: Dodo's 39 N weight split over two feet

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -75,7 +76,13 @@ ScriptEvent ParseLine(const std::string& line) {
   } else if (verb == "drag") {
     e.kind = ScriptEvent::Kind::kDrag;
     bool dx = false, dy = false, at = false;
+    // a line means one drag, not the last of two values: a key or a flag given twice is refused
+    std::set<std::string> given;
     for (const std::string& a : args) {
+      const std::string name = a.substr(0, a.find('='));
+      if (!given.insert(name).second) {
+        throw std::invalid_argument("drag: '" + name + "' given twice");
+      }
       if (a == "horizontal") {
         e.horizontal = true;
         continue;
