@@ -86,6 +86,7 @@ Scenario LoadScenario(const ScenarioArgs& a) {
   RefuseImpossiblePushes(*s.robot, s.options.pushes);
   s.options.faults = ParseFaults(a.faults);
   if (!a.one_foot.empty()) s.options.one_foot = sim::ParseOneFootStance(a.one_foot);
+  sim::RequireStepLongPhases(s.options.one_foot, s.robot->info().timestep);
   return s;
 }
 

@@ -40,6 +40,7 @@ int RunPushLimit(const PushLimitArgs& a) {
   trial.duration = ParseDuration(a.duration);
   trial.body = a.body;
   FillTrialScenario(a.limit, &trial);
+  sim::RequireStepLongPhases(trial.one_foot, robot.info().timestep);
   const sim::PushLimitResult r = sim::MeasurePushLimit(robot, preset, trial, a.limit.options);
   std::fputs(sim::ToText(r).c_str(), stdout);
   if (!a.json.empty()) {

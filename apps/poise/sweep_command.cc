@@ -149,6 +149,7 @@ struct SweepSetup {
       }
     }
     FillTrialScenario(limit, &scenario);
+    sim::RequireStepLongPhases(scenario.one_foot, robot.info().timestep);
   }
   static void RefuseRepeats(const std::string& option, const std::vector<std::string>& values) {
     for (size_t i = 0; i < values.size(); ++i) {

@@ -268,6 +268,13 @@ const std::vector<Case>& Cases() {
        "--hide 'com,': an empty item"},
       // a script line's key given twice: the last value would win (a 997 N pull)
       {"view -r {R} --script {T}/drag_twice.txt", 2, "drag_twice.txt:2: drag: 'dx' given twice"},
+      // one-foot phases shorter than a physics step: the foot never rose, or the COM jumped
+      {"run -q -r {R} -t 3 --one-foot left,shift=1e-9,ramp=1e-9,lift-time=1e-9,hold=0", 2,
+       "shift 1e-09 s is shorter than one physics step"},
+      {"run -q -r {R} -t 3 --one-foot left,lift-time=0.0005", 2,
+       "lift-time 0.0005 s is shorter than one physics step"},
+      {"push-limit -r {R} -T 0.1 --one-foot left,ramp=1e-6", 2,
+       "ramp 1e-06 s is shorter than one physics step"},
       // commands
       {"fly", 2, "fly"},
       {"run -q -r {R} --no-such-option", 2, "--no-such-option"},

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "poise/sim/stance_schedule.h"
 #include "support/one_foot.h"
@@ -128,6 +129,38 @@ TEST(StanceSchedule, RefusesBadSpecsNamingTheField) {
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(c.names), std::string::npos)
           << "'" << c.spec << "': " << e.what();
+    }
+  }
+}
+
+// A phase shorter than a physics step falls between two ticks: the COM would jump over the
+// foot, or the foot never rise. One step exactly passes, as does a fraction over it (the
+// schedule is sampled at every tick); hold may be 0; no stance asked for passes.
+TEST(StanceSchedule, PhasesLastAtLeastOnePhysicsStep) {
+  constexpr double kTimestep = 0.001;
+  EXPECT_NO_THROW(RequireStepLongPhases(Schedule(), kTimestep));
+  EXPECT_NO_THROW(RequireStepLongPhases(OneFootStance{}, kTimestep));
+  OneFootStance s = Schedule();
+  s.shift = s.ramp = s.lift_time = kTimestep;
+  s.hold = 0;
+  EXPECT_NO_THROW(RequireStepLongPhases(s, kTimestep));
+  s.lift_time = 1.5 * kTimestep;
+  EXPECT_NO_THROW(RequireStepLongPhases(s, kTimestep));
+  const std::pair<const char*, double OneFootStance::*> phases[] = {
+      {"shift", &OneFootStance::shift},
+      {"ramp", &OneFootStance::ramp},
+      {"lift-time", &OneFootStance::lift_time}};
+  for (const auto& [field, member] : phases) {
+    OneFootStance t = Schedule();
+    t.*member = 1e-9;
+    try {
+      RequireStepLongPhases(t, kTimestep);
+      ADD_FAILURE() << field << " of 1e-9 s passed";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(field) +
+                                           " 1e-09 s is shorter than one physics step (0.001 s)"),
+                std::string::npos)
+          << e.what();
     }
   }
 }

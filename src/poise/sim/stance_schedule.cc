@@ -100,6 +100,21 @@ void ValidateOneFootStance(const OneFootStance& s) {
   }
 }
 
+void RequireStepLongPhases(const OneFootStance& s, double timestep) {
+  if (s.foot.empty()) return;
+  const auto at_least_a_step = [&](double duration, const char* name) {
+    // the tolerance of RequireWholeSteps: 0.001 s is one step of 0.001 s
+    if (duration / timestep < 1 - 1e-9) {
+      throw std::invalid_argument(fmt::format(
+          "one-foot stance on '{}': {} {:g} s is shorter than one physics step ({:g} s)", s.foot,
+          name, duration, timestep));
+    }
+  };
+  at_least_a_step(s.shift, "shift");
+  at_least_a_step(s.ramp, "ramp");
+  at_least_a_step(s.lift_time, "lift-time");
+}
+
 OneFootStance ParseOneFootStance(const std::string& spec) {
   const std::string what = "one-foot stance '" + spec + "'";
   const std::vector<std::string> fields = SplitFields(spec, ',');

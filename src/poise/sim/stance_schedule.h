@@ -62,4 +62,11 @@ OneFootStance ParseOneFootStance(const std::string& spec);
 // durations > 0 (hold >= 0), lift in (0, 0.5] m.
 void ValidateOneFootStance(const OneFootStance& s);
 
+// Throws std::invalid_argument naming the field when shift, ramp or lift-time is shorter
+// than one physics step of `timestep` (s): such a phase falls between two ticks, so the COM
+// jumps over the foot at once or the foot never rises. hold may be 0. The phases need not be
+// whole numbers of steps: each is a smooth function of time, sampled at every tick. A
+// stance without a foot (none asked for) passes.
+void RequireStepLongPhases(const OneFootStance& s, double timestep);
+
 }  // namespace poise::sim
