@@ -135,6 +135,22 @@ TEST(ViewerCli, ScriptedSessionUnderXvfb) {
   EXPECT_LT(links, 8000) << shot;
 }
 
+// A drag of a named body on the script's first line, before any frame is drawn: the
+// perturbation is set up in the scene's camera, which only drawing places (MuJoCo refused it
+// with "frustum_near too small" and the session ended with code 3).
+TEST(ViewerCli, ADragBeforeTheFirstFramePulls) {
+  const auto dir = TempDir("view-first-drag");
+  const std::string script = (dir / "drag.txt").string();
+  std::ofstream(script) << "drag body=torso dx=0.1 dy=0 frames=5\n";
+  const Outcome o =
+      Shell(kXvfb + Poise() + "view" + Robot() + " --width 160 --height 120 --script " + script);
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("view: 5 frames"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("N (on torso)"), std::string::npos) << o.output;
+  // the spring of a pull, as in ScriptedSessionUnderXvfb: more than 2 N says it acted
+  EXPECT_GT(Number(o.output, "largest mouse force ([0-9.]+) N"), 2.0) << o.output;
+}
+
 TEST(ViewerCli, NoDisplayIsAClearError) {
   const Outcome o = Shell("env -u DISPLAY -u WAYLAND_DISPLAY " + Poise() + "view" + Robot() + " --frames 3");
   EXPECT_EQ(o.code, 4) << o.output;

@@ -380,6 +380,9 @@ ViewSummary RunViewer(sim::Runner& runner, const ViewOptions& o) {
                                           std::to_string(e.at_y));
             }
           } else {
+            // the perturbation is set up in the scene's camera, which drawing places: before
+            // the first frame its frustum is zero and MuJoCo refuses it
+            session.Draw();
             const mjtNum local[3] = {0, 0, 0};
             session.BeginPerturbation(session.Body(e.body), local, active);
           }
