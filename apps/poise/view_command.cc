@@ -79,7 +79,8 @@ void AddViewCommand(CLI::App& app, std::function<int()>* action) {
       "right drag; F1 lists every key (docs/viewer.md).");
   AddScenarioOptions(cmd, &args->scenario);
   cmd->add_option("--slow-motion", args->view.slow_motion,
-                  "wall seconds per simulated second (1 = real time, 4 = four times slower)")
+                  "wall seconds per simulated second, 1/8 to 64 as the - and = keys allow "
+                  "(1 = real time, 4 = four times slower)")
       ->default_val(1.0);
   cmd->add_flag("--paused", args->view.paused, "start paused (Space runs, N steps)");
   cmd->add_option("--push-mag", args->view.push_magnitude,
@@ -92,9 +93,11 @@ void AddViewCommand(CLI::App& app, std::function<int()>* action) {
   cmd->add_option("--script", args->script,
                   "scripted input, one event a line: key NAME | drag body=B dx=X dy=Y frames=N "
                   "[horizontal] [twist] | wait N | screenshot FILE | quit; each frame then "
-                  "advances 1/60 s of simulation (times the slow motion)");
+                  "stands for 1/60 s of wall time: it advances 1/60 s of simulation divided "
+                  "by the slow motion, whatever the wall clock does");
   cmd->add_option("--frames", args->view.frames,
-                  "close after this many frames (each then advances 1/60 s of simulation)")
+                  "close after this many frames; each then stands for 1/60 s of wall time: "
+                  "it advances 1/60 s of simulation divided by the slow motion")
       ->default_val(0);
   cmd->add_option("--screenshot", args->view.screenshot, "write a PNG of the last frame");
   cmd->callback([args, action]() { *action = [args]() { return View(*args); }; });

@@ -275,6 +275,10 @@ const std::vector<Case>& Cases() {
        "lift-time 0.0005 s is shorter than one physics step"},
       {"push-limit -r {R} -T 0.1 --one-foot left,ramp=1e-6", 2,
        "ramp 1e-06 s is shorter than one physics step"},
+      // far below the keys' 1/8 a frame simulated the whole hour at once
+      {"view -r {R} --frames 3 --slow-motion 1e-300", 2,
+       "--slow-motion 1e-300: must be in [1/8, 64]"},
+      {"view -r {R} --frames 3 --slow-motion 1000", 2, "--slow-motion 1000: must be in [1/8, 64]"},
       // commands
       {"fly", 2, "fly"},
       {"run -q -r {R} --no-such-option", 2, "--no-such-option"},

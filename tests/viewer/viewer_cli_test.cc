@@ -164,6 +164,8 @@ TEST(ViewerCli, ViewRefusesBadInput) {
   std::ofstream(script) << "wait 5\nfly away\n";
   for (const auto& [args, needle] : std::vector<std::pair<std::string, std::string>>{
            {" --slow-motion 0", "--slow-motion"},
+           {" --slow-motion 0.1", "--slow-motion 0.1: must be in [1/8, 64]"},
+           {" --slow-motion 65", "--slow-motion 65: must be in [1/8, 64]"},
            {" --script /no/such/script.txt", "/no/such/script.txt"},
            {" --script " + script, script + ":2: unknown event 'fly'"},
            {" --camera drone", "--camera 'drone'"},

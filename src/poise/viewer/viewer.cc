@@ -1,6 +1,7 @@
 #include "poise/viewer/viewer.h"
 
 #include <GLFW/glfw3.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
@@ -51,8 +52,8 @@ class Session {
         if (paused_ && !runner_.Finished()) StepOnce();
         break;
       case GLFW_KEY_BACKSPACE: Reset(); break;
-      case GLFW_KEY_MINUS: slow_motion_ = std::min(slow_motion_ * 2, 64.0); break;
-      case GLFW_KEY_EQUAL: slow_motion_ = std::max(slow_motion_ / 2, 1.0 / 8); break;
+      case GLFW_KEY_MINUS: slow_motion_ = std::min(slow_motion_ * 2, kMaxSlowMotion); break;
+      case GLFW_KEY_EQUAL: slow_motion_ = std::max(slow_motion_ / 2, kMinSlowMotion); break;
       case GLFW_KEY_RIGHT: KeyPush(Eigen::Vector3d::UnitX()); break;
       case GLFW_KEY_LEFT: KeyPush(-Eigen::Vector3d::UnitX()); break;
       case GLFW_KEY_UP: KeyPush(Eigen::Vector3d::UnitY()); break;
@@ -321,8 +322,10 @@ struct Drag {
 }  // namespace
 
 ViewSummary RunViewer(sim::Runner& runner, const ViewOptions& o) {
-  if (!(o.slow_motion > 0) || !std::isfinite(o.slow_motion) || o.slow_motion > 1000) {
-    throw std::invalid_argument("--slow-motion must be in (0, 1000]");
+  // the keys' range: far below 1/8 a frame simulates seconds (1e-300: the whole run at once)
+  if (!(o.slow_motion >= kMinSlowMotion && o.slow_motion <= kMaxSlowMotion)) {
+    throw std::invalid_argument(fmt::format("--slow-motion {:g}: must be in [1/8, {:g}]",
+                                            o.slow_motion, kMaxSlowMotion));
   }
   if (!(o.push_magnitude >= 0) || !std::isfinite(o.push_magnitude)) {
     throw std::invalid_argument("--push-mag must be finite and >= 0");

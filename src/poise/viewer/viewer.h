@@ -23,10 +23,14 @@ struct GLFWwindow;
 
 namespace poise::viewer {
 
+// The slow motion's range (wall seconds per simulated second), the keys' and the option's.
+inline constexpr double kMinSlowMotion = 1.0 / 8;
+inline constexpr double kMaxSlowMotion = 64;
+
 struct ViewOptions {
   int width = 1280;             // window size, pixels
   int height = 720;
-  double slow_motion = 1;       // wall seconds per sim second (> 0); 1 is real time
+  double slow_motion = 1;       // wall seconds per sim second, kMin/kMaxSlowMotion; 1 is real time
   bool paused = false;          // start paused
   double push_magnitude = 15;   // N, of the arrow keys' 0.1 s pushes at the COM
   std::string camera = "track";
