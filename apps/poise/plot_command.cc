@@ -19,6 +19,7 @@
 #include "exit_codes.h"
 #include "gnuplot.h"
 #include "poise/io/files.h"
+#include "poise/sim/limits.h"
 
 namespace poise::app {
 
@@ -132,7 +133,8 @@ std::vector<Figure> Figures(const std::vector<std::string>& cols,
 }
 
 // Checks every row: as many cells as the header, each cell that a figure draws a finite
-// number. Throws naming the line and column; also when there is no row at all.
+// number, the time in [0, kMaxRunDuration] s and never going back. Throws naming the line and
+// column; also when there is no row at all, or the time never advances.
 void CheckRows(std::ifstream& in, const std::string& path, const std::vector<std::string>& cols,
                const std::vector<Figure>& figures) {
   std::vector<size_t> drawn = {0};  // t
@@ -143,6 +145,8 @@ void CheckRows(std::ifstream& in, const std::string& path, const std::vector<std
   }
   std::string line;
   int rows = 0;
+  double first_t = 0, last_t = 0;
+  int last_t_line = 0;
   for (int number = 2; ReadLine(in, &line); ++number) {
     if (line.empty()) continue;  // gnuplot's break between blocks
     // gnuplot joins "a,b" into one cell; a poise log has no quotes
@@ -168,10 +172,31 @@ void CheckRows(std::ifstream& in, const std::string& path, const std::vector<std
                                              cols[k], cell, problem));
       }
     }
+    // the time axis: a run's time, from 0 on; a repeat is let through, since a log's 0.1 ms
+    // resolution repeats the times of a timestep below that
+    const double t = std::strtod(cells[0].c_str(), nullptr);
+    if (!(t >= 0 && t <= sim::kMaxRunDuration)) {
+      throw std::runtime_error(fmt::format(
+          "log '{}' line {}, column 't': '{}' is not a run's time (0 to {:g} s)", path, number,
+          cells[0], sim::kMaxRunDuration));
+    }
+    if (rows > 0 && t < last_t) {
+      throw std::runtime_error(fmt::format(
+          "log '{}' line {}, column 't': '{}' is before line {}'s {:g} s: the time goes back",
+          path, number, cells[0], last_t_line, last_t));
+    }
+    if (rows == 0) first_t = t;
+    last_t = t;
+    last_t_line = number;
     ++rows;
   }
   if (in.bad()) throw io::ErrorOf("cannot read log", path);
   if (rows == 0) throw std::runtime_error("log '" + path + "' has a header but no rows");
+  if (rows > 1 && last_t == first_t) {
+    throw std::runtime_error(fmt::format(
+        "log '{}': column 't' stays at {:g} s over its {} rows: the time never advances", path,
+        first_t, rows));
+  }
 }
 
 // the settings every figure shares, after `set terminal` and `set output`

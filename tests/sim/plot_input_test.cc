@@ -221,6 +221,15 @@ TEST_F(PlotInput, LogsThatCannotBeReadOrAreNotLogsSayWhy) {
   Write("nan.csv", EditCell(good_, 4, 9, "nan"));   // Fd_fy
   Write("blank.csv", EditCell(good_, 5, 0, ""));    // t
   Write("short.csv", good_ + "1,2\n");
+  // the time axis: going back, out of a run's range, never advancing
+  Write("back.csv", EditCell(good_, 10, 0, "0.0001"));
+  Write("minus.csv", EditCell(good_, 3, 0, "-1e308"));
+  std::string constant;
+  std::istringstream rows(good_);
+  for (std::string row; std::getline(rows, row);) {
+    constant += (constant.empty() ? row : "0.5000" + row.substr(row.find(','))) + "\n";
+  }
+  Write("constant.csv", constant);
   struct Case {
     std::string args;
     int code;
@@ -236,6 +245,9 @@ TEST_F(PlotInput, LogsThatCannotBeReadOrAreNotLogsSayWhy) {
       {"plot nan.csv", 2, "line 5, column 'Fd_fy': 'nan' is not finite"},
       {"plot blank.csv", 2, "line 6, column 't': '' is empty"},
       {"plot short.csv", 2, "line 1002: 2 cells, the header has"},
+      {"plot back.csv", 2, "line 11, column 't': '0.0001' is before line 10's"},
+      {"plot minus.csv", 2, "line 4, column 't': '-1e308' is not a run's time"},
+      {"plot constant.csv", 2, "column 't' stays at 0.5 s over its 1000 rows"},
   };
   for (const Case& c : cases) {
     const Outcome o = Poise(c.args);
