@@ -41,6 +41,7 @@ void MetricsTracker::Add(const Tick& t) {
 
   if (!started_) {
     contact_start_ = *t.contact_positions;
+    was_planted_.assign(contact_start_.size(), true);
     started_ = true;
   }
   const double err = t.com_error.norm();
@@ -48,8 +49,14 @@ void MetricsTracker::Add(const Tick& t) {
   s.final_com_error = err;
   s.max_tilt_deg = std::max(s.max_tilt_deg, t.tilt_from_target_deg);
   for (size_t i = 0; i < contact_start_.size(); ++i) {
+    const bool planted = !t.planted || (*t.planted)[i];
+    if (planted && !was_planted_[i]) {
+      // planted again (a step, or a lowered foot): its slip counts from where it landed
+      contact_start_[i] = (*t.contact_positions)[i];
+    }
+    was_planted_[i] = planted;
     const Eigen::Vector3d d = (*t.contact_positions)[i] - contact_start_[i];
-    if (t.planted && !(*t.planted)[i]) {
+    if (!planted) {
       s.max_lifted_rise = std::max(s.max_lifted_rise, d.z());
       continue;
     }

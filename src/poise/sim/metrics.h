@@ -38,7 +38,8 @@ struct RunSummary {
   double max_tilt_deg = 0;        // base tilt from its target, while balancing
   bool recovered = false;         // see RecoveryCriteria (true with no pushes if it stands)
   double recovery_time = -1;      // s after the last push's end, or -1
-  double max_foot_slip = 0;       // m, horizontal displacement of a contact frame since balancing began
+  double max_foot_slip = 0;       // m, horizontal displacement of a planted contact frame since
+                                  // balancing began or since it was last put down
   double max_foot_lift = 0;       // m, rise of a contact frame since balancing began (feet
                                   // on the ground only: a foot a schedule lifts is not counted)
   double max_lifted_rise = 0;     // m, the highest rise of a foot a schedule lifted
@@ -100,7 +101,8 @@ class MetricsTracker {
   double last_push_end_ = 0;
   double last_unrecovered_time_ = -1;  // latest tick after the pushes that was not recovered
   bool started_ = false;
-  std::vector<Eigen::Vector3d> contact_start_;
+  std::vector<Eigen::Vector3d> contact_start_;  // where each planted foot was put down
+  std::vector<bool> was_planted_;
   double compute_sum_ = 0;
   int balance_ticks_ = 0;
 };

@@ -72,6 +72,7 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
   for (size_t k = 0; k < options_.pushes.size(); ++k) {
     RequireWholeSteps(options_.pushes[k].duration, dt, fmt::format("push {}", k + 1));
   }
+  RequireStepLongPhases(options_.one_foot, dt);
   options_.one_foot = scheduler_.schedule();  // its start resolved
   if (!options_.one_foot.foot.empty() && options_.one_foot.start >= options_.duration) {
     throw std::invalid_argument(fmt::format(
