@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -174,6 +175,20 @@ TEST(RobotConfig, EveryBadEditIsRefusedNamingTheKey) {
       {"neither_site_nor_body", "site: l_sole,", "", {"contacts[0]", "expected a site or a body"}},
       {"unknown_contact_body", "site: l_sole,", "body: l_toe,", {"contacts[0].body", "l_toe"}},
       {"contact_body_is_base", "site: l_sole,", "body: torso,", {"contacts[0].body", "not on a limb"}},
+      // names that reach JSON, CSV and terminals: UTF-8 text, control characters escaped
+      {"name_not_utf8", "name: dodo", "name: d\xFFo", {"name", "'d\\xFFo'", "0xFF, which is not UTF-8"}},
+      {"name_overlong_utf8", "name: dodo", "name: d\xC0\xAFo", {"name", "not UTF-8"}},
+      {"name_surrogate", "name: dodo", "name: d\xED\xA0\x80o", {"name", "not UTF-8"}},
+      {"contact_not_utf8", "{name: left,", "{name: \"l\xE9" "ft\",", {"contacts[0].name", "not UTF-8"}},
+      {"name_control_and_nul", "name: dodo", "name: \"do\\u0007do\\u0000x\"",
+       {"name", "'do\\x07do\\x00x' holds control character 7"}},
+      {"site_with_nul", "site: l_sole,", "site: \"l_sole\\u0000junk\",",
+       {"contacts[0].site", "'l_sole\\x00junk' holds control character 0"}},
+      {"unicode_name", "name: dodo", "name: \"dodo \xC3\xBC\xF0\x9F\xA6\xA4\"", {}},  // accepted
+      // a value out of range with the digits that put it there
+      {"margin_just_above_one", "sole_margin: 0.95", "sole_margin: 1.0000001",
+       {"presets.qp.sole_margin", "got 1.0000001"}},
+      {"tiny_negative_settle", "kp: 50", "kp: -1e-300", {"settle.kp", "got -1e-300"}},
   };
   for (const BadEdit& e : edits) {
     SCOPED_TRACE(e.name);
@@ -197,6 +212,49 @@ TEST(RobotConfig, EmptyAndNonMappingFiles) {
                                        "model: x.xml\nkeyframe: k\nbase: b\ncontacts:\n"
                                        "  - {name: l, site: s, [x]: 1}\n"),
                 {"contacts[0]", "plain name"});
+}
+
+// One YAML document: a second after '---' or after '...' is refused, naming its line;
+// comments after '...' and directives before the first '---' are part of the one.
+TEST(RobotConfig, OneYamlDocument) {
+  const std::string dodo = testing::ReadTextFile(DodoVariant("one_document", "", ""));
+  const int lines = static_cast<int>(std::count(dodo.begin(), dodo.end(), '\n'));
+  const std::string after = "line " + std::to_string(lines + 2);
+  ExpectRefused(testing::WriteTempFile("end_then_doc.yaml", dodo + "...\nname: second\n"),
+                {"end_then_doc.yaml", after, "after the end of the YAML document"});
+  ExpectRefused(testing::WriteTempFile("end_then_garbage.yaml", dodo + "...\ngarbage: [\n"),
+                {after, "after the end"});
+  ExpectRefused(testing::WriteTempFile("end_with_text.yaml", dodo + "... x\n"),
+                {"line " + std::to_string(lines + 1), "after the end"});
+  ExpectRefused(testing::WriteTempFile("end_then_start.yaml", dodo + "...\n---\nname: x\n"),
+                {after, "a second YAML document"});
+  ExpectRefused(testing::WriteTempFile("two_starts.yaml", "---\n---\n" + dodo), {"line 2", "a second YAML document"});
+  ExpectRefused(testing::WriteTempFile("inline_then_start.yaml", "--- {name: x}\n---\n" + dodo),
+                {"line 2", "a second YAML document"});
+  EXPECT_NO_THROW(LoadRobotConfig(testing::WriteTempFile("end_comments.yaml", dodo + "...\n# done\n\n")));
+  EXPECT_NO_THROW(LoadRobotConfig(testing::WriteTempFile("directive.yaml", "%YAML 1.2\n---\n" + dodo)));
+  EXPECT_NO_THROW(LoadRobotConfig(
+      testing::WriteTempFile("directives.yaml", "# a comment\n%YAML 1.2\n%TAG !p! tag:poise,2024:\n---\n" + dodo + "...\n")));
+}
+
+// `actuators: []` is no way to say all of them.
+TEST(RobotConfig, AnEmptyActuatorListIsRefused) {
+  std::string text = testing::ReadTextFile(DodoVariant("actuators_all", "", ""));
+  const size_t from = text.find("actuators: [");
+  const size_t to = text.find(']', from);
+  ASSERT_NE(to, std::string::npos);
+  text.replace(from, to + 1 - from, "actuators: []");
+  ExpectRefused(testing::WriteTempFile("actuators_empty.yaml", text),
+                {"actuators_empty.yaml", "actuators: an empty list", "leave the key out"});
+}
+
+// Without a name the file's stem names the robot: a stem that may not be a name is refused.
+TEST(RobotConfig, AStemThatIsNoNameIsRefused) {
+  std::string text = testing::ReadTextFile(DodoVariant("stem", "", ""));
+  text.replace(text.find("name: dodo\n"), 11, "");
+  EXPECT_EQ(LoadRobotConfig(testing::WriteTempFile("stem_ok.yaml", text)).name, "stem_ok");
+  ExpectRefused(testing::WriteTempFile("st,em.yaml", text), {"name: not given", "'st,em'", "a comma"});
+  ExpectRefused(testing::WriteTempFile("st\xFF" "em.yaml", text), {"name: not given", "'st\\xFF" "em'", "not UTF-8"});
 }
 
 TEST(RobotConfig, PositionServosAreRefused) {

@@ -71,6 +71,12 @@ class Fixtures {
     Write("comma_contact.yaml", Edit(base_, "name: left", "name: \"le,ft\""));
     Write("log_com_error.png", "t\n");
     Write("drag_twice.txt", "wait 1\ndrag body=torso dx=0.1 dx=5 dy=0 frames=5\n");
+    // names that are no UTF-8 text; one YAML document; a value just out of range
+    Write("bad_utf8.yaml", Edit(base_, "name: dodo", "name: d\xFFo"));
+    Write("doc_end.yaml", base_ + "...\nname: second\n");
+    Write("yaml_directive.yaml", "%YAML 1.2\n---\n" + base_);
+    Write("margin_1p.yaml", Edit(base_, "sole_margin: 0.95", "sole_margin: 1.0000001"));
+    Model("utf8_body", Edit(xml, "<body name=\"l_foot\"", "<body name=\"l_fo\xFF" "ot\""));
   }
   ~Fixtures() {
     std::error_code ec;
@@ -253,6 +259,15 @@ const std::vector<Case>& Cases() {
       {"record -r {R} -t 0.2 --fps 5 -o {T}/clip.png", 2, "name it NAME.mp4"},
       {"fault-matrix -r {R} --one-foot left", 2, "--one-foot"},
       {"run -q -t 0.3 -r {T}/comma_contact.yaml", 2, "holds a comma"},
+      {"run -q -t 0.2 -r {T}/bad_utf8.yaml --summary {T}/bad_utf8.json", 2,
+       "name: 'd\\xFFo' holds the byte 0xFF, which is not UTF-8"},
+      {"robot check {T}/bad_utf8.yaml", 2, "which is not UTF-8"},
+      {"run -q -t 0.3 -r {T}/utf8_body.yaml --push force,dir=x,mag=1,start=0.1,dur=0.1,body=l_fo\xFF"
+       "ot --summary {T}/utf8_body.json", 0, ""},
+      {"run -q -t 0.2 -r {T}/doc_end.yaml", 2, "after the end of the YAML document"},
+      {"run -q -t 0.2 -r {T}/yaml_directive.yaml --summary /dev/null", 0, ""},
+      {"run -q -t 0.2 -r {T}/margin_1p.yaml", 2, "sole_margin: must be in (0, 1], got 1.0000001"},
+      {"run -q -r {R} -t 1 --fault torque-scale=1e-300", 2, "torque-scale = 1e-300: must be in [0.01, 10]"},
       {"run -q -r {R} -t 0x10", 2, "'0x10' is not a decimal number"},
       {"run -q -r {R} -t 0.3 --log-every 5", 2, "give --log FILE"},
       {"push-limit -r {R} -T 0.0015", 2, "not a whole number of physics steps"},

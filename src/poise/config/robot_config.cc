@@ -29,6 +29,86 @@ constexpr double kSmallestSole = 0.005;
 // Longest settle phase, s: the joint PD holds the keyframe for a moment, not for hours.
 constexpr double kLongestSettle = 60.0;
 
+// The length of the UTF-8 sequence at s[i], or 0 when the bytes there are none (overlong
+// forms, surrogates and code points past U+10FFFF included: JSON writers refuse them).
+size_t Utf8SequenceAt(const std::string& s, size_t i) {
+  const auto byte = [&s](size_t k) { return k < s.size() ? static_cast<unsigned char>(s[k]) : 0u; };
+  const unsigned c = byte(i);
+  if (c < 0x80) return 1;
+  size_t n = 0;
+  unsigned lo = 0x80, hi = 0xBF;  // the second byte's range
+  if (c >= 0xC2 && c <= 0xDF) {
+    n = 2;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3;
+    if (c == 0xE0) lo = 0xA0;
+    if (c == 0xED) hi = 0x9F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4;
+    if (c == 0xF0) lo = 0x90;
+    if (c == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  for (size_t k = 1; k < n; ++k) {
+    const unsigned b = byte(i + k);
+    if (b < (k == 1 ? lo : 0x80u) || b > (k == 1 ? hi : 0xBFu)) return 0;
+  }
+  return n;
+}
+
+bool IsControl(unsigned char c) { return c < 0x20 || c == 0x7f; }
+
+std::string Hex(unsigned char c) {
+  static const char* kDigits = "0123456789ABCDEF";
+  return std::string("\\x") + kDigits[c >> 4] + kDigits[c & 15];
+}
+
+// A string of the file as a message shows it, in quotes: control characters and bytes that
+// are not UTF-8 as \xNN (a NUL would end the message, an escape sequence drive the terminal).
+std::string Quoted(const std::string& s) {
+  std::string out = "'";
+  for (size_t i = 0; i < s.size();) {
+    const size_t n = Utf8SequenceAt(s, i);
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (n == 0 || (n == 1 && IsControl(c))) {
+      out += Hex(c);
+      ++i;
+    } else {
+      out.append(s, i, n);
+      i += n;
+    }
+  }
+  return out + "'";
+}
+
+// Why s is no text a config may hold: its first control character or byte that is not
+// UTF-8; empty when it is text.
+std::string TextProblem(const std::string& s) {
+  for (size_t i = 0; i < s.size();) {
+    const size_t n = Utf8SequenceAt(s, i);
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (n == 0) return "the byte 0x" + Hex(c).substr(2) + ", which is not UTF-8";
+    if (n == 1 && IsControl(c)) return "control character " + std::to_string(c);
+    i += n;
+  }
+  return "";
+}
+
+// Why s may not be a label (a name in logs and tables: CSV columns, JSON, terminals); empty
+// when it may.
+std::string LabelProblem(const std::string& s) {
+  const std::string text = TextProblem(s);
+  if (!text.empty()) return text;
+  if (s.find(',') != std::string::npos) return "a comma";
+  if (s.find('"') != std::string::npos) return "a quote";
+  return "";
+}
+
+constexpr const char* kLabelRule =
+    "a name goes into logs and tables, and may not hold commas, quotes, control characters "
+    "or bytes that are not UTF-8";
+
 // Error helper: "<file>: <key>: <what>".
 class Reader {
  public:
@@ -46,13 +126,15 @@ class Reader {
       if (!kv.first.IsScalar()) Fail(where.empty() ? "(top level)" : where, "a key is not a plain name");
       const std::string key = kv.first.as<std::string>();
       // YAML forbids repeated keys, but the parser keeps the first silently
+      // a key of the file, as a message shows it
+      const std::string shown = TextProblem(key).empty() ? key : Quoted(key);
       if (!seen.insert(key).second) {
-        Fail(where.empty() ? key : where + "." + key, "duplicate key");
+        Fail(where.empty() ? shown : where + "." + shown, "duplicate key");
       }
       if (!allowed.count(key)) {
         std::ostringstream known;
         for (const std::string& a : allowed) known << (known.tellp() > 0 ? ", " : "") << a;
-        Fail(where.empty() ? key : where + "." + key,
+        Fail(where.empty() ? shown : where + "." + shown,
              "unknown key (allowed: " + known.str() + ")");
       }
     }
@@ -63,25 +145,25 @@ class Reader {
     // every string of a config names something (a file, a body, a preset)
     const std::string s = node.as<std::string>();
     if (s.empty()) Fail(key, "an empty name names nothing");
+    // text: a NUL would cut the name short for MuJoCo, other bytes break JSON outputs
+    const std::string problem = TextProblem(s);
+    if (!problem.empty()) {
+      Fail(key, Quoted(s) + " holds " + problem +
+                    ": names and paths in a robot config are UTF-8 text without control "
+                    "characters");
+    }
     return s;
   }
 
   // A name that goes into logs and tables (CSV column names, JSON, terminals): no comma,
-  // quote or control character.
+  // quote, control character or byte that is not UTF-8.
   std::string Label(const YAML::Node& node, const std::string& key) const {
-    const std::string s = String(node, key);
-    for (const char c : s) {
-      const auto u = static_cast<unsigned char>(c);
-      if (u < 0x20 || u == 0x7f || c == ',' || c == '"') {
-        const std::string what = c == ',' ? "a comma"
-                                 : c == '"' ? "a quote"
-                                            : "control character " + std::to_string(u);
-        Fail(key, "'" + s + "' holds " + what +
-                      ": a name goes into logs and tables, and may not hold commas, quotes or "
-                      "control characters");
-      }
+    if (node && node.IsScalar() && !node.as<std::string>().empty()) {
+      const std::string s = node.as<std::string>();
+      const std::string problem = LabelProblem(s);
+      if (!problem.empty()) Fail(key, Quoted(s) + " holds " + problem + ": " + kLabelRule);
     }
-    return s;
+    return String(node, key);
   }
 
   double Number(const YAML::Node& node, const std::string& key) const {
@@ -90,7 +172,7 @@ class Reader {
     try {
       v = node.as<double>();
     } catch (const YAML::Exception&) {
-      Fail(key, "expected a number, got '" + node.as<std::string>() + "'");
+      Fail(key, "expected a number, got " + Quoted(node.as<std::string>()));
     }
     if (!std::isfinite(v)) Fail(key, "must be finite");
     if (std::abs(v) > kLargest) Fail(key, "out of range (|value| > 1e9): " + node.as<std::string>());
@@ -102,18 +184,18 @@ class Reader {
     const std::string v = node.as<std::string>();
     if (v == "true") return true;
     if (v == "false") return false;
-    Fail(key, "expected true or false, got '" + v + "'");
+    Fail(key, "expected true or false, got " + Quoted(v));
   }
 
   double NonNegative(const YAML::Node& node, const std::string& key) const {
     const double v = Number(node, key);
-    if (v < 0) Fail(key, "must be >= 0, got " + std::to_string(v));
+    if (v < 0) Fail(key, "must be >= 0, got " + control::ExactNumber(v));
     return v;
   }
 
   double Positive(const YAML::Node& node, const std::string& key) const {
     const double v = Number(node, key);
-    if (v <= 0) Fail(key, "must be > 0, got " + std::to_string(v));
+    if (v <= 0) Fail(key, "must be > 0, got " + control::ExactNumber(v));
     return v;
   }
 
@@ -128,13 +210,13 @@ std::string ExpandEnv(const Reader& r, const std::string& key, const std::string
   for (size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '$' && i + 1 < s.size() && s[i + 1] == '{') {
       const size_t end = s.find('}', i);
-      if (end == std::string::npos) r.Fail(key, "unterminated ${ in '" + s + "'");
+      if (end == std::string::npos) r.Fail(key, "unterminated ${ in " + Quoted(s));
       std::string var = s.substr(i + 2, end - i - 2);
       const size_t dash = var.find(":-");
       const bool has_default = dash != std::string::npos;
       const std::string fallback = has_default ? var.substr(dash + 2) : "";
       if (has_default) var = var.substr(0, dash);
-      if (var.empty()) r.Fail(key, "empty variable name in '" + s + "'");
+      if (var.empty()) r.Fail(key, "empty variable name in " + Quoted(s));
       const char* value = std::getenv(var.c_str());
       if (value && *value) {
         out += value;
@@ -166,7 +248,7 @@ std::optional<Eigen::VectorXd> ParseField(const Reader& r, const control::Preset
       const std::string name = r.String(node, key);
       const auto it = std::find(f.choices.begin(), f.choices.end(), name);
       if (it == f.choices.end()) {
-        r.Fail(key, "expected " + control::DescribeRange(f) + ", got '" + name + "'");
+        r.Fail(key, "expected " + control::DescribeRange(f) + ", got " + Quoted(name));
       }
       v(0) = static_cast<double>(it - f.choices.begin());
       break;
@@ -192,9 +274,7 @@ std::optional<Eigen::VectorXd> ParseField(const Reader& r, const control::Preset
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (control::ValueInRange(f, v(i))) continue;
     const std::string entry = v.size() > 1 ? key + "[" + std::to_string(i) + "]" : key;
-    std::ostringstream got;
-    got << v(i);
-    r.Fail(entry, "must be " + control::DescribeRange(f) + ", got " + got.str() +
+    r.Fail(entry, "must be " + control::DescribeRange(f) + ", got " + control::ExactNumber(v(i)) +
                       (f.optional ? " (off turns it off)" : ""));
   }
   return v;
@@ -252,19 +332,43 @@ namespace {
 RobotConfig ParseRoot(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
-    // one document: a '---' line after content starts a second, which Load would drop
-    // (yaml-cpp's LoadAll is not used: on some inputs it never ends)
+    // one document: a '---' line after content starts a second, and anything but comments
+    // after a '...' line ends the first; Load would drop both (yaml-cpp's LoadAll is not
+    // used: on some inputs it never ends). Directives (%YAML, %TAG) before the first '---'
+    // belong to the first document.
     std::istringstream lines(text);
-    bool content = false;
+    bool content = false, started = false;
+    int ended = 0;  // the line of the '...' that ended the document, if any
+    int number = 0;
+    const auto marker = [](const std::string& line, const char* three) {
+      return line.rfind(three, 0) == 0 &&
+             (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+    };
     for (std::string line; std::getline(lines, line);) {
-      const bool start = line.rfind("---", 0) == 0 &&
-                         (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
-      if (start && content) {
-        throw ConfigError(path + ": a second YAML document ('---' after content): a robot "
-                                 "config is one");
+      ++number;
+      const bool start = marker(line, "---");
+      const bool end = marker(line, "...");
+      // a marker's line may go on with content ("--- {name: x}"), or a comment
+      const size_t first = line.find_first_not_of(" \t\r", start || end ? 3 : 0);
+      const bool comment = first == std::string::npos || line[first] == '#';
+      if (start && (content || ended || started)) {
+        throw ConfigError(path + ": line " + std::to_string(number) +
+                          ": a second YAML document ('---' after content or another '---'): a robot "
+                          "config is one");
       }
-      const size_t first = line.find_first_not_of(" \t\r");
-      if (!start && first != std::string::npos && line[first] != '#') content = true;
+      if ((ended || end) && !comment) {
+        throw ConfigError(path + ": line " + std::to_string(number) +
+                          ": content after the end of the YAML document ('...' on line " +
+                          std::to_string(ended ? ended : number) + "): a robot config is one document");
+      }
+      if (end) {
+        ended = number;
+      } else if (start) {
+        started = true;
+        content = content || !comment;
+      } else if (!comment && !(line[0] == '%' && !started && !content)) {
+        content = true;
+      }
     }
     root = YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
@@ -284,7 +388,18 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
 
   RobotConfig c;
   c.config_path = path;
-  c.name = root["name"] ? r.Label(root["name"], "name") : fs::path(path).stem().string();
+  if (root["name"]) {
+    c.name = r.Label(root["name"], "name");
+  } else {
+    // the file's stem, which must make a label too
+    c.name = fs::path(path).stem().string();
+    const std::string problem = LabelProblem(c.name);
+    if (!problem.empty() || c.name.empty()) {
+      r.Fail("name", "not given, and the file name's stem " + Quoted(c.name) + " holds " +
+                         (problem.empty() ? "nothing" : problem) + ": " + kLabelRule +
+                         "; give name:");
+    }
+  }
   // the model path is relative to the config file unless absolute
   const std::string model = ExpandEnv(r, "model", r.String(root["model"], "model"));
   const fs::path model_path = fs::path(model).is_absolute()
@@ -296,6 +411,10 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
 
   if (const YAML::Node acts = root["actuators"]) {
     if (!acts.IsSequence()) r.Fail("actuators", "expected a list of actuator names");
+    // an empty list is no way to say all of them
+    if (acts.size() == 0) {
+      r.Fail("actuators", "an empty list; leave the key out for all of the model's actuators");
+    }
     for (size_t i = 0; i < acts.size(); ++i) {
       c.actuators.push_back(r.String(acts[i], "actuators[" + std::to_string(i) + "]"));
     }

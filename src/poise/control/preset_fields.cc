@@ -1,6 +1,7 @@
 #include "poise/control/preset_fields.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -285,6 +286,20 @@ std::string Number(double x) {
 
 }  // namespace
 
+std::string ExactNumber(double x) {
+  // the fewest significant digits that round-trip (17 always do)
+  for (int digits = 1; digits < 17; ++digits) {
+    std::ostringstream s;
+    s.precision(digits);
+    s << x;
+    if (std::strtod(s.str().c_str(), nullptr) == x) return s.str();
+  }
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
 int PresetField::size() const {
   switch (type) {
     case FieldType::kVector3:
@@ -365,7 +380,7 @@ std::string CheckFieldValue(const PresetField& f, const Eigen::VectorXd& v) {
     const bool ok = ValueInRange(f, x);
     if (!ok) {
       const std::string entry = f.size() > 1 ? "[" + std::to_string(i) + "]" : "";
-      return entry + " = " + Number(x) + " must be " + DescribeRange(f);
+      return entry + " = " + ExactNumber(x) + " must be " + DescribeRange(f);
     }
   }
   return "";

@@ -78,6 +78,9 @@ bool ValueInRange(const PresetField& f, double x);
 std::string CheckFieldValue(const PresetField& f, const Eigen::VectorXd& v);
 // The value as a config would write it: "40", "[100 100 3000]", "true", "sole-qp", "off".
 std::string FormatFieldValue(const PresetField& f, const std::optional<Eigen::VectorXd>& v);
+// The shortest decimal that reads back as x ("1.0000001", not the "1" of six digits): the
+// value a message about a range shows.
+std::string ExactNumber(double x);
 // "finite, >= 0", "> 0", "in (0, 1]", "true or false", "one of pinv, report-qp, sole-qp".
 std::string DescribeRange(const PresetField& f);
 

@@ -162,7 +162,8 @@ std::string ToJson(const RunSummary& s) {
                 {"max_tilt_deg", s.fall_criteria.max_tilt_deg}}},
       {"recovery", {{"com_error_m", s.recovery_criteria.com_error},
                     {"tilt_deg", s.recovery_criteria.tilt_deg}}}};
-  return j.dump(2);
+  // a name that is not UTF-8 (a model's body) is written with U+FFFD, not thrown at
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 std::string ToText(const RunSummary& s) {

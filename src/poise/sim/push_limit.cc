@@ -238,7 +238,8 @@ std::string ToJson(const PushLimitResult& r) {
                    {"sustained_hold_s", c.sustained_hold},
                    {"scan_step_of_bound", r.options.step_fraction},
                    {"resolution_of_bound", r.options.resolution_fraction}};
-  return j.dump(2);
+  // a name that is not UTF-8 (a model's body) is written with U+FFFD, not thrown at
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 std::string ToText(const PushLimitResult& r) {

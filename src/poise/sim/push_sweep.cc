@@ -105,7 +105,8 @@ std::string SweepJson(const std::vector<PushLimitResult>& results, const SweepSt
   for (const PushLimitResult& r : results) {
     j["results"].push_back(nlohmann::ordered_json::parse(ToJson(r)));
   }
-  return j.dump(2);
+  // a name that is not UTF-8 (a model's body) is written with U+FFFD, not thrown at
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 }  // namespace poise::sim
