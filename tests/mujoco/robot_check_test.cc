@@ -202,6 +202,66 @@ TEST(RobotCheck, SharedRobotsWithCoupledJointsOrLineFeetAreRefused) {
   EXPECT_TRUE(HasProblem(cassie, CheckItem::kLegConstraints, "equality constraints")) << Problems(cassie);
 }
 
+// What the simulation would leave out that poise balances with: refused by check and init,
+// naming the flag; flags that change nothing poise relies on are accepted.
+TEST(RobotCheck, DisabledContactConstraintGravityOrActuationIsRefused) {
+  for (const std::string flag : {"contact", "constraint", "gravity", "actuation", "clampctrl"}) {
+    SCOPED_TRACE(flag);
+    const config::RobotConfig c = DodoWithModel(
+        "disabled_" + flag, "<size njmax", "<option><flag " + flag + "=\"disable\"/></option>\n  <size njmax");
+    const std::string needle = "<flag " + flag + "=\"disable\"/>";
+    try {
+      CheckRobot(c);
+      ADD_FAILURE() << "accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+    try {
+      InitialConfig(c.model_path, c.model_path);
+      ADD_FAILURE() << "init accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(CheckRobot(DodoWithModel("frictionloss_disabled", "<size njmax",
+                                           "<option><flag frictionloss=\"disable\"/></option>\n  <size njmax")));
+}
+
+// poise stands the keyframe on z = 0: a floor plane elsewhere, tilted or facing down is
+// refused by name; a floor that is no plane is no floor.
+TEST(RobotCheck, AFloorThatIsNotALevelPlaneAtZeroFacingUpIsRefused) {
+  const std::string floor = "<geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" pos=\"0 0 0\"";
+  const struct {
+    const char* name;
+    const char* placement;
+    const char* needle;
+  } cases[] = {
+      {"floor_lowered", "pos=\"0 0 -1\"", "floor plane 'floor' lies at z = -1 m"},
+      {"floor_raised", "pos=\"0 0 0.3\"", "floor plane 'floor' lies at z = 0.3 m"},
+      {"floor_upside", "pos=\"0 0 0\" euler=\"3.14159 0 0\"", "floor plane 'floor' faces down"},
+      {"floor_tilted", "pos=\"0 0 0\" euler=\"0 0.3 0\"", "floor plane 'floor' is tilted 17.18"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const config::RobotConfig config = DodoWithModel(
+        c.name, floor, "<geom name=\"floor\" type=\"plane\" size=\"0 0 0.05\" " + std::string(c.placement));
+    try {
+      CheckRobot(config);
+      ADD_FAILURE() << "accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(c.needle), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(InitialConfig(config.model_path, config.model_path), std::runtime_error);
+  }
+  try {
+    CheckRobot(DodoWithModel("floor_box", floor,
+                             "<geom name=\"floor\" type=\"box\" size=\"3 3 0.01\" pos=\"0 0 -0.01\""));
+    ADD_FAILURE() << "a box floor was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no floor: no plane"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RobotInit, AModelWithoutAFreeJointIsRefused) {
   const std::string xml = testing::WriteTempFile(
       "fixed.xml", "<mujoco><worldbody><body><joint/><geom size=\"0.1\"/></body></worldbody></mujoco>");

@@ -76,6 +76,10 @@ class Fixtures {
     Write("doc_end.yaml", base_ + "...\nname: second\n");
     Write("yaml_directive.yaml", "%YAML 1.2\n---\n" + base_);
     Write("margin_1p.yaml", Edit(base_, "sole_margin: 0.95", "sole_margin: 1.0000001"));
+    // models: contact off, the floor 1 m down, a motor on the free joint, a body whose name
+    // is not UTF-8 (a push on it reaches the summary's JSON)
+    Model("contact_off", Edit(xml, "<size njmax", "<option><flag contact=\"disable\"/></option>\n  <size njmax"));
+    Model("floor_low", Edit(xml, "size=\"0 0 0.05\" pos=\"0 0 0\"", "size=\"0 0 0.05\" pos=\"0 0 -1\""));
     Model("utf8_body", Edit(xml, "<body name=\"l_foot\"", "<body name=\"l_fo\xFF" "ot\""));
   }
   ~Fixtures() {
@@ -268,6 +272,11 @@ const std::vector<Case>& Cases() {
       {"run -q -t 0.2 -r {T}/yaml_directive.yaml --summary /dev/null", 0, ""},
       {"run -q -t 0.2 -r {T}/margin_1p.yaml", 2, "sole_margin: must be in (0, 1], got 1.0000001"},
       {"run -q -r {R} -t 1 --fault torque-scale=1e-300", 2, "torque-scale = 1e-300: must be in [0.01, 10]"},
+      {"run -q -t 0.2 -r {T}/contact_off.yaml", 2, "<flag contact=\"disable\"/>"},
+      {"robot check {T}/contact_off.yaml", 2, "<flag contact=\"disable\"/>"},
+      {"robot init {T}/contact_off.xml", 2, "<flag contact=\"disable\"/>"},
+      {"run -q -t 0.2 -r {T}/floor_low.yaml", 2, "floor plane 'floor' lies at z = -1 m"},
+      {"robot check {T}/floor_low.yaml", 2, "floor plane 'floor' lies at z = -1 m"},
       {"run -q -r {R} -t 0x10", 2, "'0x10' is not a decimal number"},
       {"run -q -r {R} -t 0.3 --log-every 5", 2, "give --log FILE"},
       {"push-limit -r {R} -T 0.0015", 2, "not a whole number of physics steps"},

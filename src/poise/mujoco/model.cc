@@ -1,5 +1,6 @@
 #include "poise/mujoco/model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -80,6 +81,71 @@ bool IsUserData(const std::string& array) {
           array.compare(array.size() - suffix.size(), suffix.size(), suffix) == 0);
 }
 
+std::string GeomName(const mjModel* m, int g) {
+  const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+  return name && *name ? "'" + std::string(name) + "'" : "#" + std::to_string(g);
+}
+
+// Whether geoms a and b can collide: their contype/conaffinity bits or an explicit pair.
+bool CanCollide(const mjModel* m, int a, int b) {
+  if ((m->geom_contype[a] & m->geom_conaffinity[b]) || (m->geom_contype[b] & m->geom_conaffinity[a])) {
+    return true;
+  }
+  for (int k = 0; k < m->npair; ++k) {
+    if ((m->pair_geom1[k] == a && m->pair_geom2[k] == b) ||
+        (m->pair_geom1[k] == b && m->pair_geom2[k] == a)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool FixedToWorld(const mjModel* m, int g) { return m->body_weldid[m->geom_bodyid[g]] == 0; }
+
+// Largest height of a floor plane from z = 0, m, and tilt of its normal from +z, rad: what
+// MJCF's decimal numbers and a quaternion's rounding leave of an exact placement.
+constexpr double kFloorHeightTolerance = 1e-6;
+constexpr double kFloorTiltTolerance = 1e-6;
+
+// Throws unless every plane fixed to the world that a moving geom can touch lies at z = 0
+// facing up: poise stands the keyframe on z = 0 and measures heights from it, and a plane
+// is a half-space (one facing down holds everything above it).
+void CheckFloorPlanes(const mjModel* m, const std::string& path) {
+  std::vector<int> planes;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_type[g] != mjGEOM_PLANE || !FixedToWorld(m, g)) continue;
+    for (int o = 0; o < m->ngeom; ++o) {
+      if (!FixedToWorld(m, o) && CanCollide(m, g, o)) {
+        planes.push_back(g);
+        break;
+      }
+    }
+  }
+  if (planes.empty()) return;
+  // geoms fixed to the world are where the model puts them at any qpos
+  DataPtr data = MakeData(m);
+  mj_kinematics(m, data.get());
+  for (const int g : planes) {
+    const mjtNum z = data->geom_xpos[3 * g + 2];
+    const mjtNum normal_z = data->geom_xmat[9 * g + 8];  // the plane's z axis, in W
+    std::ostringstream what;
+    if (normal_z < 0) {
+      what << "faces down (its normal is -z, so it holds everything above it)";
+    } else if (std::acos(std::min<mjtNum>(normal_z, 1)) > kFloorTiltTolerance) {
+      what << "is tilted " << std::acos(std::min<mjtNum>(normal_z, 1)) * 180 / M_PI
+           << " deg from level";
+    } else if (std::abs(z) > kFloorHeightTolerance) {
+      what << "lies at z = " << z << " m";
+    } else {
+      continue;
+    }
+    throw std::runtime_error("model file '" + path + "': floor plane " + GeomName(m, g) + " " +
+                             what.str() +
+                             ": poise stands the robot on a level floor at z = 0 facing up "
+                             "(a tilted floor is the floor-tilt fault)");
+  }
+}
+
 }  // namespace
 
 void CheckModelFinite(const mjModel* m, const std::string& path) {
@@ -134,6 +200,28 @@ void CheckModelForControl(const mjModel* m, const std::string& path) {
     throw std::runtime_error(msg.str());
   }
   if (m->nu == 0) throw std::runtime_error("model file '" + path + "': the model has no actuators");
+  // what the simulation leaves out: poise balances against gravity, on contact forces, with
+  // the motors' torques up to their control range
+  static const struct {
+    int flag;
+    const char* name;
+    const char* why;
+  } kNeeded[] = {
+      {mjDSBL_CONTACT, "contact", "the feet would pass through the floor"},
+      {mjDSBL_CONSTRAINT, "constraint", "no constraint force (contact included) holds the feet"},
+      {mjDSBL_GRAVITY, "gravity", "the robot would weigh nothing, while poise balances its weight"},
+      {mjDSBL_ACTUATION, "actuation", "the motors would apply no torque"},
+      {mjDSBL_CLAMPCTRL, "clampctrl",
+       "the motors' controls would not be clamped to ctrlrange, the torque limits poise plans "
+       "with"},
+  };
+  for (const auto& n : kNeeded) {
+    if (m->opt.disableflags & n.flag) {
+      throw std::runtime_error("model file '" + path + "': <flag " + n.name +
+                               "=\"disable\"/> in <option>: " + n.why);
+    }
+  }
+  CheckFloorPlanes(m, path);
   // what no physical joint or body has: negative damping feeds energy in, and so on
   const auto negative = [&](const mjtNum* values, int n, const char* array, mjtObj type,
                             const int* object_of_row) {
@@ -157,28 +245,21 @@ void CheckModelForControl(const mjModel* m, const std::string& path) {
 }
 
 bool HasFloorFor(const mjModel* m, const std::vector<bool>& foot_body) {
-  const auto on_foot = [&](int geom) { return foot_body[m->geom_bodyid[geom]]; };
-  const auto fixed = [&](int geom) { return m->body_weldid[m->geom_bodyid[geom]] == 0; };
-  for (int f = 0; f < m->ngeom; ++f) {
-    if (!on_foot(f)) continue;
-    for (int w = 0; w < m->ngeom; ++w) {
-      if (fixed(w) && ((m->geom_contype[f] & m->geom_conaffinity[w]) ||
-                       (m->geom_contype[w] & m->geom_conaffinity[f]))) {
-        return true;
-      }
+  // a plane: other geoms (a box, a height field) are where the keyframe's placement on
+  // z = 0 and the heights poise measures do not know the floor to be
+  for (int w = 0; w < m->ngeom; ++w) {
+    if (m->geom_type[w] != mjGEOM_PLANE || !FixedToWorld(m, w)) continue;
+    for (int f = 0; f < m->ngeom; ++f) {
+      if (foot_body[m->geom_bodyid[f]] && CanCollide(m, f, w)) return true;
     }
-  }
-  for (int k = 0; k < m->npair; ++k) {
-    const int a = m->pair_geom1[k], b = m->pair_geom2[k];
-    if ((on_foot(a) && fixed(b)) || (on_foot(b) && fixed(a))) return true;
   }
   return false;
 }
 
 std::string NoFloorMessage(const std::string& path) {
   return "model file '" + path +
-         "': no floor: no geom fixed to the world collides with the feet (add a plane, or "
-         "check the contype/conaffinity bits)";
+         "': no floor: no plane fixed to the world collides with the feet (add a plane at "
+         "z = 0 facing up, or check the contype/conaffinity bits)";
 }
 
 DataPtr MakeData(const mjModel* m) {

@@ -36,13 +36,16 @@ inline constexpr double kMinTimestep = 1e-5;
 
 // What every model must be for poise to run a controller on it, whatever the config:
 // every real number finite (CheckModelFinite), a timestep in [kMinTimestep, kMaxTimestep]
-// (0 never advances, a negative one runs backwards), gravity along -z, actuators, and no
-// negative damping, armature, dry friction, stiffness or mass. Throws
+// (0 never advances, a negative one runs backwards), gravity along -z, actuators, no
+// negative damping, armature, dry friction, stiffness or mass, none of contact, constraint,
+// gravity, actuation or control clamping disabled (<flag>), and every plane fixed to the
+// world that a moving geom can touch level at z = 0 and facing up. Throws
 // std::runtime_error naming the file and what is wrong.
 void CheckModelForControl(const mjModel* m, const std::string& path);
 
-// Whether some geom fixed to the world can touch a collision geom of a body marked in
-// `foot_body` (indexed by body id): by their contype/conaffinity bits or an explicit pair.
+// Whether some plane fixed to the world (the floor) can touch a collision geom of a body
+// marked in `foot_body` (indexed by body id): by their contype/conaffinity bits or an
+// explicit pair.
 bool HasFloorFor(const mjModel* m, const std::vector<bool>& foot_body);
 
 // The message for a model without a floor for its feet.
