@@ -68,7 +68,12 @@ int Init(const InitArgs& a) {
       throw std::runtime_error("'" + a.out + "' exists (use --force to overwrite)");
     }
     io::WriteTextFile(a.out, yaml);
-    fmt::print("wrote {}; check it with: poise robot check {}\n", a.out, a.out);
+    if (load_error.empty()) {
+      fmt::print("wrote {}; check it with: poise robot check {}\n", a.out, a.out);
+    } else {
+      fmt::print("wrote {}, which does not load as written: edit it, then check it with: poise "
+                 "robot check {}\n", a.out, a.out);
+    }
   }
   if (load_error.empty()) return kExitOk;
   std::fprintf(stderr, "poise: the config does not load as written, edit it: %s\n",

@@ -262,6 +262,49 @@ TEST(RobotCheck, AFloorThatIsNotALevelPlaneAtZeroFacingUpIsRefused) {
   }
 }
 
+// Motors robot init cannot give poise (on the free joint, on a tendon) are left out and
+// listed with the reason, so that the config it writes loads.
+TEST(RobotInit, MotorsPoiseCannotDriveAreLeftOutAndListed) {
+  std::string xml = testing::ReadTextFile(testing::SourcePath("models/dodo/dodo.xml"));
+  xml = Replace(xml, "ctrl=\"0 0 0 0 0 0 0 0 0 0 0 0\"", "");
+  xml = Replace(xml, "<actuator>",
+                "<tendon><fixed name=\"tk\"><joint joint=\"l_knee\" coef=\"1\"/></fixed></tendon>\n"
+                "  <actuator>\n"
+                "    <motor name=\"rootm\" joint=\"root\" gear=\"1 0 0 0 0 0\" ctrlrange=\"-1 1\"/>\n"
+                "    <motor name=\"tkm\" tendon=\"tk\" ctrlrange=\"-1 1\"/>");
+  const std::string model = testing::WriteTempFile("unusable_motors.xml", xml);
+  const std::string yaml = InitialConfig(model, model);
+  for (const char* needle : {"2 actuators left out", "rootm (drives a free or ball joint)",
+                             "tkm (drives no joint)", "actuators: [l_hip_yaw, "}) {
+    EXPECT_NE(yaml.find(needle), std::string::npos) << needle << "\n" << yaml;
+  }
+  ExpectInitLoadsAndChecks(model, "unusable_motors");
+}
+
+TEST(RobotInit, AModelWithoutAMotorPoiseCanDriveIsRefused) {
+  const std::string xml = testing::WriteTempFile("free_motor_only.xml", R"(
+<mujoco>
+  <worldbody>
+    <geom name="floor" type="plane" size="1 1 0.1"/>
+    <body name="base" pos="0 0 0.5">
+      <freejoint name="root"/>
+      <geom type="box" size="0.1 0.1 0.1" mass="1"/>
+      <body name="l" pos="0 0.1 -0.2"><joint axis="0 1 0"/><geom type="box" size="0.05 0.05 0.01" mass="0.1"/></body>
+      <body name="r" pos="0 -0.1 -0.2"><joint axis="0 1 0"/><geom type="box" size="0.05 0.05 0.01" mass="0.1"/></body>
+    </body>
+  </worldbody>
+  <actuator><motor name="rootm" joint="root" gear="1 0 0 0 0 0"/></actuator>
+</mujoco>)");
+  try {
+    InitialConfig(xml, xml);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no actuator is a torque motor on a hinge or slide joint"),
+              std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rootm (drives a free or ball joint)"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RobotInit, AModelWithoutAFreeJointIsRefused) {
   const std::string xml = testing::WriteTempFile(
       "fixed.xml", "<mujoco><worldbody><body><joint/><geom size=\"0.1\"/></body></worldbody></mujoco>");

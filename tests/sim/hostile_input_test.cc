@@ -80,7 +80,16 @@ class Fixtures {
     // is not UTF-8 (a push on it reaches the summary's JSON)
     Model("contact_off", Edit(xml, "<size njmax", "<option><flag contact=\"disable\"/></option>\n  <size njmax"));
     Model("floor_low", Edit(xml, "size=\"0 0 0.05\" pos=\"0 0 0\"", "size=\"0 0 0.05\" pos=\"0 0 -1\""));
+    Model("motor_on_free", Edit(Edit(xml, "ctrl=\"0 0 0 0 0 0 0 0 0 0 0 0\"", ""), "<actuator>",
+                                "<actuator>\n    <motor name=\"rootm\" joint=\"root\" gear=\"1 0 0 0 0 0\"/>"));
     Model("utf8_body", Edit(xml, "<body name=\"l_foot\"", "<body name=\"l_fo\xFF" "ot\""));
+    // servos only: robot init writes a config that robot check refuses, and says so
+    Write("servos_only.xml", R"(<mujoco><worldbody><geom name="floor" type="plane" size="1 1 0.1"/>
+      <body name="base" pos="0 0 0.5"><freejoint/><geom type="box" size="0.1 0.1 0.1" mass="1"/>
+        <body name="l" pos="0 0.1 -0.2"><joint name="lj" axis="0 1 0"/><geom type="box" size="0.05 0.05 0.01"/></body>
+        <body name="r" pos="0 -0.1 -0.2"><joint name="rj" axis="0 1 0"/><geom type="box" size="0.05 0.05 0.01"/></body>
+      </body></worldbody>
+      <actuator><position joint="lj" kp="10"/><position joint="rj" kp="10"/></actuator></mujoco>)");
   }
   ~Fixtures() {
     std::error_code ec;
@@ -277,6 +286,8 @@ const std::vector<Case>& Cases() {
       {"robot init {T}/contact_off.xml", 2, "<flag contact=\"disable\"/>"},
       {"run -q -t 0.2 -r {T}/floor_low.yaml", 2, "floor plane 'floor' lies at z = -1 m"},
       {"robot check {T}/floor_low.yaml", 2, "floor plane 'floor' lies at z = -1 m"},
+      {"robot init {T}/motor_on_free.xml -o {T}/motor_on_free_init.yaml", 0, "wrote"},
+      {"robot init {T}/servos_only.xml -o {T}/servos_only.yaml", 1, "which does not load as written"},
       {"run -q -r {R} -t 0x10", 2, "'0x10' is not a decimal number"},
       {"run -q -r {R} -t 0.3 --log-every 5", 2, "give --log FILE"},
       {"push-limit -r {R} -T 0.0015", 2, "not a whole number of physics steps"},

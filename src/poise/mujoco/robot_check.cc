@@ -544,8 +544,41 @@ std::string InitialConfig(const std::string& model_path, const std::string& mode
   for (int b = 1; b < m->nbody; ++b) foot_body[b] = InSubtree(m, b, left) || InSubtree(m, b, right);
   if (!HasFloorFor(m, foot_body)) throw std::runtime_error(NoFloorMessage(model_path));
 
-  std::vector<std::string> motors, servos;
-  for (int a = 0; a < m->nu; ++a) (IsServo(m, a) ? servos : motors).push_back(Name(m, mjOBJ_ACTUATOR, a));
+  // torque motors, servos, and motors Robot refuses for their transmission (each with why)
+  std::vector<std::string> motors, servos, unusable;
+  std::vector<int> motor_dofs;
+  for (int a = 0; a < m->nu; ++a) {
+    const std::string name = Name(m, mjOBJ_ACTUATOR, a);
+    if (IsServo(m, a)) {
+      servos.push_back(name);
+      continue;
+    }
+    const int j = m->actuator_trntype[a] == mjTRN_JOINT ? m->actuator_trnid[2 * a] : -1;
+    std::string why;
+    if (j < 0) {
+      why = "drives no joint";
+    } else if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
+      why = "drives a free or ball joint";
+    } else if (m->actuator_gear[6 * a] == 0) {
+      why = "zero gear";
+    } else if (m->actuator_gainprm[a * mjNGAIN] != 1.0) {
+      why = "gain " + Fmt(m->actuator_gainprm[a * mjNGAIN]) + ", not 1";
+    } else if (std::find(motor_dofs.begin(), motor_dofs.end(), m->jnt_dofadr[j]) != motor_dofs.end()) {
+      why = "a second motor on joint " + Name(m, mjOBJ_JOINT, j);
+    }
+    if (why.empty()) {
+      motors.push_back(name);
+      motor_dofs.push_back(m->jnt_dofadr[j]);
+    } else {
+      unusable.push_back(name + " (" + why + ")");
+    }
+  }
+  if (motors.empty() && servos.empty()) {
+    std::string list;
+    for (const std::string& u : unusable) list += (list.empty() ? "" : ", ") + u;
+    throw std::runtime_error(model_path + ": no actuator is a torque motor on a hinge or slide "
+                             "joint, which is what poise drives: " + list);
+  }
 
   std::ostringstream y;
   const std::string name = std::filesystem::path(model_path).parent_path().filename().string();
@@ -570,7 +603,13 @@ std::string InitialConfig(const std::string& model_path, const std::string& mode
     for (const std::string& s : servos) y << " " << s;
     y << "\n";
   }
-  if (!servos.empty() && !motors.empty()) {
+  if (!unusable.empty()) {
+    y << "# " << unusable.size() << (unusable.size() == 1 ? " actuator" : " actuators")
+      << " left out: poise drives torque motors on hinge or slide joints:";
+    for (size_t i = 0; i < unusable.size(); ++i) y << (i ? ", " : " ") << unusable[i];
+    y << "\n";
+  }
+  if ((!servos.empty() || !unusable.empty()) && !motors.empty()) {
     y << "actuators: [";
     for (size_t i = 0; i < motors.size(); ++i) y << (i ? ", " : "") << motors[i];
     y << "]\n";
