@@ -175,6 +175,9 @@ TEST(RobotConfig, EveryBadEditIsRefusedNamingTheKey) {
       {"neither_site_nor_body", "site: l_sole,", "", {"contacts[0]", "expected a site or a body"}},
       {"unknown_contact_body", "site: l_sole,", "body: l_toe,", {"contacts[0].body", "l_toe"}},
       {"contact_body_is_base", "site: l_sole,", "body: torso,", {"contacts[0].body", "not on a limb"}},
+      // a contact body whose sole geoms are five joints further down the leg
+      {"contact_body_above_joints", "site: l_sole, sole: [0.150, 0.075]", "body: l_hip_yaw_link",
+       {"contacts[0].body", "l_hip_yaw_link", "below joints", "'l_hip_roll'", "'l_ankle_roll'"}},
       // names that reach JSON, CSV and terminals: UTF-8 text, control characters escaped
       {"name_not_utf8", "name: dodo", "name: d\xFFo", {"name", "'d\\xFFo'", "0xFF, which is not UTF-8"}},
       {"name_overlong_utf8", "name: dodo", "name: d\xC0\xAFo", {"name", "not UTF-8"}},

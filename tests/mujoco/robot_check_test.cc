@@ -262,6 +262,30 @@ TEST(RobotCheck, AFloorThatIsNotALevelPlaneAtZeroFacingUpIsRefused) {
   }
 }
 
+// A contact frame is fixed to its body: a body (or a site's body) with joints between it
+// and the collision geoms below it (the hip link named as the foot) is refused by name.
+TEST(RobotCheck, AContactAboveJointsIsRefusedNamingThem) {
+  std::string xml = testing::ReadTextFile(testing::SourcePath("models/dodo/dodo.xml"));
+  xml = Replace(xml, "<geom name=\"l_hip_yaw_bracket\"", "<site name=\"hip\"/><geom name=\"l_hip_yaw_bracket\"");
+  const std::string model = testing::WriteTempFile("site_on_hip.xml", xml);
+  std::string yaml = Replace(testing::ReadTextFile(testing::DodoConfig()), "model: dodo.xml", "model: " + model);
+  for (const std::string& contact : {std::string("body: l_hip_yaw_link"), std::string("site: hip")}) {
+    SCOPED_TRACE(contact);
+    const std::string path = testing::WriteTempFile(
+        "contact_above_joints.yaml", Replace(yaml, "site: l_sole, sole: [0.150, 0.075]", contact));
+    try {
+      CheckRobot(config::LoadRobotConfig(path));
+      ADD_FAILURE() << "accepted";
+    } catch (const config::ConfigError& e) {
+      const std::string msg = e.what();
+      for (const char* needle : {"contacts[0]", "l_hip_yaw_link", "below joints 'l_hip_roll', 'l_hip_pitch'",
+                                 "'l_ankle_roll'"}) {
+        EXPECT_NE(msg.find(needle), std::string::npos) << needle << ": " << msg;
+      }
+    }
+  }
+}
+
 // Motors robot init cannot give poise (on the free joint, on a tendon) are left out and
 // listed with the reason, so that the config it writes loads.
 TEST(RobotInit, MotorsPoiseCannotDriveAreLeftOutAndListed) {

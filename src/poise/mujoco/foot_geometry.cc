@@ -225,6 +225,25 @@ std::string FootCollisionGeoms(const mjModel* m, int foot_body, int geom_type) {
   return names;
 }
 
+std::string JointsBelowFoot(const mjModel* m, int foot_body) {
+  // the joints of every body between a collision geom's body and the foot body
+  std::vector<bool> between(m->njnt, false);
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!Collides(m, g) || !InSubtree(m, m->geom_bodyid[g], foot_body)) continue;
+    for (int b = m->geom_bodyid[g]; b != foot_body && b > 0; b = m->body_parentid[b]) {
+      for (int j = 0; j < m->body_jntnum[b]; ++j) between[m->body_jntadr[b] + j] = true;
+    }
+  }
+  std::string names;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (!between[j]) continue;
+    const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+    names += (names.empty() ? "'" : ", '") +
+             (name && *name ? std::string(name) : "#" + std::to_string(j)) + "'";
+  }
+  return names;
+}
+
 bool IsCollisionGeom(const mjModel* m, int g) {
   if (m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0) return true;
   for (int p = 0; p < m->npair; ++p) {

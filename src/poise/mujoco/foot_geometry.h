@@ -43,6 +43,12 @@ SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
 // mjtGeom) when it is not -1. Empty when there are none.
 std::string FootCollisionGeoms(const mjModel* m, int foot_body, int geom_type = -1);
 
+// The joints between the foot body and the collision geoms of its subtree (those of the
+// bodies below it that move against it), by name in model order, as one quoted,
+// comma-separated list. Empty when every collision geom of the subtree is fixed to the foot
+// body, as a contact frame on it needs.
+std::string JointsBelowFoot(const mjModel* m, int foot_body);
+
 // Whether geom g collides: contype or conaffinity set, or named in an explicit <pair>.
 bool IsCollisionGeom(const mjModel* m, int g);
 // Its sliding friction coefficient: the largest of the <pair>s naming it, if any, else the

@@ -157,6 +157,13 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
     if (!InSubtree(m, foot, base_body_) || foot == base_body_) {
       Fail(config_, key, element + " is not on a limb of base '" + config_.base_body + "'");
     }
+    // the contact frame is fixed to the foot body: so must its sole's geoms be
+    if (const std::string joints = JointsBelowFoot(m, foot); !joints.empty()) {
+      Fail(config_, key, element + (by_site ? " is on body '" + Name(m, mjOBJ_BODY, foot) + "', which" : "") +
+                             " has collision geoms below joints " + joints +
+                             ", which move them against the contact frame: name the foot body "
+                             "below the joints");
+    }
     double mu = 0;
     for (int gid = 0; gid < m->ngeom; ++gid) {
       if (!InSubtree(m, m->geom_bodyid[gid], foot)) continue;
