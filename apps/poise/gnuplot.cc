@@ -141,11 +141,16 @@ std::string RunGnuplot(const std::string& script, const std::string& what) {
 void DrawPng(const std::string& terminal, const std::string& script, const std::string& png) {
   const std::string temp = io::TemporaryPathFor(png);
   const std::string target = temp.empty() ? png : temp;
-  // opened here first, so that a missing folder or a denied one is named with its reason
+  // opened here first, so that a missing folder or a denied one is named with its reason;
+  // a pipe without a reader is an error, not a wait, and one with a reader is held open
+  // while gnuplot writes it (a reader would take our close for the end)
   errno = 0;
-  FILE* file = std::fopen(target.c_str(), "wb");
+  FILE* file = temp.empty() ? io::OpenForWriting(png) : std::fopen(target.c_str(), "wb");
   if (file == nullptr) throw io::ErrorOf("cannot write", png);
-  std::fclose(file);
+  if (!temp.empty()) {
+    std::fclose(file);
+    file = nullptr;
+  }
   // `set output` at the end closes the file: gnuplot has written all it will
   try {
     const std::string said = RunGnuplot("set terminal " + terminal + "\nset output " +
@@ -153,9 +158,11 @@ void DrawPng(const std::string& terminal, const std::string& script, const std::
                                         png);
     if (!temp.empty()) CheckPng(temp, png, said);
   } catch (...) {
+    if (file != nullptr) std::fclose(file);
     if (!temp.empty()) std::remove(temp.c_str());
     throw;
   }
+  if (file != nullptr) std::fclose(file);
   io::PlaceFile(temp, png);
 }
 

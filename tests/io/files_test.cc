@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -95,6 +100,98 @@ TEST(Files, AFileIsRenamedIntoPlaceOnlyWhenComplete) {
   out.Close();
   EXPECT_EQ(ReadTextFile(path), "new\n");
   EXPECT_FALSE(fs::exists(path + ".incomplete"));
+}
+
+// An output that is a symlink keeps it: the link's target gets the content (written beside
+// the target and renamed onto it), a dangling link's target is created, and a loop is an
+// error naming the path; renamed over the link, the file would replace the link itself.
+TEST(Files, ASymlinkedOutputWritesItsTarget) {
+  namespace fs = std::filesystem;
+  const std::string dir = TempPath("links");
+  fs::remove_all(dir);
+  fs::create_directories(dir + "/elsewhere");
+  const std::string target = dir + "/elsewhere/target.csv", link = dir + "/link.csv";
+  WriteTextFile(target, "old\n");
+  fs::create_symlink("elsewhere/target.csv", link);  // relative, as `ln -s` makes them
+  {
+    OutputFile out(link);
+    out.Write("new\n");
+    EXPECT_TRUE(fs::exists(target + ".incomplete"));
+    EXPECT_FALSE(fs::exists(link + ".incomplete"));
+    out.Close();
+  }
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+  EXPECT_EQ(ReadTextFile(target), "new\n");
+  EXPECT_FALSE(fs::exists(target + ".incomplete"));
+  // a dangling link: its target is created, the link stays
+  const std::string dangling = dir + "/dangling.csv";
+  fs::create_symlink(dir + "/elsewhere/created.csv", dangling);
+  WriteTextFile(dangling, "made\n");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dangling)));
+  EXPECT_EQ(ReadTextFile(dir + "/elsewhere/created.csv"), "made\n");
+  // a loop
+  fs::create_symlink(dir + "/loop_b", dir + "/loop_a");
+  fs::create_symlink(dir + "/loop_a", dir + "/loop_b");
+  EXPECT_NE(FileErrorOf([&] { WriteTextFile(dir + "/loop_a", "x"); })
+                .find("'" + dir + "/loop_a': Too many levels of symbolic links"),
+            std::string::npos);
+  EXPECT_NE(FileErrorOf([&] { RequireWritable(dir + "/loop_a"); }).find("loop_a"),
+            std::string::npos);
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir + "/loop_a")));
+  fs::remove_all(dir);
+}
+
+// A pipe with no reader is an error at once (opening it for writing would wait for one);
+// with a reader, and as a symlink's target, it is written directly.
+TEST(Files, APipeWithoutAReaderIsAnErrorNotAWait) {
+  namespace fs = std::filesystem;
+  const std::string fifo = TempPath("no_reader.fifo"), link = TempPath("no_reader_link.csv");
+  fs::remove(fifo);
+  fs::remove(link);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_symlink(fifo, link);
+  EXPECT_NE(FileErrorOf([&] { WriteTextFile(fifo, "x"); }).find("'" + fifo + "': no reader on the pipe"),
+            std::string::npos);
+  EXPECT_NE(FileErrorOf([&] { OutputFile out(link); }).find("no reader on the pipe"),
+            std::string::npos);
+  EXPECT_NE(FileErrorOf([&] { std::fclose(OpenForWriting(fifo)); }).find("no reader"),
+            std::string::npos);
+  EXPECT_TRUE(fs::is_fifo(fs::status(fifo)));
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(link)));
+  // a reader (this process's own read end): the text goes through
+  const int reader = open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  WriteTextFile(link, "through\n");
+  char buf[16] = {};
+  EXPECT_EQ(read(reader, buf, sizeof buf), 8);
+  EXPECT_EQ(std::string(buf), "through\n");
+  close(reader);
+  RequireWritable(fifo);  // a pipe passes the check (it is written directly)
+  fs::remove(link);
+  fs::remove(fifo);
+}
+
+// RequireWritable finds before any work what would fail after it, and leaves no file.
+TEST(Files, AnOutputIsCheckedBeforeTheWork) {
+  namespace fs = std::filesystem;
+  const std::string dir = TempPath("checked");
+  fs::remove_all(dir);
+  EXPECT_NE(FileErrorOf([&] { RequireWritable(dir + "/x.csv"); }).find("No such file or directory"),
+            std::string::npos);
+  RequireWritable(dir + "/a/b/x.csv", true);  // the folder is created
+  EXPECT_TRUE(fs::is_directory(dir + "/a/b"));
+  EXPECT_TRUE(fs::is_empty(dir + "/a/b"));
+  EXPECT_NE(FileErrorOf([&] { RequireWritable(dir + "/a"); }).find("it is a directory"),
+            std::string::npos);
+  EXPECT_NE(FileErrorOf([&] { RequireWritable("/proc/poise-no-such/x.csv", true); })
+                .find("cannot create the folder of '/proc/poise-no-such/x.csv'"),
+            std::string::npos);
+  WriteTextFile(dir + "/a/b/x.csv", "kept\n");
+  RequireWritable(dir + "/a/b/x.csv");
+  EXPECT_EQ(ReadTextFile(dir + "/a/b/x.csv"), "kept\n");
+  EXPECT_FALSE(fs::exists(dir + "/a/b/x.csv.incomplete"));
+  if (fs::exists("/dev/null")) RequireWritable("/dev/null");
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 // Exit codes (apps/poise/exit_codes.h): 2 bad input, 5 a file that cannot be read or written.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -193,6 +194,20 @@ TEST_F(PlotInput, AnOutputInAMissingFolderIsAFileError) {
       << o.output;
   EXPECT_NE(o.output.find("No such file or directory"), std::string::npos) << o.output;
   EXPECT_EQ(o.output.find("wrote"), std::string::npos) << o.output;
+}
+
+// A figure's name that is a pipe without a reader is a file error at once, not a wait for
+// a reader without end; the pipe stays a pipe.
+TEST_F(PlotInput, AnOutputPipeWithoutAReaderIsAFileError) {
+  const std::string fifo = Path("piped_com_error.png");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const Outcome o = poise::testing::Shell("cd " + ShellWord(dir_) + " && timeout 60 " +
+                                          POISE_BINARY + " plot good.csv -o piped");
+  EXPECT_EQ(o.code, 5) << o.output;
+  EXPECT_NE(o.output.find("cannot write 'piped_com_error.png': no reader on the pipe"),
+            std::string::npos)
+      << o.output;
+  EXPECT_TRUE(fs::is_fifo(fs::status(fifo)));
 }
 
 // A log cut short of the columns a figure draws is refused naming them, before any figure.

@@ -61,15 +61,29 @@ class OutputFile {
   std::FILE* file_ = nullptr;
 };
 
-// The name an output is written under until it is complete: `<path>.incomplete`, or ""
-// when `path` names a device or pipe (written directly). Throws FileError when `path` is a
-// directory. OutputFile uses it, and so does a writer that hands the file to another
-// program (the video's ffmpeg).
+// The name an output is written under until it is complete: `<file>.incomplete` beside
+// the file `path` names (a symlink is followed to its target, which need not exist yet, so
+// that the link stays and its target gets the content), or "" when `path` names a device
+// or pipe (written directly, a link to one too). Throws FileError when `path` is a
+// directory or a symlink loop. OutputFile uses it, and so does a writer that hands the
+// file to another program (the video's ffmpeg).
 std::string TemporaryPathFor(const std::string& path);
 
-// Renames the complete `temporary` to `path`; on failure removes `temporary` and throws
-// FileError naming `path`. Does nothing when `temporary` is "".
+// Renames the complete `temporary` (TemporaryPathFor(path)) onto the file `path` names (a
+// symlink's target); on failure removes `temporary` and throws FileError naming `path`.
+// Does nothing when `temporary` is "".
 void PlaceFile(const std::string& temporary, const std::string& path);
+
+// Opens `path` for writing as std::fopen(path, "wb") does, except that a pipe without a
+// reader is a FileError ("no reader on the pipe") instead of a wait without end. Throws
+// FileError naming `path` when it cannot be opened.
+std::FILE* OpenForWriting(const std::string& path);
+
+// Checks, before any work, that the output `path` can be written as OutputFile writes it:
+// not a directory or a symlink loop, its folder there (created, with its parents, when
+// create_folder) and the temporary beside it creatable (made and removed again). A device
+// or pipe passes (it is written directly). Throws FileError naming `path` and the reason.
+void RequireWritable(const std::string& path, bool create_folder = false);
 
 // "cannot write 'out/x.csv': No space left on device" from errno (the last failure).
 FileError ErrorOf(const std::string& action, const std::string& path);
