@@ -73,6 +73,15 @@ int Record(const RecordArgs& a) {
     std::fprintf(stderr, "poise: error: %s\n", e.what());
     return kExitNoRendering;
   }
+  if (r.summary.simulation_reset_time >= 0) {
+    // as `run`: the text says where, and no video or frames were written
+    if (!a.quiet) std::fputs(sim::ToText(r.summary).c_str(), stdout);
+    std::fprintf(stderr,
+                 "poise: error: the simulation went unstable at %.3f s (MuJoCo reset its data or "
+                 "the state stopped being finite); the recording stopped there, nothing written\n",
+                 r.summary.simulation_reset_time);
+    return kExitMujocoError;
+  }
   if (!a.quiet) {
     fmt::print("record: {} frames at {} fps, {}x{}, {:.3f} s of simulation\n", r.frames,
                a.record.fps, a.record.width, a.record.height, r.frames / double(a.record.fps));
@@ -96,8 +105,9 @@ void AddRecordCommand(CLI::App& app, std::function<int()>* action) {
   AddScenarioOptions(cmd, &args->scenario);
   cmd->add_option("--output,-o", args->record.video, "MP4 file to write (needs ffmpeg on PATH)");
   cmd->add_option("--frames-dir", args->record.frames_dir,
-                  "folder for PNG frames frame_00000.png, ... (created if missing; frames of an "
-                  "earlier recording there are removed)");
+                  "folder for PNG frames frame_00000.png, ... (created if missing; they are "
+                  "rendered into <folder>.incomplete and replace an earlier recording's frames "
+                  "there once the recording is complete)");
   cmd->add_option("--width", args->record.width, "pixels (even for an MP4)")->default_val(1280);
   cmd->add_option("--height", args->record.height, "pixels (even for an MP4)")->default_val(720);
   cmd->add_option("--fps", args->record.fps, "frames per simulated second")->default_val(30);

@@ -62,6 +62,13 @@ int View(ViewArgs& a) {
              s.max_perturbation, s.pulled_body.empty() ? "" : " (on " + s.pulled_body + ")",
              s.pushes, 1e3 * s.max_com_error, s.fell ? "fell" : "did not fall");
   if (!a.view.screenshot.empty()) fmt::print("screenshot: {}\n", a.view.screenshot);
+  const double reset = runner.Summary().simulation_reset_time;
+  if (reset >= 0) {
+    std::fprintf(stderr,
+                 "poise: error: the simulation went unstable at %.3f s (MuJoCo reset its data or "
+                 "the state stopped being finite); it stopped there\n", reset);
+    return kExitMujocoError;
+  }
   return kExitOk;
 }
 

@@ -261,4 +261,114 @@ TEST(RecordCli, RefusesBadInput) {
   EXPECT_NE(o.output.find("/no/such/dir/x.mp4"), std::string::npos) << o.output;
 }
 
+// ffmpeg can fail to write its trailer (the 'moov' index) on a full disk and still exit 0:
+// stand-ins for it that take every frame, leave a cut file and exit 0, with an error
+// message or silently. Either way no video is put in place and the exit is a file error.
+TEST(RecordCli, AVideoFfmpegCouldNotFinishIsNoVideo) {
+  const auto dir = TempDir("record-badffmpeg");
+  const std::string video = (dir / "clip.mp4").string();
+  std::ofstream(video) << "an earlier video\n";
+  struct Fake {
+    std::string name;
+    std::string says;  // on stderr
+  };
+  for (const Fake& fake : {Fake{"says", "Error writing trailer of x: No space left on device"},
+                           Fake{"silent", ""}}) {
+    const auto bin = dir / fake.name;
+    std::filesystem::create_directories(bin);
+    // the frames read, then a box header cut short (an 'ftyp' of 32 bytes, 12 written)
+    std::ofstream(bin / "ffmpeg") << "#!/bin/sh\n"
+                                     "cat > /dev/null\n"
+                                     "for last; do :; done\n"
+                                     "printf '\\000\\000\\000\\040ftypisom' > \"$last\"\n"
+                                  << (fake.says.empty() ? "" : "echo '" + fake.says + "' >&2\n")
+                                  << "exit 0\n";
+    std::filesystem::permissions(bin / "ffmpeg", std::filesystem::perms::owner_all);
+    const Outcome o = Shell("PATH=" + bin.string() + ":$PATH " + Poise() + "record" + Robot() +
+                            " -q -t 0.2 --fps 5 --width 64 --height 48 -o " + video);
+    EXPECT_EQ(o.code, 5) << fake.name << "\n" << o.output;
+    EXPECT_NE(o.output.find("cannot write '" + video + "'"), std::string::npos) << o.output;
+    if (!fake.says.empty()) {
+      EXPECT_NE(o.output.find(fake.says), std::string::npos) << o.output;
+    }
+    EXPECT_NE(o.output.find(fake.says.empty() ? "cut short" : "ffmpeg"), std::string::npos)
+        << o.output;
+    EXPECT_EQ(poise::testing::ReadTextFile(video), "an earlier video\n") << fake.name;
+    EXPECT_FALSE(std::filesystem::exists(video + ".incomplete")) << fake.name;
+  }
+}
+
+// --frames-dir holds a whole recording at all times: the frames are rendered into
+// DIR.incomplete and replace the earlier ones only once the recording is complete; a
+// failed or interrupted recording leaves DIR as it was.
+TEST(RecordCli, FramesReplaceTheEarlierOnesOnlyWhenComplete) {
+  namespace fs = std::filesystem;
+  const auto dir = TempDir("record-frames");
+  const std::string frames = (dir / "fr").string();
+  const std::string small = " --fps 10 --width 64 --height 48";
+  const auto count = [&] {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(frames)) n += e.path().extension() == ".png";
+    return n;
+  };
+  ASSERT_EQ(Shell(Poise() + "record -q" + Robot() + " -t 0.5" + small + " --frames-dir " + frames).code, 0);
+  ASSERT_EQ(count(), 5);
+  EXPECT_FALSE(fs::exists(frames + ".incomplete"));
+  const std::string first = poise::testing::ReadTextFile(frames + "/frame_00000.png");
+  // a recording that fails (its video cannot be written) changes nothing
+  Outcome o = Shell(Poise() + "record -q" + Robot() + " -t 0.3" + small + " -o /dev/full --frames-dir " + frames);
+  EXPECT_EQ(o.code, 5) << o.output;
+  EXPECT_EQ(count(), 5);
+  EXPECT_FALSE(fs::exists(frames + ".incomplete"));
+  // nor does one stopped by SIGINT or SIGTERM (its own frames stay in DIR.incomplete)
+  for (const char* signal : {"INT", "TERM"}) {
+    o = Shell("timeout -s " + std::string(signal) + " 3 " + Poise() + "record -q" + Robot() +
+              " -t 600" + small + " --frames-dir " + frames);
+    EXPECT_EQ(o.code, 124) << signal << ": " << o.output;
+    EXPECT_EQ(count(), 5) << signal;
+    EXPECT_EQ(poise::testing::ReadTextFile(frames + "/frame_00000.png"), first) << signal;
+  }
+  EXPECT_TRUE(fs::exists(frames + ".incomplete"));
+  // a complete one, shorter, replaces them all (and clears what the interrupted one left)
+  o = Shell(Poise() + "record -q" + Robot() + " -t 0.2" + small + " --frames-dir " + frames);
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_EQ(count(), 2);
+  EXPECT_FALSE(fs::exists(frames + ".incomplete"));
+}
+
+// Dodo with a keyframe velocity of 1e6 m/s: MuJoCo resets the simulation at once.
+std::string UnstableRobot(const std::filesystem::path& dir) {
+  const auto replace = [](std::string text, const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  };
+  const std::string xml = (dir / "unstable.xml").string(), yaml = (dir / "unstable.yaml").string();
+  std::ofstream(xml) << replace(
+      poise::testing::ReadTextFile(poise::testing::SourcePath("models/dodo/dodo.xml")),
+      "qvel=\"0 0 0", "qvel=\"1e6 0 0");
+  std::ofstream(yaml) << replace(poise::testing::ReadTextFile(poise::testing::DodoConfig()),
+                                 "model: dodo.xml", "model: " + xml);
+  return yaml;
+}
+
+// An unstable simulation ends record and view as it ends run: exit 3, and record writes
+// neither the video nor the frames.
+TEST(RecordCli, AnUnstableSimulationEndsTheRecordingWithNothingWritten) {
+  const auto dir = TempDir("record-unstable");
+  const std::string robot = UnstableRobot(dir);
+  const std::string video = (dir / "clip.mp4").string(), frames = (dir / "fr").string();
+  const Outcome o = Shell(Poise() + "record -r " + robot +
+                          " -t 0.5 --fps 10 --width 64 --height 48 -o " + video + " --frames-dir " + frames);
+  EXPECT_EQ(o.code, 3) << o.output;
+  EXPECT_NE(o.output.find("went unstable"), std::string::npos) << o.output;
+  EXPECT_FALSE(std::filesystem::exists(video));
+  EXPECT_FALSE(std::filesystem::exists(video + ".incomplete"));
+  EXPECT_FALSE(std::filesystem::exists(frames));
+  EXPECT_FALSE(std::filesystem::exists(frames + ".incomplete"));
+  const Outcome v = Shell(kXvfb + Poise() + "view -r " + robot + " --width 160 --height 120 --frames 5");
+  EXPECT_EQ(v.code, 3) << v.output;
+  EXPECT_NE(v.output.find("went unstable"), std::string::npos) << v.output;
+}
+
 }  // namespace

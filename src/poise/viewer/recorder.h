@@ -12,7 +12,7 @@ namespace poise::viewer {
 
 struct RecordOptions {
   std::string video;       // MP4 path, or empty
-  std::string frames_dir;  // folder for frame_00000.png ..., or empty (created if missing)
+  std::string frames_dir;  // folder for frame_00000.png ..., or empty (made if missing)
   int width = 1280;        // pixels (even, for the MP4)
   int height = 720;
   int fps = 30;            // frames per simulated second
@@ -34,8 +34,11 @@ void ValidateRecordOptions(const RecordOptions& options);
 bool IsFrameFileName(const std::string& name);
 
 // Renders round(duration * fps) frames, frame k showing the state at t = k / fps (s), and
-// runs the runner to its duration. Throws as ValidateRecordOptions, std::runtime_error when
-// a frame cannot be written.
+// runs the runner to its duration. The outputs appear only once complete: the video as
+// VideoWriter puts it, the frames rendered into `frames_dir.incomplete` and moved into
+// frames_dir at the end (an earlier recording's frames there replaced). A simulation that
+// goes unstable (summary.simulation_reset_time >= 0) ends the recording, and nothing is
+// written. Throws as ValidateRecordOptions, io::FileError when an output cannot be written.
 RecordResult Record(sim::Runner& runner, const RecordOptions& options);
 
 }  // namespace poise::viewer
