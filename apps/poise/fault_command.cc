@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -46,7 +48,18 @@ int RunFaultMatrix(const MatrixArgs& a) {
   const config::RobotConfig config = config::LoadRobotConfig(a.limit.robot);
   if (!a.out.empty()) {
     RequireFileName("--out", a.out);
+    // the JSON is written beside the table: beside a device it would be a new file there
+    std::error_code ec;
+    const std::filesystem::file_status st = std::filesystem::status(a.out, ec);
+    if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) &&
+        !std::filesystem::is_directory(st)) {
+      throw std::invalid_argument("--out '" + a.out + "' is a device, pipe or socket, but its "
+                                  "JSON is written beside it (FILE.json): give a file's path");
+    }
     RefuseClashingFiles({{"--out", a.out}, {"--out's JSON", a.out + ".json"}}, RobotInputs(config));
+    // writable (the folder made, as push-sweep's) before the simulations, not after them
+    io::RequireWritable(a.out, true);
+    io::RequireWritable(a.out + ".json", true);
   }
   const mujoco::Robot robot(config);
   const control::Preset preset =
@@ -97,9 +110,17 @@ int RunFaultMatrix(const MatrixArgs& a) {
     for (size_t k = 0; k < dirs.size(); ++k) {
       const sim::PushLimitResult& r = results[c * dirs.size() + k];
       const sim::PushLimitResult& nominal = results[k];
-      const double left = nominal.capacity > 0 ? r.capacity / nominal.capacity : 0.0;
-      md += c == 0 ? fmt::format(" {:.1f} N ({:.0f}% of bound) |", r.capacity, 100 * r.share)
-                   : fmt::format(" {:.1f} N ({:.0f}%) |", r.capacity, 100 * left);
+      if (!r.stands) {
+        md += " DOES NOT STAND |";
+      } else if (c == 0) {
+        md += fmt::format(" {:.1f} N ({:.0f}% of bound) |", r.capacity, 100 * r.share);
+      } else if (!nominal.stands) {
+        md += fmt::format(" {:.1f} N (n/a: the nominal robot does not stand) |", r.capacity);
+      } else if (!(nominal.capacity > 0)) {
+        md += fmt::format(" {:.1f} N (n/a: nominal 0) |", r.capacity);  // no share of nothing
+      } else {
+        md += fmt::format(" {:.1f} N ({:.0f}%) |", r.capacity, 100 * r.capacity / nominal.capacity);
+      }
     }
     md += "\n";
   }
@@ -109,12 +130,22 @@ int RunFaultMatrix(const MatrixArgs& a) {
       "bound). The controller is not told of any fault. {} simulations, {:.0f} s on {} "
       "workers.\n",
       config.name, preset.name, duration, stats.simulations, stats.wall_s, stats.workers);
+  // the nominal robot must stand its push trials for the matrix to mean anything (push-limit's
+  // rule); a fault that fells it is one of the matrix's answers
+  bool nominal_stands = stands.front().stood;
+  for (size_t k = 0; k < dirs.size(); ++k) nominal_stands = nominal_stands && results[k].stands;
+  bool any_falls = false;
+  for (const sim::PushLimitResult& r : results) any_falls = any_falls || !r.stands;
+  if (any_falls) {
+    md += "DOES NOT STAND: a trial fell before its push; the robot does not stand under that "
+          "fault and no capacity was measured.\n";
+  }
   std::fputs(md.c_str(), stdout);
   if (!a.out.empty()) {
     io::WriteTextFile(a.out, md);
     io::WriteTextFile(a.out + ".json", sim::SweepJson(results, stats) + "\n");
   }
-  return kExitOk;
+  return nominal_stands ? kExitOk : kExitFailure;
 }
 
 }  // namespace

@@ -31,6 +31,8 @@ int RunPushLimit(const PushLimitArgs& a) {
   ValidateLimitOptions(a.limit.options);
   const config::RobotConfig config = config::LoadRobotConfig(a.limit.robot);
   RefuseClashingFiles({{"--json", a.json}}, RobotInputs(config));
+  // writable before the search, not after it
+  if (!a.json.empty() && a.json != "-") io::RequireWritable(a.json);
   const mujoco::Robot robot(config);
   const control::Preset preset =
       sim::FindPreset(robot, a.preset);

@@ -39,6 +39,28 @@ void WriteOutputFile(const std::string& path, const std::string& text) {
   io::WriteTextFile(path, text);
 }
 
+// Throws std::invalid_argument when --out names a device, pipe or socket: files named after
+// it are written beside it (/dev/null.csv, /dev/null.json), not into it.
+void RefuseDevicePrefix(const std::string& out, const std::string& written) {
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(out, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) &&
+      !std::filesystem::is_directory(st)) {
+    throw std::invalid_argument("--out '" + out + "' is a device, pipe or socket, but files "
+                                "named after it are written beside it (" + written +
+                                "): give a file's path");
+  }
+}
+
+// "DOES NOT STAND" when a trial fell before its push (no capacity was measured), for the
+// tables; the command then exits with kExitFailure, as push-limit does.
+bool Stands(const std::vector<sim::PushLimitResult>& results) {
+  for (const sim::PushLimitResult& r : results) {
+    if (!r.stands) return false;
+  }
+  return true;
+}
+
 std::string DurationLabel(double T) {
   return std::isinf(T) ? std::string("sustained") : fmt::format("{:g}", T);
 }
@@ -178,6 +200,7 @@ int RunPushSweep(const SweepArgs& a) {
                                 std::to_string(a.directions));
   }
   RequireFileName("--out", a.out);
+  RefuseDevicePrefix(a.out, "PREFIX.csv, PREFIX.json, PREFIX_DURATION.png");
   const SweepSetup setup(a.limit, SplitListOption("--presets", a.presets),
                          SplitListOption("--durations", a.durations));
   const mujoco::Robot& robot = setup.robot;
@@ -186,6 +209,11 @@ int RunPushSweep(const SweepArgs& a) {
   std::vector<NamedFile> outputs = {{"--out's CSV", a.out + ".csv"}, {"--out's JSON", a.out + ".json"}};
   for (double T : durations) outputs.push_back({"--out's plot", a.out + "_" + DurationLabel(T) + ".png"});
   RefuseClashingFiles(outputs, RobotInputs(setup.config));
+  // every output writable (its folder made) before the searches, not after them
+  const bool plots = !a.no_plot && a.directions >= 3;
+  for (const NamedFile& out : outputs) {
+    if (plots || out.role != "--out's plot") io::RequireWritable(out.path, true);
+  }
 
   std::vector<sim::SweepJob> jobs;
   for (size_t p = 0; p < presets.size(); ++p) {
@@ -214,19 +242,25 @@ int RunPushSweep(const SweepArgs& a) {
   for (const control::Preset& p : presets) {
     for (double T : durations) {
       double worst = 1e9, sum = 0;
-      int n = 0;
+      int n = 0, fallen = 0;
       for (const sim::PushLimitResult& r : results) {
         if (r.preset != p.name || DurationLabel(r.trial.duration) != DurationLabel(T)) continue;
         worst = std::min(worst, r.share);
         sum += r.share;
         ++n;
+        if (!r.stands) ++fallen;
+      }
+      if (fallen > 0) {
+        std::printf("  %-12s %-10s DOES NOT STAND (%d of %d directions: a trial fell before "
+                    "its push)\n", p.name.c_str(), DurationLabel(T).c_str(), fallen, n);
+        continue;
       }
       std::printf("  %-12s %-10s capacity/bound: min %3.0f%%, mean %3.0f%%\n", p.name.c_str(),
                   DurationLabel(T).c_str(), 100 * worst, 100 * sum / n);
     }
   }
   std::printf("wrote %s.csv, %s.json\n", a.out.c_str(), a.out.c_str());
-  if (!a.no_plot && a.directions >= 3) {
+  if (plots) {
     for (double T : durations) {
       const std::string png = a.out + "_" + DurationLabel(T) + ".png";
       DrawPolar(results, presets, T, png);
@@ -236,7 +270,7 @@ int RunPushSweep(const SweepArgs& a) {
     std::printf("no polar plot drawn: a polar plot needs --directions 3 or more, got %d\n",
                 a.directions);
   }
-  return kExitOk;
+  return Stands(results) ? kExitOk : kExitFailure;
 }
 
 struct TableArgs {
@@ -252,8 +286,12 @@ int RunReportTable(const TableArgs& a) {
                          SplitListOption("--durations", a.durations));
   if (!a.out.empty()) {
     RequireFileName("--out", a.out);
+    RefuseDevicePrefix(a.out, "FILE.json");
     RefuseClashingFiles({{"--out", a.out}, {"--out's JSON", a.out + ".json"}},
                         RobotInputs(setup.config));
+    // writable (the folder made) before the searches, not after them
+    io::RequireWritable(a.out, true);
+    io::RequireWritable(a.out + ".json", true);
   }
   const mujoco::Robot& robot = setup.robot;
   const std::vector<control::Preset>& presets = setup.presets;
@@ -299,8 +337,9 @@ int RunReportTable(const TableArgs& a) {
                         std::isinf(T) ? std::string("sustained") : fmt::format("{:g} s", T),
                         results[i].bound, unit);
       for (size_t p = 0; p < presets.size(); ++p, ++i) {
-        md += fmt::format(" {:.1f} {} ({:.0f}%) |", results[i].capacity, unit,
-                          100 * results[i].share);
+        md += results[i].stands ? fmt::format(" {:.1f} {} ({:.0f}%) |", results[i].capacity,
+                                              unit, 100 * results[i].share)
+                                : std::string(" DOES NOT STAND |");
       }
       md += "\n";
     }
@@ -311,12 +350,16 @@ int RunReportTable(const TableArgs& a) {
       "that preset's own settled stance (the column shows the first preset's). {} "
       "simulations, {:.0f} s on {} workers.\n",
       setup.config.name, stats.simulations, stats.wall_s, stats.workers);
+  if (!Stands(results)) {
+    md += "DOES NOT STAND: a trial fell before its push; the robot does not stand in this "
+          "scenario and no capacity was measured.\n";
+  }
   std::fputs(md.c_str(), stdout);
   if (!a.out.empty()) {
     WriteOutputFile(a.out, md);
     WriteOutputFile(a.out + ".json", sim::SweepJson(results, stats) + "\n");
   }
-  return kExitOk;
+  return Stands(results) ? kExitOk : kExitFailure;
 }
 
 }  // namespace

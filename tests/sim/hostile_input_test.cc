@@ -90,6 +90,9 @@ class Fixtures {
         <body name="r" pos="0 -0.1 -0.2"><joint name="rj" axis="0 1 0"/><geom type="box" size="0.05 0.05 0.01"/></body>
       </body></worldbody>
       <actuator><position joint="lj" kp="10"/><position joint="rj" kp="10"/></actuator></mujoco>)");
+    // an output that is a symlink loop
+    fs::create_symlink(dir_ + "/loop_b", dir_ + "/loop_a");
+    fs::create_symlink(dir_ + "/loop_a", dir_ + "/loop_b");
   }
   ~Fixtures() {
     std::error_code ec;
@@ -314,6 +317,25 @@ const std::vector<Case>& Cases() {
       {"view -r {R} --frames 3 --slow-motion 1e-300", 2,
        "--slow-motion 1e-300: must be in [1/8, 64]"},
       {"view -r {R} --frames 3 --slow-motion 1000", 2, "--slow-motion 1000: must be in [1/8, 64]"},
+      // outputs: a symlink loop, a pipe without a reader (opening it would wait for one), a
+      // device or pipe where files are named after it (/dev/null.csv), a missing folder
+      {"run -q -r {R} -t 0.2 --log {T}/loop_a", 5, "loop_a': Too many levels of symbolic links"},
+      {"run -q -r {R} -t 0.2 --summary {T}/fifo.yaml", 5, "fifo.yaml': no reader on the pipe"},
+      {"push-limit -r {R} -T 0.1 --step 1 --resolution 1 --max-factor 2 --json {T}/fifo.yaml", 5,
+       "fifo.yaml': no reader on the pipe"},
+      {"push-sweep -r {R} --durations 0.1,0.1 -o /dev/null", 2,
+       "--out '/dev/null' is a device, pipe or socket"},
+      {"push-sweep -r {R} --durations 0.1,0.1 -o {T}/fifo.yaml", 2, "is a device, pipe or socket"},
+      {"report-table -r {R} --presets qp -o {T}/fifo.yaml", 2, "is a device, pipe or socket"},
+      {"fault-matrix -r {R} -o {T}/fifo.yaml", 2, "is a device, pipe or socket"},
+      {"record -r {R} -t 0.2 --fps 5 -o {T}/no_folder/v.mp4 --frames-dir {T}/no_folder", 5,
+       "no_folder/v.mp4"},
+      // a robot that never stands: no capacity, as push-limit says
+      {"report-table -r {R} --durations 0.1 --presets qp --step 1 --resolution 1 --max-factor 2 "
+       "-j 1 --fault floor-tilt=44", 1, "| DOES NOT STAND |"},
+      {"push-sweep -r {R} --directions 1 --durations 0.1 --presets qp --step 1 --resolution 1 "
+       "--max-factor 2 -j 1 --fault floor-tilt=44 --no-plot -o {T}/tilted", 1,
+       "qp           0.1        DOES NOT STAND"},
       // commands
       {"fly", 2, "fly"},
       {"run -q -r {R} --no-such-option", 2, "--no-such-option"},
@@ -346,6 +368,45 @@ TEST_P(Hostile, RefusedWithTheRightCodeAndAMessageNamingTheInput) {
 INSTANTIATE_TEST_SUITE_P(Table, Hostile, ::testing::Range<size_t>(0, Cases().size()));
 
 TEST(Hostile, TheTableHasAtLeastSixtyCases) { EXPECT_GE(Cases().size(), 60u); }
+
+// The outputs are checked before the simulations, not after them: a folder, a folder that
+// cannot be made; fault-matrix makes its output's folder as push-sweep does. With these
+// coarse searches the nominal +y capacity is 0 N (the first step, the bound, fails), so a
+// fault's share of it is none, not 0%.
+TEST(Hostile, OutputsAreCheckedBeforeAnySimulation) {
+  const std::string search = " --step 1 --resolution 1 --max-factor 2";
+  const std::string dir = Files().dir();
+  struct Check {
+    std::string args;
+    std::string file;   // the message names it
+    std::string after;  // what the command prints once it simulates
+  };
+  for (const Check& c : std::vector<Check>{
+           {"push-limit -r {R} --json {T}", dir + "': it is a directory", "capacity"},
+           {"push-sweep -r {R} --directions 1 --durations 0.1 --presets qp -j 1 -o /proc/no-such/sw",
+            "cannot create the folder of '/proc/no-such/sw.csv'", "searches"},
+           {"report-table -r {R} --durations 0.1 --presets qp -j 1 -o /proc/no-such/t.md",
+            "cannot create the folder of '/proc/no-such/t.md'", "searches"},
+           {"fault-matrix -r {R} --stand 0.5 -j 1 -o /proc/no-such/m.md",
+            "cannot create the folder of '/proc/no-such/m.md'", "faults,"}}) {
+    const Outcome o = poise::testing::Shell("timeout 60 " + std::string(POISE_BINARY) + " " +
+                                            Expand(c.args + search));
+    EXPECT_EQ(o.code, 5) << c.args << "\n" << o.output;
+    EXPECT_NE(o.output.find(c.file), std::string::npos) << c.args << "\n" << o.output;
+    EXPECT_EQ(o.output.find(c.after), std::string::npos) << c.args << " simulated first\n" << o.output;
+  }
+  const std::string out = dir + "/matrix/made/m.md";
+  const Outcome o = poise::testing::Shell(std::string(POISE_BINARY) + " fault-matrix -r " +
+                                          poise::testing::DodoConfig() + " --stand 0.2 -T 0.1 -j 1" +
+                                          search + " -o " + out);
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_TRUE(fs::exists(out)) << o.output;
+  EXPECT_TRUE(fs::exists(out + ".json")) << o.output;
+  EXPECT_NE(o.output.find("| none (nominal) | yes"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find(" 0.0 N (0% of bound) |"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find(" 24.2 N (n/a: nominal 0) |"), std::string::npos) << o.output;
+  EXPECT_EQ(o.output.find(" 24.2 N (0%) |"), std::string::npos) << o.output;
+}
 
 // A run stopped by SIGINT or SIGTERM leaves the outputs of an earlier run as they were (no
 // truncated log beside a stale summary under their names), and its own log only as
