@@ -122,6 +122,50 @@ void ContactScheduler::Land(control::RobotState* state, control::BalanceControll
   phase_start_ = state->time;
 }
 
+SoleRect ContactScheduler::SoleOf(const control::RobotState& state, int i) const {
+  SoleRect s;
+  s.centre = state.contacts[i].p_WC.head<2>();
+  const Eigen::Vector3d x = state.contacts[i].R_WC.col(0);
+  s.axis = Eigen::Vector2d(x.x(), x.y());
+  if (s.axis.norm() < 1e-9) s.axis = Eigen::Vector2d::UnitX();
+  s.axis.normalize();
+  s.half_length = sole_margin_ * soles_[i].half_length;
+  s.half_width = sole_margin_ * soles_[i].half_width;
+  return s;
+}
+
+int ContactScheduler::FootToStep(const control::RobotState& state, const Eigen::Vector2d& xi) {
+  // both soles' corners: is the capture point outside their polygon?
+  corners_.clear();
+  for (int i = 0; i < 2; ++i) {
+    const SoleRect s = SoleOf(state, i);
+    const Eigen::Vector2d side(-s.axis.y(), s.axis.x());
+    for (const auto& [a, b] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
+      corners_.push_back(s.centre + a * s.half_length * s.axis + b * s.half_width * side);
+    }
+  }
+  math::ConvexHullInto(&corners_, &hull_);
+  // a foot the COM would come to rest out of one leg's reach of (reach / 2: a leg
+  // straight at the standing height) must step too, or its leg ends overstretched
+  int overreached = -1;
+  for (int i = 0; i < 2; ++i) {
+    const double far = (xi - state.contacts[i].p_WC.head<2>()).norm();
+    if (far > 0.5 * reach_ &&
+        (overreached < 0 || far > (xi - state.contacts[overreached].p_WC.head<2>()).norm())) {
+      overreached = i;
+    }
+  }
+  if (overreached >= 0) return overreached;
+  if (DistanceOutside(hull_, xi) <= kStepTriggerMargin) return -1;
+  // the robot's sideways axis: the soles' mean y axis
+  const Eigen::Vector3d y = state.contacts[0].R_WC.col(1) + state.contacts[1].R_WC.col(1);
+  Eigen::Vector2d lateral(y.x(), y.y());
+  lateral = lateral.norm() > 1e-9 ? Eigen::Vector2d(lateral.normalized()) : Eigen::Vector2d::UnitY();
+  const double half_width = sole_margin_ * std::max(soles_[0].half_width, soles_[1].half_width);
+  return ChooseSwingFoot(state.contacts[0].p_WC.head<2>(), state.contacts[1].p_WC.head<2>(),
+                         lateral, half_width, xi);
+}
+
 void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceController* controller,
                                  const Eigen::Vector2d& push_estimate) {
   if (!controller->balancing()) return;
@@ -146,54 +190,14 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
   const double w = std::sqrt(gravity_ / z);
   const Eigen::Vector2d xi = state->p_WCom.head<2>() + state->v_WCom.head<2>() / w;
   const Eigen::Vector2d push_offset = push_estimate / (mass_ * w * w);
-  const auto sole_of = [&](int i) {
-    SoleRect s;
-    s.centre = contacts[i].p_WC.head<2>();
-    const Eigen::Vector3d x = contacts[i].R_WC.col(0);
-    s.axis = Eigen::Vector2d(x.x(), x.y());
-    if (s.axis.norm() < 1e-9) s.axis = Eigen::Vector2d::UnitX();
-    s.axis.normalize();
-    s.half_length = sole_margin_ * soles_[i].half_length;
-    s.half_width = sole_margin_ * soles_[i].half_width;
-    return s;
-  };
 
   // a step may follow a landing at once (the other foot, while the landed one loads)
   if (phase_ == StepPhase::kStanding || phase_ == StepPhase::kLoad) {
     const int landed = phase_ == StepPhase::kLoad ? swing_contact_ : -1;
     if (steps_since_rest_ > 0 && state->v_WCom.head<2>().norm() < kRestSpeed) steps_since_rest_ = 0;
     if (steps_since_rest_ < step_params_.max_steps) {
-      // both soles' corners: is the capture point outside their polygon?
-      corners_.clear();
-      for (int i = 0; i < 2; ++i) {
-        const SoleRect s = sole_of(i);
-        const Eigen::Vector2d side(-s.axis.y(), s.axis.x());
-        for (const auto& [a, b] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
-          corners_.push_back(s.centre + a * s.half_length * s.axis + b * s.half_width * side);
-        }
-      }
-      math::ConvexHullInto(&corners_, &hull_);
-      // a foot the COM would come to rest out of one leg's reach of (reach / 2: a leg
-      // straight at the standing height) must step too, or its leg ends overstretched
-      int overreached = -1;
-      for (int i = 0; i < 2; ++i) {
-        const double far = (xi - contacts[i].p_WC.head<2>()).norm();
-        if (far > 0.5 * reach_ &&
-            (overreached < 0 || far > (xi - contacts[overreached].p_WC.head<2>()).norm())) {
-          overreached = i;
-        }
-      }
-      if (overreached >= 0 || DistanceOutside(hull_, xi) > kStepTriggerMargin) {
-        // the robot's sideways axis: the soles' mean y axis
-        const Eigen::Vector3d y = contacts[0].R_WC.col(1) + contacts[1].R_WC.col(1);
-        Eigen::Vector2d lateral(y.x(), y.y());
-        lateral = lateral.norm() > 1e-9 ? Eigen::Vector2d(lateral.normalized()) : Eigen::Vector2d::UnitY();
-        const double half_width = sole_margin_ * std::max(soles_[0].half_width, soles_[1].half_width);
-        const int chosen = overreached >= 0
-                             ? overreached
-                             : ChooseSwingFoot(contacts[0].p_WC.head<2>(),
-                                               contacts[1].p_WC.head<2>(), lateral, half_width, xi);
-        if (chosen != landed) {
+      const int chosen = FootToStep(*state, xi);
+      if (chosen >= 0 && chosen != landed) {
         swing_contact_ = chosen;
         StepRecord r;
         r.foot = contact_names_[swing_contact_];
@@ -203,7 +207,6 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
         ++steps_since_rest_;
         phase_ = StepPhase::kUnload;
         phase_start_ = t;
-        }
       }
     }
   }
@@ -221,7 +224,7 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
     const double s = (t - swing_plan_.lift_off) / swing_plan_.duration;
     if (s < kReplanShare) {
       // aim at the capture point predicted at touchdown, the CoP on the stance sole
-      const SoleRect stance = sole_of(st);
+      const SoleRect stance = SoleOf(*state, st);
       const Eigen::Vector2d cop = NearestPointOnSole(stance, xi);
       const Eigen::Vector2d aim = PredictCapturePoint(
           xi, cop, push_offset, w, swing_plan_.lift_off + swing_plan_.duration - t);

@@ -87,6 +87,11 @@ class ContactScheduler {
   void ApplyStep(control::RobotState* state, control::BalanceController* controller,
                  const Eigen::Vector2d& push_estimate);
   void Land(control::RobotState* state, control::BalanceController* controller);
+  // Sole i in the plane, shrunk by the sole margin.
+  SoleRect SoleOf(const control::RobotState& state, int i) const;
+  // The foot that must step now with the capture point at xi, or -1: the foot xi is out of
+  // one leg's reach of, or, with xi outside the polygon of both soles, ChooseSwingFoot's.
+  int FootToStep(const control::RobotState& state, const Eigen::Vector2d& xi);
   bool stepping_ = false;
   control::SteppingParams step_params_;
   double reach_ = 0;
