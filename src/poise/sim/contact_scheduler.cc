@@ -145,13 +145,15 @@ int ContactScheduler::FootToStep(const control::RobotState& state, const Eigen::
     }
   }
   math::ConvexHullInto(&corners_, &hull_);
-  // a foot the COM would come to rest out of one leg's reach of (reach / 2: a leg
-  // straight at the standing height) must step too, or its leg ends overstretched
+  // a foot the COM would come to rest out of one leg's reach of must step too, or its leg
+  // ends overstretched: reach / 2 (a leg straight at the standing height) beyond where the
+  // COM stands over the feet's midpoint, half their standing separation to the side
   int overreached = -1;
+  double farthest = std::hypot(0.5 * reach_, 0.5 * min_separation_);
   for (int i = 0; i < 2; ++i) {
     const double far = (xi - state.contacts[i].p_WC.head<2>()).norm();
-    if (far > 0.5 * reach_ &&
-        (overreached < 0 || far > (xi - state.contacts[overreached].p_WC.head<2>()).norm())) {
+    if (far > farthest) {
+      farthest = far;
       overreached = i;
     }
   }

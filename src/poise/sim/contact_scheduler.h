@@ -90,7 +90,8 @@ class ContactScheduler {
   // Sole i in the plane, shrunk by the sole margin.
   SoleRect SoleOf(const control::RobotState& state, int i) const;
   // The foot that must step now with the capture point at xi, or -1: the foot xi is out of
-  // one leg's reach of, or, with xi outside the polygon of both soles, ChooseSwingFoot's.
+  // one leg's reach of (beyond the standing stance), or, with xi outside the polygon of both
+  // soles, ChooseSwingFoot's.
   int FootToStep(const control::RobotState& state, const Eigen::Vector2d& xi);
   bool stepping_ = false;
   control::SteppingParams step_params_;
