@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "poise/sim/push.h"
 #include "poise/sim/runner.h"
 #include "poise/sim/step_planner.h"
 #include "support/dodo.h"
@@ -99,12 +100,7 @@ TEST(Polygon, DistanceOutsideASquare) {
 TEST(QpStep, AStepStopsAPushTheAnkleStrategyCannot) {
   RunOptions options;
   options.duration = 5.0;
-  Push push;
-  push.direction = Eigen::Vector3d::UnitX();
-  push.magnitude = 25.0;
-  push.start = 2.0;
-  push.duration = 0.1;
-  options.pushes = {push};
+  options.pushes = {ParsePush("force,dir=x,mag=25,start=2,dur=0.1")};
   const RunSummary flat = Runner(testing::Dodo(), testing::Qp(), options).Run();
   EXPECT_TRUE(flat.fell);
   const RunSummary step =
