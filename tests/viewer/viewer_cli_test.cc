@@ -75,8 +75,13 @@ double Number(const std::string& text, const std::string& pattern) {
   return std::stod(m[1]);
 }
 
-// xvfb-run's default screen is 8-bit; MuJoCo needs a 24-bit visual
-const std::string kXvfb = "xvfb-run -a -s '-screen 0 1024x768x24' ";
+// xvfb-run's default screen is 8-bit; MuJoCo needs a 24-bit visual. The X authority file
+// goes into the test's own folder (-f): without it xvfb-run makes a temporary folder of its
+// own and, when removing it fails while other servers come and go in parallel tests, turns
+// the viewer's exit code into its own 5.
+std::string UnderXvfb(const std::filesystem::path& dir) {
+  return "xvfb-run -a -f " + (dir / "Xauthority").string() + " -s '-screen 0 1024x768x24' ";
+}
 
 TEST(ViewerCli, ScriptedSessionUnderXvfb) {
   const auto dir = TempDir("view");
@@ -103,7 +108,7 @@ TEST(ViewerCli, ScriptedSessionUnderXvfb) {
                            "key g\n"
                            "screenshot " << shot << "\n"
                            "quit\n";
-  const Outcome o = Shell(kXvfb + Poise() + "view" + Robot() + " --width 480 --height 360 --script " + script);
+  const Outcome o = Shell(UnderXvfb(dir) + Poise() + "view" + Robot() + " --width 480 --height 360 --script " + script);
   ASSERT_EQ(o.code, 0) << o.output;
   // 15 + 5 + 10 + 5 + 1 + 1 frames, each 1/60 s of simulation: 37 frames, 0.617 s
   EXPECT_NE(o.output.find("view: 37 frames, sim time 0.617 s, presets qp, report-pinv"),
@@ -143,7 +148,7 @@ TEST(ViewerCli, ADragBeforeTheFirstFramePulls) {
   const std::string script = (dir / "drag.txt").string();
   std::ofstream(script) << "drag body=torso dx=0.1 dy=0 frames=5\n";
   const Outcome o =
-      Shell(kXvfb + Poise() + "view" + Robot() + " --width 160 --height 120 --script " + script);
+      Shell(UnderXvfb(dir) + Poise() + "view" + Robot() + " --width 160 --height 120 --script " + script);
   ASSERT_EQ(o.code, 0) << o.output;
   EXPECT_NE(o.output.find("view: 5 frames"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("N (on torso)"), std::string::npos) << o.output;
@@ -366,7 +371,7 @@ TEST(RecordCli, AnUnstableSimulationEndsTheRecordingWithNothingWritten) {
   EXPECT_FALSE(std::filesystem::exists(video + ".incomplete"));
   EXPECT_FALSE(std::filesystem::exists(frames));
   EXPECT_FALSE(std::filesystem::exists(frames + ".incomplete"));
-  const Outcome v = Shell(kXvfb + Poise() + "view -r " + robot + " --width 160 --height 120 --frames 5");
+  const Outcome v = Shell(UnderXvfb(dir) + Poise() + "view -r " + robot + " --width 160 --height 120 --frames 5");
   EXPECT_EQ(v.code, 3) << v.output;
   EXPECT_NE(v.output.find("went unstable"), std::string::npos) << v.output;
 }
