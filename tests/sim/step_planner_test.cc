@@ -6,7 +6,10 @@
 #include <cmath>
 #include <vector>
 
+#include "poise/control/stepping.h"
+#include "poise/math/support_polygon.h"
 #include "poise/sim/push.h"
+#include "poise/sim/push_limit.h"
 #include "poise/sim/runner.h"
 #include "poise/sim/step_planner.h"
 #include "support/dodo.h"
@@ -86,6 +89,46 @@ TEST(SwingFoot, TheTrailingOneForwardAndTheOuterOneSideways) {
   EXPECT_EQ(ChooseSwingFoot(left, right, y, 0.034, {0.05, 0.1}), 0);
 }
 
+TEST(SwingFoot, TheOneOnTheCapturePointsSideWhenItIsMostlySideways) {
+  const Eigen::Vector2d left(0.01, 0.055), right(0.01, -0.055), y = Eigen::Vector2d::UnitY();
+  // inside the feet's outer edges, 4 cm to the left and 1 cm ahead: the left foot (the
+  // trailing one along xi's direction would be the right foot, which would cross over)
+  EXPECT_EQ(ChooseSwingFoot(left, right, y, 0.034, {0.02, 0.04}), 0);
+  // 4 cm ahead and 1 cm to the left: a forward step of the foot farther behind along xi's
+  // direction: with the feet level the right one, which leaves the stance on xi's side
+  EXPECT_EQ(ChooseSwingFoot(left, right, y, 0.034, {0.05, 0.01}), 1);
+  // the left foot 4 cm behind the right: the left one
+  EXPECT_EQ(ChooseSwingFoot({-0.03, 0.055}, right, y, 0.034, {0.05, 0.01}), 0);
+}
+
+// Dodo's leg (robot check): 0.436 m from the hip pitch to the sole, the hip 0.417 m up.
+TEST(StepReach, GrowsAsTheHipsComeDown) {
+  const control::LegGeometry leg{0.436, 0.417};
+  EXPECT_NEAR(control::StepReach(leg, 0.0), 2 * std::sqrt(0.436 * 0.436 - 0.417 * 0.417), 1e-12);
+  EXPECT_NEAR(control::StepReach(leg, 0.0), 0.2547, 1e-4);
+  // 3 cm lower (qp-step's crouch on Dodo): 0.404 m
+  EXPECT_NEAR(control::StepReach(leg, 0.03), 2 * std::sqrt(0.436 * 0.436 - 0.387 * 0.387), 1e-12);
+  EXPECT_GT(control::StepReach(leg, 0.03), 1.5 * control::StepReach(leg, 0.0));
+  // a straight leg at the standing height (Talos' keyframe) reaches only once crouched
+  const control::LegGeometry straight{0.811, 0.811};
+  EXPECT_EQ(control::StepReach(straight, 0.0), 0.0);
+  EXPECT_NEAR(control::StepReach(straight, 0.075), 2 * std::sqrt(0.811 * 0.811 - 0.736 * 0.736), 1e-12);
+  // hips above the leg's length: no reach, not a NaN
+  EXPECT_EQ(control::StepReach({0.4, 0.5}, 0.0), 0.0);
+}
+
+TEST(Polygon, NearestPointOfASquare) {
+  const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // ccw
+  EXPECT_TRUE(math::NearestPointInPolygon(square, {0.3, 0.6}).isApprox(Eigen::Vector2d(0.3, 0.6)));
+  EXPECT_TRUE(math::NearestPointInPolygon(square, {1.5, 0.6}).isApprox(Eigen::Vector2d(1.0, 0.6)));
+  EXPECT_TRUE(math::NearestPointInPolygon(square, {-1, -2}).isApprox(Eigen::Vector2d(0, 0)));
+  EXPECT_TRUE(math::NearestPointInPolygon(square, {0.5, 1.25}).isApprox(Eigen::Vector2d(0.5, 1.0)));
+  // a segment, and nothing
+  const std::vector<Eigen::Vector2d> segment = {{0, 0}, {2, 0}};
+  EXPECT_TRUE(math::NearestPointInPolygon(segment, {1, 1}).isApprox(Eigen::Vector2d(1, 0)));
+  EXPECT_TRUE(math::NearestPointInPolygon({}, {3, 4}).isApprox(Eigen::Vector2d(3, 4)));
+}
+
 TEST(Polygon, DistanceOutsideASquare) {
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // ccw
   EXPECT_NEAR(DistanceOutside(square, {0.5, 0.5}), -0.5, 1e-12);
@@ -113,6 +156,26 @@ TEST(QpStep, AStepStopsAPushTheAnkleStrategyCannot) {
   EXPECT_GT(step.steps[0].landed.x() - step.steps[0].start.x(), 0.05);  // forward
   EXPECT_EQ(step.leg_contact_ticks, 0);
   EXPECT_LT(step.max_foot_slip, 0.01);
+}
+
+// The floor on Dodo: 0.1 s pushes at 1.4x the ankle-strategy bound forward and
+// backward are survived by the push trial's own criteria (no fall, planted feet sliding at
+// most 1 cm, back within bounds 3 s after the push); qp does not survive them. Measured
+// capacities: 1.46x forward, 1.71x backward (docs/stepping.md), so 1.4x leaves 4% and 18%.
+TEST(QpStep, SurvivesOnePointFourTimesTheAnkleBoundForwardAndBackward) {
+  const mujoco::Robot& robot = testing::Dodo();
+  const control::Preset step = FindPreset(robot, "qp-step");
+  const SettledStance stance = MeasureSettledStance(robot, step, TrialCriteria{}.quiet, {});
+  for (const double sign : {1.0, -1.0}) {
+    PushTrial trial;
+    trial.direction = Eigen::Vector3d(sign, 0, 0);
+    trial.duration = 0.1;
+    const double bound = stance.ForceBound(trial.direction, trial.duration);
+    const TrialOutcome flat = RunPushTrial(robot, testing::Qp(), trial, 1.4 * bound, TrialCriteria{});
+    EXPECT_FALSE(flat.recovered) << sign;
+    const TrialOutcome stepped = RunPushTrial(robot, step, trial, 1.4 * bound, TrialCriteria{});
+    EXPECT_TRUE(stepped.recovered) << sign << ": " << stepped.failure;
+  }
 }
 
 }  // namespace

@@ -63,4 +63,22 @@ double DistanceToEdge(const std::vector<Eigen::Vector2d>& polygon, const Eigen::
   return std::isfinite(t_exit) ? t_exit : 0;
 }
 
+Eigen::Vector2d NearestPointInPolygon(const std::vector<Eigen::Vector2d>& polygon,
+                                      const Eigen::Vector2d& p) {
+  const size_t n = polygon.size();
+  if (n == 0) return p;
+  bool inside = n >= 3;
+  Eigen::Vector2d best = polygon[0];
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = polygon[i], b = polygon[(i + 1) % n];
+    const Eigen::Vector2d e = b - a;
+    // counter-clockwise: p is inside when it is left of (or on) every edge
+    if (e.x() * (p - a).y() - e.y() * (p - a).x() < 0) inside = false;
+    const double t = e.squaredNorm() > 0 ? std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d q = a + t * e;
+    if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
+  }
+  return inside ? p : best;
+}
+
 }  // namespace poise::math

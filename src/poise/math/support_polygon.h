@@ -19,4 +19,10 @@ void ConvexHullInto(std::vector<Eigen::Vector2d>* points, std::vector<Eigen::Vec
 double DistanceToEdge(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& from,
                       const Eigen::Vector2d& dir);
 
+// The point of a convex counter-clockwise polygon (its inside included) nearest to p: p
+// itself when inside. A polygon of fewer than three points is taken as its segment or
+// point; an empty one gives p.
+Eigen::Vector2d NearestPointInPolygon(const std::vector<Eigen::Vector2d>& polygon,
+                                      const Eigen::Vector2d& p);
+
 }  // namespace poise::math

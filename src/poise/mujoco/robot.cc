@@ -273,15 +273,16 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
   info_.friction_softness =
       m->opt.cone == mjCONE_ELLIPTIC ? 1.0 / std::max(m->opt.impratio, 1.0) : 1.0;
 
-  step_reach_ = MeasureStepReach(data.get());
+  leg_ = MeasureLeg(data.get());
 
   std::vector<bool> foot_body(m->nbody);
   for (int b = 0; b < m->nbody; ++b) foot_body[b] = foot_of_body_[b] >= 0;
   if (!HasFloorFor(m, foot_body)) throw config::ConfigError(NoFloorMessage(config_.model_path));
 }
 
-double Robot::MeasureStepReach(const mjData* d) const {
+control::LegGeometry Robot::MeasureLeg(const mjData* d) const {
   const mjModel* m = model_.get();
+  control::LegGeometry shortest;
   double reach = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < foot_bodies_.size(); ++i) {
     // the joints from the foot up to the base, and the hip pitch: the one nearest the base
@@ -296,16 +297,19 @@ double Robot::MeasureStepReach(const mjData* d) const {
     for (size_t k = 0; k < chain.size(); ++k) {
       if (std::abs(d->xaxis[3 * chain[k] + 1]) >= std::cos(M_PI / 6)) pitch = static_cast<int>(k);
     }
-    if (pitch < 0) return 0;
+    if (pitch < 0) return control::LegGeometry{};
     // the straight leg's length below it: the anchors' distances down to the sole centre
     const Eigen::Vector3d sole = ContactPosition(d, static_cast<int>(i));
     const auto anchor = [&](int k) { return Eigen::Map<const Eigen::Vector3d>(d->xanchor + 3 * chain[k]); };
     double length = (sole - anchor(0)).norm();
     for (int k = 0; k < pitch; ++k) length += (anchor(k + 1) - anchor(k)).norm();
-    const double height = anchor(pitch).z() - sole.z();
-    reach = std::min(reach, 2.0 * std::sqrt(std::max(0.0, length * length - height * height)));
+    const control::LegGeometry leg{length, anchor(pitch).z() - sole.z()};
+    if (control::StepReach(leg, 0.0) < reach) {
+      reach = control::StepReach(leg, 0.0);
+      shortest = leg;
+    }
   }
-  return std::isfinite(reach) ? reach : 0.0;
+  return shortest;
 }
 
 control::ModelScale Robot::MeasureScale(mjData* d) const {

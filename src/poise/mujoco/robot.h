@@ -14,6 +14,7 @@
 #include "poise/control/balance_controller.h"
 #include "poise/control/model_gains.h"
 #include "poise/control/robot_state.h"
+#include "poise/control/stepping.h"
 #include "poise/mujoco/model.h"
 #include "poise/config/robot_config.h"
 
@@ -58,12 +59,14 @@ class Robot {
   // The quantities the qp preset's default gains are derived from (model_gains.h), measured
   // at the standing keyframe.
   const control::ModelScale& scale() const { return scale_; }
+  // The leg that reaches least (control::StepReach at the standing height), l its length
+  // from the hip pitch joint (the joint nearest the base whose axis is within 30 degrees of
+  // y at the keyframe) along its joints' anchors to the sole centre, h the hip's height
+  // above the sole at the keyframe. Zero when a leg has no such joint.
+  const control::LegGeometry& leg() const { return leg_; }
   // The longest step at the standing height, m: how far apart the two feet's sole centres
-  // can be with both legs straight (the hips at their keyframe height), 2 sqrt(l^2 - h^2)
-  // for the shorter leg, l its length from the hip pitch joint (the joint nearest the base
-  // whose axis is within 30 degrees of y) along its joints to the sole centre, h the hip's
-  // height above the sole. 0 when a leg has no such joint.
-  double step_reach() const { return step_reach_; }
+  // can be with both legs straight (the hips at their keyframe height), 2 sqrt(l^2 - h^2).
+  double step_reach() const { return control::StepReach(leg_, 0.0); }
   // Index of the contact whose foot (the site's body and its subtree) holds the body, or -1.
   int FootOfBody(int body) const { return foot_of_body_[body]; }
   // Actuator id (in the model) of each controlled actuator, (nu).
@@ -101,7 +104,7 @@ class Robot {
  private:
   // The model's size at the keyframe (d) for the derived gains.
   control::ModelScale MeasureScale(mjData* d) const;
-  double MeasureStepReach(const mjData* d) const;
+  control::LegGeometry MeasureLeg(const mjData* d) const;
 
   config::RobotConfig config_;
   ModelPtr model_;
@@ -117,7 +120,7 @@ class Robot {
   std::vector<Eigen::Matrix3d> R_FC_;
   Eigen::VectorXd standing_qpos_;
   double floor_offset_ = 0;
-  double step_reach_ = 0;
+  control::LegGeometry leg_;
   control::ModelScale scale_;
 };
 

@@ -263,6 +263,19 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
                        "legs collision geoms that collide between legs (not with the floor)"});
   }
 
+  // how far a step can go (qp-step): both legs straight, at the standing height and crouched
+  if (robot.leg().length > 0) {
+    const control::SteppingParams stepping;
+    const double drop = stepping.crouch * robot.scale().com_height;
+    line("step reach (both legs straight)")
+        << Fmt(robot.step_reach()) << " m between the sole centres at the standing height, "
+        << Fmt(control::StepReach(robot.leg(), drop)) << " m with the hips " << Fmt(drop)
+        << " m lower (qp-step's crouch); leg " << Fmt(robot.leg().length) << " m, hip "
+        << Fmt(robot.leg().hip_height) << " m above the sole";
+  } else {
+    line("step reach") << "none (a leg has no hip pitch joint: no hinge within 30 deg of y)";
+  }
+
   // joints: actuated, passive, coupled
   std::vector<bool> actuated(m->nv, false);
   for (const int dof : info.actuated_dof) actuated[dof] = true;

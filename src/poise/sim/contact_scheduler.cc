@@ -51,6 +51,8 @@ void ContactScheduler::Reset(control::BalanceController* controller) {
   swing_contact_ = -1;
   steps_since_rest_ = 0;
   feet_captured_ = false;
+  com_shift_.setZero();
+  com_z_offset_ = 0;
   steps_.clear();
 }
 
@@ -88,7 +90,8 @@ void ContactScheduler::Apply(control::RobotState* state, control::BalanceControl
 }
 
 
-void ContactScheduler::EnableStepping(const control::SteppingParams& params, double reach,
+void ContactScheduler::EnableStepping(const control::SteppingParams& params,
+                                      const control::LegGeometry& leg, double com_height,
                                       double sole_margin) {
   if (contact_names_.size() != 2) {
     throw std::invalid_argument("stepping needs a robot with two feet (contacts); this one has " +
@@ -97,27 +100,30 @@ void ContactScheduler::EnableStepping(const control::SteppingParams& params, dou
   if (stance_contact_ >= 0) {
     throw std::invalid_argument("stepping and a one-foot stance cannot run together");
   }
+  const double drop = params.crouch * com_height;
+  const double reach = kReachShare * control::StepReach(leg, drop);
   if (!std::isfinite(reach) || !(reach > 0)) {
     throw std::invalid_argument("stepping: the leg's step reach must be finite and > 0");
   }
   stepping_ = true;
   step_params_ = params;
   reach_ = reach;
+  drop_ = drop;
   sole_margin_ = sole_margin;
 }
 
-void ContactScheduler::Land(control::RobotState* state, control::BalanceController* controller) {
+void ContactScheduler::Land(control::RobotState* state, control::BalanceController* controller,
+                            const Eigen::Vector2d& xi) {
   const int c = swing_contact_;
   controller->CaptureFoot(c, *state);
   controller->SetFootReference(c, control::FootReference{});
   StepRecord& r = steps_.back();
   r.touchdown = state->time;
   r.landed = state->contacts[c].p_WC.head<2>();
-  // the COM target moves with the feet's midpoint
-  const Eigen::Vector2d mid =
-      0.5 * (state->contacts[0].p_WC.head<2>() + state->contacts[1].p_WC.head<2>());
-  const Eigen::Vector2d shift = mid - feet_mid0_;
-  controller->SetComOffset(Eigen::Vector3d(shift.x(), shift.y(), 0.0));
+  // the COM target: where the COM can come to rest, the capture point or the new support
+  // polygon's point nearest to it (it then moves on to the feet's midpoint, in ApplyStep)
+  HullOfSoles(*state);
+  com_shift_ = math::NearestPointInPolygon(hull_, xi) - controller->targets().p_WCom.head<2>();
   phase_ = StepPhase::kLoad;
   phase_start_ = state->time;
 }
@@ -134,8 +140,7 @@ SoleRect ContactScheduler::SoleOf(const control::RobotState& state, int i) const
   return s;
 }
 
-int ContactScheduler::FootToStep(const control::RobotState& state, const Eigen::Vector2d& xi) {
-  // both soles' corners: is the capture point outside their polygon?
+void ContactScheduler::HullOfSoles(const control::RobotState& state) {
   corners_.clear();
   for (int i = 0; i < 2; ++i) {
     const SoleRect s = SoleOf(state, i);
@@ -145,6 +150,45 @@ int ContactScheduler::FootToStep(const control::RobotState& state, const Eigen::
     }
   }
   math::ConvexHullInto(&corners_, &hull_);
+}
+
+Eigen::Vector2d ContactScheduler::AimOf(const control::RobotState& state, int swing,
+                                        const Eigen::Vector2d& xi, double w,
+                                        const Eigen::Vector2d& push_offset, double dt,
+                                        Eigen::Vector2d* predicted) const {
+  const int st = 1 - swing;
+  const SoleRect stance = SoleOf(state, st);
+  const Eigen::Vector2d cop = NearestPointOnSole(stance, xi);
+  *predicted = PredictCapturePoint(xi, cop, push_offset, w, dt);
+  Eigen::Vector2d outward = state.contacts[swing].p_WC.head<2>() - stance.centre;
+  const Eigen::Vector2d across(-stance.axis.y(), stance.axis.x());
+  outward = outward.dot(across) >= 0 ? across : Eigen::Vector2d(-across);
+  return StepTarget(*predicted, stance.centre, outward, min_separation_, reach_);
+}
+
+bool ContactScheduler::StepCanCatch(const control::RobotState& state, int swing,
+                                    const Eigen::Vector2d& xi, double w,
+                                    const Eigen::Vector2d& push_offset) const {
+  Eigen::Vector2d predicted;
+  const double dt = step_params_.unload_time + step_params_.swing_time;
+  SoleRect landed = SoleOf(state, swing);
+  landed.centre = AimOf(state, swing, xi, w, push_offset, dt, &predicted);
+  // the capture point on the landed sole, or between it and the stance sole
+  corners_.clear();
+  for (int i = 0; i < 2; ++i) {
+    const SoleRect s = i == swing ? landed : SoleOf(state, i);
+    const Eigen::Vector2d side(-s.axis.y(), s.axis.x());
+    for (const auto& [a, b] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
+      corners_.push_back(s.centre + a * s.half_length * s.axis + b * s.half_width * side);
+    }
+  }
+  math::ConvexHullInto(&corners_, &hull_);
+  return DistanceOutside(hull_, predicted) <= 0;
+}
+
+int ContactScheduler::FootToStep(const control::RobotState& state, const Eigen::Vector2d& xi,
+                                 double w, const Eigen::Vector2d& push_offset) {
+  HullOfSoles(state);
   // a foot the COM would come to rest out of one leg's reach of must step too, or its leg
   // ends overstretched: reach / 2 (a leg straight at the standing height) beyond where the
   // COM stands over the feet's midpoint, half their standing separation to the side
@@ -158,14 +202,21 @@ int ContactScheduler::FootToStep(const control::RobotState& state, const Eigen::
     }
   }
   if (overreached >= 0) return overreached;
-  if (DistanceOutside(hull_, xi) <= kStepTriggerMargin) return -1;
+  // the capture point close to the edge: the ankle strategy would bring it back too slowly
+  // (its centre of pressure at the edge, xi returns at w times its distance inside)
+  const double half_width = sole_margin_ * std::max(soles_[0].half_width, soles_[1].half_width);
+  const double inside = kStepTriggerShare * sole_margin_ * std::min(soles_[0].half_width, soles_[1].half_width);
+  const double outside = DistanceOutside(hull_, xi);
+  if (outside <= -inside) return -1;
   // the robot's sideways axis: the soles' mean y axis
   const Eigen::Vector3d y = state.contacts[0].R_WC.col(1) + state.contacts[1].R_WC.col(1);
   Eigen::Vector2d lateral(y.x(), y.y());
   lateral = lateral.norm() > 1e-9 ? Eigen::Vector2d(lateral.normalized()) : Eigen::Vector2d::UnitY();
-  const double half_width = sole_margin_ * std::max(soles_[0].half_width, soles_[1].half_width);
-  return ChooseSwingFoot(state.contacts[0].p_WC.head<2>(), state.contacts[1].p_WC.head<2>(),
-                         lateral, half_width, xi);
+  const int foot = ChooseSwingFoot(state.contacts[0].p_WC.head<2>(),
+                                   state.contacts[1].p_WC.head<2>(), lateral, half_width, xi);
+  if (outside > kStepTriggerMargin) return foot;
+  // still inside: only a step that can catch the capture point (the ankle strategy may still)
+  return StepCanCatch(state, foot, xi, w, push_offset) ? foot : -1;
 }
 
 void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceController* controller,
@@ -198,7 +249,7 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
     const int landed = phase_ == StepPhase::kLoad ? swing_contact_ : -1;
     if (steps_since_rest_ > 0 && state->v_WCom.head<2>().norm() < kRestSpeed) steps_since_rest_ = 0;
     if (steps_since_rest_ < step_params_.max_steps) {
-      const int chosen = FootToStep(*state, xi);
+      const int chosen = FootToStep(*state, xi, w, push_offset);
       if (chosen >= 0 && chosen != landed) {
         swing_contact_ = chosen;
         StepRecord r;
@@ -226,25 +277,38 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
     const double s = (t - swing_plan_.lift_off) / swing_plan_.duration;
     if (s < kReplanShare) {
       // aim at the capture point predicted at touchdown, the CoP on the stance sole
-      const SoleRect stance = SoleOf(*state, st);
-      const Eigen::Vector2d cop = NearestPointOnSole(stance, xi);
-      const Eigen::Vector2d aim = PredictCapturePoint(
-          xi, cop, push_offset, w, swing_plan_.lift_off + swing_plan_.duration - t);
-      Eigen::Vector2d outward = contacts[sw].p_WC.head<2>() - stance.centre;
-      const Eigen::Vector2d across(-stance.axis.y(), stance.axis.x());
-      outward = outward.dot(across) >= 0 ? across : Eigen::Vector2d(-across);
-      const Eigen::Vector2d target =
-          StepTarget(aim, stance.centre, outward, min_separation_, reach_);
+      Eigen::Vector2d predicted;
+      const Eigen::Vector2d target = AimOf(*state, sw, xi, w, push_offset,
+                                           swing_plan_.lift_off + swing_plan_.duration - t,
+                                           &predicted);
       swing_plan_.target = Eigen::Vector3d(target.x(), target.y(),
                                            contacts[st].p_WC.z() - kLandingDepth);
       steps_.back().target = target;
     }
     const bool down = s >= 1 || (s >= 0.8 && contacts[sw].p_WC.z() - contacts[st].p_WC.z() < 1e-3);
-    if (down) Land(state, controller);
+    if (down) Land(state, controller, xi);
   }
   if (phase_ == StepPhase::kLoad && t - phase_start_ >= step_params_.load_time) {
     phase_ = StepPhase::kStanding;
   }
+
+  // the COM target: over the feet's midpoint, lowered while a step is under way
+  const double dt = state->time - last_time_;
+  last_time_ = state->time;
+  const Eigen::Vector2d mid_shift = 0.5 * (contacts[0].p_WC.head<2>() + contacts[1].p_WC.head<2>()) -
+                                    feet_mid0_;
+  const Eigen::Vector2d to_mid = mid_shift - com_shift_;
+  const double relax = dt > 0 ? dt * kComRelaxSpeed : 0.0;
+  if (steps_.size() > 0 && phase_ == StepPhase::kStanding) {
+    com_shift_ += to_mid.norm() <= relax ? to_mid : Eigen::Vector2d(relax * to_mid.normalized());
+  }
+  const double want = steps_since_rest_ > 0 ? -drop_ : 0.0;
+  // down within a quarter of the swing, up again slowly (kRiseShare): a quick rise jolts the
+  // base, and a tilt it leaves in double support is not corrected
+  const double down = dt > 0 ? dt * drop_ / (0.25 * step_params_.swing_time) : 0.0;
+  const double up = dt > 0 ? dt * drop_ / (kRiseShare * step_params_.swing_time) : 0.0;
+  com_z_offset_ += std::clamp(want - com_z_offset_, -down, up);
+  controller->SetComOffset(Eigen::Vector3d(com_shift_.x(), com_shift_.y(), com_z_offset_));
 
   // the swing foot's part: load limit, contact, reference
   const double inf = std::numeric_limits<double>::infinity();

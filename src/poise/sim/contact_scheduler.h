@@ -48,12 +48,19 @@ class ContactScheduler {
   void Apply(control::RobotState* state, control::BalanceController* controller,
              const Eigen::Vector2d& push_estimate = Eigen::Vector2d::Zero());
 
-  // Steps with these parameters, within `reach` (m) of the stance foot, the capture point
-  // judged against the soles shrunk by sole_margin (the preset's). Throws
-  // std::invalid_argument unless the robot has exactly two contacts (feet) and no one-foot
-  // schedule, or for a reach that is not finite and positive.
-  void EnableStepping(const control::SteppingParams& params, double reach, double sole_margin);
+  // Steps with these parameters for a robot with this (shortest) leg and standing COM height
+  // (m), the capture point judged against the soles shrunk by sole_margin (the preset's).
+  // While it steps, the COM target is lowered by crouch x com_height (ramped over a quarter
+  // of the swing time, and back up once at rest), and the steps stay within kReachShare of
+  // the leg's StepReach at that lower height. Throws std::invalid_argument unless the robot
+  // has exactly two contacts (feet) and no one-foot schedule, or when that reach is not
+  // finite and positive.
+  void EnableStepping(const control::SteppingParams& params, const control::LegGeometry& leg,
+                      double com_height, double sole_margin);
   bool stepping_enabled() const { return stepping_; }
+  // The steps' reach (m, between the sole centres) and the COM's drop while stepping (m).
+  double step_reach() const { return reach_; }
+  double crouch_drop() const { return drop_; }
   // The steps taken since the last Reset().
   const std::vector<StepRecord>& steps() const { return steps_; }
   // The swing of a step in the air (valid while swinging()).
@@ -86,16 +93,37 @@ class ContactScheduler {
   enum class StepPhase { kStanding, kUnload, kSwing, kLoad };
   void ApplyStep(control::RobotState* state, control::BalanceController* controller,
                  const Eigen::Vector2d& push_estimate);
-  void Land(control::RobotState* state, control::BalanceController* controller);
+  // The swing foot touches down with the capture point at xi.
+  void Land(control::RobotState* state, control::BalanceController* controller,
+            const Eigen::Vector2d& xi);
+  // The convex hull of both soles (SoleOf) into hull_.
+  void HullOfSoles(const control::RobotState& state);
   // Sole i in the plane, shrunk by the sole margin.
   SoleRect SoleOf(const control::RobotState& state, int i) const;
   // The foot that must step now with the capture point at xi, or -1: the foot xi is out of
   // one leg's reach of (beyond the standing stance), or, with xi outside the polygon of both
   // soles, ChooseSwingFoot's.
-  int FootToStep(const control::RobotState& state, const Eigen::Vector2d& xi);
+  // (w: the pendulum's frequency, 1/s; push_offset: PredictCapturePoint's.) While xi is
+  // still inside the polygon (within the trigger band), only a step that StepCanCatch.
+  int FootToStep(const control::RobotState& state, const Eigen::Vector2d& xi, double w,
+                 const Eigen::Vector2d& push_offset);
+  // Where foot `swing` would land, stepping now and touching down in dt (s): the capture
+  // point predicted then (into *predicted) with the centre of pressure on the other sole,
+  // moved to StepTarget's allowed region.
+  Eigen::Vector2d AimOf(const control::RobotState& state, int swing, const Eigen::Vector2d& xi,
+                        double w, const Eigen::Vector2d& push_offset, double dt,
+                        Eigen::Vector2d* predicted) const;
+  // Whether a step of foot `swing` started now leaves the capture point predicted at its
+  // touchdown inside the polygon of the landed sole and the stance sole.
+  bool StepCanCatch(const control::RobotState& state, int swing, const Eigen::Vector2d& xi,
+                    double w, const Eigen::Vector2d& push_offset) const;
   bool stepping_ = false;
   control::SteppingParams step_params_;
   double reach_ = 0;
+  double drop_ = 0;                     // m, the COM target's drop while stepping
+  double com_z_offset_ = 0;             // m, its part of the COM offset now (<= 0)
+  double last_time_ = 0;                // s, the last tick's time
+  Eigen::Vector2d com_shift_ = Eigen::Vector2d::Zero();  // m, W: the feet's midpoint's move
   std::vector<std::string> contact_names_;
   std::vector<math::SoleLimits> soles_;
   double mass_ = 0, gravity_ = 9.81;
@@ -109,7 +137,7 @@ class ContactScheduler {
   bool feet_captured_ = false;
   SwingPlan swing_plan_;
   std::vector<StepRecord> steps_;
-  std::vector<Eigen::Vector2d> corners_, hull_;
+  mutable std::vector<Eigen::Vector2d> corners_, hull_;  // scratch, reserved
 };
 
 }  // namespace poise::sim

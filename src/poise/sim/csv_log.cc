@@ -29,6 +29,9 @@ CsvLog::CsvLog(const std::string& path, const Runner& runner, int every_n, bool 
   h += ",saturated,status,qp_status,qp_iterations,force_residual,moment_residual";
   if (timing_) h += ",control_us";
   h += ",push_fx,push_fy,push_fz,push_tx,push_ty,push_tz";
+  for (const control::ContactInfo& c : info.contacts) {
+    for (const char* a : {"x", "y", "z"}) h += fmt::format(",foot_{}_{}", c.name, a);
+  }
   h += '\n';
   out_.Write(h);
 }
@@ -66,6 +69,10 @@ void CsvLog::Write(const Runner& r) {
   if (timing_) fmt::format_to(out, ",{:.2f}", c.compute_us);
   for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", r.push_force()(k));
   for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", r.push_torque()(k));
+  // where each foot is: its contact frame's origin (W, m)
+  for (const control::ContactState& f : s.contacts) {
+    for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", f.p_WC(k));
+  }
   b.push_back('\n');
   out_.Write(std::string_view(b.data(), b.size()));
 }

@@ -1,7 +1,7 @@
 #pragma once
 // A per-tick CSV log of a run: COM, its error, desired wrench, the capture-point law's
 // centre of pressure, planned wrenches, the contact wrenches MuJoCo measured, joint torques,
-// solver status and time.
+// solver status and time, the applied push and where each foot is.
 
 #include <string>
 

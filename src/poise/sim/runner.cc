@@ -84,11 +84,11 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
       throw std::invalid_argument("preset '" + controller_.preset().name +
                                   "' steps: it cannot stand on one foot (--one-foot)");
     }
-    if (!(robot_.step_reach() > 0)) {
+    if (!(robot_.leg().length > 0)) {
       throw std::invalid_argument("preset '" + controller_.preset().name +
                                   "' steps, but the robot's legs have no hip pitch joint to step with");
     }
-    scheduler_.EnableStepping(*stepping, robot_.step_reach(),
+    scheduler_.EnableStepping(*stepping, robot_.leg(), robot_.scale().com_height,
                               controller_.preset().distribution.sole_margin);
   }
   state_.Resize(robot_.info());

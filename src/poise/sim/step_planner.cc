@@ -83,9 +83,12 @@ int ChooseSwingFoot(const Eigen::Vector2d& foot0, const Eigen::Vector2d& foot1,
   if (lx > std::max(l0, l1) + half_width) return outer;
   if (lx < std::min(l0, l1) - half_width) return inner;
   const int side = lx >= 0.5 * (l0 + l1) ? outer : inner;
-  // along the capture point's direction from the feet's midpoint: the foot farther behind
+  // the capture point mostly off to a side of the feet's midpoint: the foot on its side
   const Eigen::Vector2d mid = 0.5 * (foot0 + foot1);
   const Eigen::Vector2d ahead = xi - mid;
+  const Eigen::Vector2d forward(lateral.y(), -lateral.x());
+  if (std::abs(ahead.dot(lateral)) > std::abs(ahead.dot(forward))) return side;
+  // otherwise along its direction: the foot farther behind
   const double s0 = (foot0 - mid).dot(ahead), s1 = (foot1 - mid).dot(ahead);
   if (std::abs(s0 - s1) < 1e-3 * ahead.norm() || ahead.norm() < 1e-9) return side;
   return s0 < s1 ? 0 : 1;

@@ -46,14 +46,31 @@ struct StepRecord {
   Eigen::Vector2d landed = Eigen::Vector2d::Zero();
 };
 
-// How far (m) the capture point must be outside the polygon before a step starts: a margin
-// above sensor noise (a few mm/s of COM velocity moves xi by v / w ~ 1 mm on Dodo).
+// A step starts once the capture point is closer to the polygon's edge than this share of
+// the (shrunk) soles' half width, or beyond it: with the centre of pressure at the edge, xi
+// returns only at w times its distance inside, so a capture point just inside leaves the
+// robot leaning on its toes for seconds, and any further disturbance tips it. 0.15: 5 mm on
+// Dodo's soles, a few times what sensor noise moves xi by (v / w ~ 1 mm).
+inline constexpr double kStepTriggerShare = 0.15;
+// Beyond the polygon by more than this (m), a step starts even if it cannot catch the capture
+// point (the ankle strategy surely cannot): a margin above sensor noise.
 inline constexpr double kStepTriggerMargin = 0.002;
 // The share of the swing during which the target follows the capture point.
 inline constexpr double kReplanShare = 0.7;
 // How far below the stance sole (m) the swing aims at touchdown: it lands pressing, not
 // hovering.
 inline constexpr double kLandingDepth = 0.002;
+// The share of the legs' straight reach at the crouched height (control::StepReach) a step
+// may use: a leg is never planned straight, where its knee is singular and the swing of the
+// trailing leg can no longer follow its reference.
+inline constexpr double kReachShare = 0.8;
+// How fast (m/s) the COM target moves on, once a step has landed, from where the COM could
+// come to rest to over the feet's midpoint: slowly enough to ask for no more than the
+// standing controller's tracking gives (a few mm of error).
+inline constexpr double kComRelaxSpeed = 0.05;
+// The COM target's rise after the steps, back to the standing height, takes this many swing
+// times (its drop takes a quarter of one).
+inline constexpr double kRiseShare = 2.0;
 // Below this COM speed (m/s) the robot is at rest again and may take max_steps new steps.
 inline constexpr double kRestSpeed = 0.02;
 
@@ -105,7 +122,8 @@ double DistanceOutside(const std::vector<Eigen::Vector2d>& polygon, const Eigen:
 
 // Which of two feet (contact frame origins, horizontal) swings towards the capture point xi,
 // with `lateral` the robot's unit sideways axis and half_width the soles' half width (m): when
-// xi is out beyond a foot's outer side, that foot (a sideways step, never crossing the other
+// xi is out beyond a foot's outer side, or lies more to the side of the feet's midpoint than
+// ahead of or behind it, the foot on xi's side (a sideways step, never crossing the other
 // leg); otherwise the foot farther behind xi (a forward or backward step; ties: the foot on
 // xi's side). 0 or 1.
 int ChooseSwingFoot(const Eigen::Vector2d& foot0, const Eigen::Vector2d& foot1,
