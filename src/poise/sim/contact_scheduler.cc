@@ -170,7 +170,7 @@ bool ContactScheduler::StepCanCatch(const control::RobotState& state, int swing,
                                     const Eigen::Vector2d& xi, double w,
                                     const Eigen::Vector2d& push_offset) const {
   Eigen::Vector2d predicted;
-  const double dt = step_params_.unload_time + step_params_.swing_time;
+  const double dt = step_params_.unload_time + step_params_.swing_time + 0.5 * step_params_.load_time;
   SoleRect landed = SoleOf(state, swing);
   landed.centre = AimOf(state, swing, xi, w, push_offset, dt, &predicted);
   // the capture point on the landed sole, or between it and the stance sole
@@ -276,10 +276,12 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
   if (phase_ == StepPhase::kSwing) {
     const double s = (t - swing_plan_.lift_off) / swing_plan_.duration;
     if (s < kReplanShare) {
-      // aim at the capture point predicted at touchdown, the CoP on the stance sole
+      // aim at the capture point predicted halfway through the landed foot's load ramp
+      // (until then the centre of pressure stays on the stance sole, and xi runs on)
       Eigen::Vector2d predicted;
       const Eigen::Vector2d target = AimOf(*state, sw, xi, w, push_offset,
-                                           swing_plan_.lift_off + swing_plan_.duration - t,
+                                           swing_plan_.lift_off + swing_plan_.duration - t +
+                                               0.5 * step_params_.load_time,
                                            &predicted);
       swing_plan_.target = Eigen::Vector3d(target.x(), target.y(),
                                            contacts[st].p_WC.z() - kLandingDepth);
