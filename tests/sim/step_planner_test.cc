@@ -129,6 +129,24 @@ TEST(Polygon, NearestPointOfASquare) {
   EXPECT_TRUE(math::NearestPointInPolygon({}, {3, 4}).isApprox(Eigen::Vector2d(3, 4)));
 }
 
+// Two 0.15 x 0.075 m soles 0.11 m apart side by side, a reach of 0.25 m between their centres.
+TEST(StepEdgeGain, TheReachLeftBesideTheStandingSeparation) {
+  SoleRect left, right;
+  left.centre = {0.0, 0.055};
+  right.centre = {0.0, -0.055};
+  for (SoleRect* s : {&left, &right}) {
+    s->half_length = 0.075;
+    s->half_width = 0.0375;
+  }
+  // forward: a foot stays 0.11 m beside the other, so it lands sqrt(0.25^2 - 0.11^2) ahead
+  EXPECT_NEAR(StepEdgeGain(left, right, 0.25, {1, 0}), std::sqrt(0.25 * 0.25 - 0.11 * 0.11), 1e-12);
+  EXPECT_NEAR(StepEdgeGain(left, right, 0.25, {-1, 0}), std::sqrt(0.25 * 0.25 - 0.11 * 0.11), 1e-12);
+  // sideways: the whole reach out from the stance foot, less the 0.11 m it already stood out
+  EXPECT_NEAR(StepEdgeGain(left, right, 0.25, {0, 1}), 0.25 - 0.11, 1e-12);
+  // a reach shorter than the separation: no step moves the edge
+  EXPECT_NEAR(StepEdgeGain(left, right, 0.05, {1, 0}), 0.0, 1e-12);
+}
+
 TEST(Polygon, DistanceOutsideASquare) {
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // ccw
   EXPECT_NEAR(DistanceOutside(square, {0.5, 0.5}), -0.5, 1e-12);
@@ -176,6 +194,27 @@ TEST(QpStep, SurvivesOnePointFourTimesTheAnkleBoundForwardAndBackward) {
     const TrialOutcome stepped = RunPushTrial(robot, step, trial, 1.4 * bound, TrialCriteria{});
     EXPECT_TRUE(stepped.recovered) << sign << ": " << stepped.failure;
   }
+}
+
+// The stepping bound as push-limit reports it, and its honesty: forward, Dodo recovers from
+// at least 80% of the one-step bound (the floor; 97% measured), and a push at 1.5x
+// that bound is not survived (if it were, the bound would be no bound).
+TEST(QpStep, TheOneStepBoundIsReachedAndNotBeatenByHalf) {
+  const mujoco::Robot& robot = testing::Dodo();
+  const control::Preset step = FindPreset(robot, "qp-step");
+  PushTrial trial;
+  trial.duration = 0.1;
+  const PushLimitResult r = MeasurePushLimit(robot, step, trial, PushLimitOptions{});
+  ASSERT_TRUE(r.stepping);
+  ASSERT_GT(r.step_bound, r.bound);
+  EXPECT_GE(r.steps, 1);
+  EXPECT_LE(r.steps, 2);
+  // the touchdown after the push's onset: trigger, unload 0.02 s and swing 0.25 s at least
+  EXPECT_GT(r.touchdown, 0.27);
+  EXPECT_LT(r.touchdown, 0.5);
+  EXPECT_NEAR(r.step_reach, robot.step_reach(), 1e-12);
+  EXPECT_GE(r.capacity, 0.8 * r.step_bound);
+  EXPECT_FALSE(RunPushTrial(robot, step, trial, 1.5 * r.step_bound, TrialCriteria{}).recovered);
 }
 
 }  // namespace

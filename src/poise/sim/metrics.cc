@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 namespace poise::sim {
@@ -119,6 +120,10 @@ std::string ToJson(const RunSummary& s) {
       s.recovered ? nlohmann::json(s.recovery_time) : nlohmann::json(nullptr);
   j["max_com_error_m"] = s.max_com_error;
   j["final_com_error_m"] = s.final_com_error;
+  j["final_com_speed_mps"] = s.final_com_speed;
+  j["final_capture_margin_m"] = std::isfinite(s.final_capture_margin)
+                                    ? nlohmann::json(s.final_capture_margin)
+                                    : nlohmann::json(nullptr);
   j["max_tilt_deg"] = s.max_tilt_deg;
   j["max_foot_slip_m"] = s.max_foot_slip;
   j["max_foot_lift_m"] = s.max_foot_lift;

@@ -35,6 +35,10 @@ struct RunSummary {
   double fall_time = -1;          // s, or -1
   double max_com_error = 0;       // m, while balancing
   double final_com_error = 0;     // m, at the end
+  double final_com_speed = 0;     // m/s, horizontal, at the end
+  // m, how far the capture point lies inside the polygon of the soles touching the ground at
+  // the end (negative: outside; -inf when no sole touches)
+  double final_capture_margin = 0;
   double max_tilt_deg = 0;        // base tilt from its target, while balancing
   bool recovered = false;         // see RecoveryCriteria (true with no pushes if it stands)
   double recovery_time = -1;      // s after the last push's end, or -1

@@ -78,6 +78,24 @@ void ValidateTrial(const mujoco::Robot& robot, const PushTrial& t) {
   }
 }
 
+// Why a stepping run did not recover by the stepping criterion (TrialCriteria), or "".
+std::string SteppingFailure(const RunSummary& s, const TrialCriteria& c, double push_start) {
+  if (s.leg_contact_ticks > 0) {
+    return fmt::format("the legs touched each other ({} ticks)", s.leg_contact_ticks);
+  }
+  int steps = 0;
+  for (const StepRecord& r : s.steps) steps += r.trigger >= push_start ? 1 : 0;
+  if (steps > c.max_steps) return fmt::format("took {} steps", steps);
+  if (s.final_com_speed >= c.rest_speed || !(s.final_capture_margin >= 0)) {
+    return fmt::format(
+        "not at rest {:.1f} s after the push (COM at {:.1f} cm/s, the capture point {:.1f} mm "
+        "{} the feet's polygon)",
+        c.window, 1e2 * s.final_com_speed, 1e3 * std::abs(s.final_capture_margin),
+        s.final_capture_margin >= 0 ? "inside" : "outside");
+  }
+  return "";
+}
+
 }  // namespace
 
 TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& preset,
@@ -130,6 +148,8 @@ TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& pre
     out.failure = fmt::format("a foot slid {:.1f} mm", 1e3 * s.max_foot_slip);
   } else if (s.max_foot_lift > c.max_lift) {
     out.failure = fmt::format("a foot lifted {:.1f} mm", 1e3 * s.max_foot_lift);
+  } else if (preset.stepping && !sustained) {
+    out.failure = SteppingFailure(s, c, push.start);
   } else if (sustained && s.max_tilt_deg > c.tilt_deg) {
     out.failure = fmt::format("the base turned {:.1f} deg", s.max_tilt_deg);
   } else if (!sustained && !s.recovered) {
@@ -137,8 +157,53 @@ TrialOutcome RunPushTrial(const mujoco::Robot& robot, const control::Preset& pre
                               1e3 * c.com_error, c.tilt_deg, c.window);
   }
   out.recovered = out.failure.empty();
+  out.push_start = push.start;
+  out.steps = s.steps;
   return out;
 }
+
+namespace {
+
+// The one-step bound of PushLimitResult, from the settled stance's feet and the outcome of
+// the largest push recovered.
+void StepBound(const mujoco::Robot& robot, const PushTrial& trial, const TrialOutcome& o,
+               PushLimitResult* r) {
+  r->stepping = true;
+  r->step_reach = robot.step_reach();
+  const SettledStance& stance = r->stance;
+  if (!stance.statics || stance.statics->state.contacts.size() != 2) return;
+  SoleRect feet[2];
+  for (int i = 0; i < 2; ++i) {
+    const control::ContactState& c = stance.statics->state.contacts[i];
+    const math::SoleLimits& sole = stance.statics->info.contacts[i].sole;
+    feet[i].centre = c.p_WC.head<2>();
+    const Eigen::Vector2d x(c.R_WC(0, 0), c.R_WC(1, 0));
+    feet[i].axis = x.norm() > 1e-9 ? Eigen::Vector2d(x.normalized()) : Eigen::Vector2d::UnitX();
+    feet[i].half_length = sole.half_length;
+    feet[i].half_width = sole.half_width;
+  }
+  const Eigen::Vector2d u = trial.direction.head<2>().normalized();
+  r->step_edge_gain = StepEdgeGain(feet[0], feet[1], r->step_reach, u);
+  // the first step after the push's onset, and how many followed
+  for (const StepRecord& s : o.steps) {
+    if (s.trigger < o.push_start) continue;
+    if (r->steps++ == 0 && s.touchdown >= 0) {
+      r->touchdown = s.touchdown - o.push_start;
+      r->step_length = (s.landed - s.start).norm();
+    }
+  }
+  if (r->touchdown < 0) return;
+  // the ankle bound's lever, friction- and actuation-capped as there, grown by the step
+  const Eigen::Vector2d h = trial.direction.head<2>();
+  const double lever = std::min(stance.EdgeDistance(h), stance.mu * stance.geometry.com_height) *
+                       stance.ActuationShare(h);
+  r->step_bound = math::StepStrategyForceBound(stance.geometry, lever, r->step_edge_gain,
+                                               r->touchdown, trial.duration) /
+                  h.norm();
+  r->step_share = r->step_bound > 0 ? r->capacity / r->step_bound : 0.0;
+}
+
+}  // namespace
 
 PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Preset& preset,
                                  const PushTrial& trial, const PushLimitOptions& options) {
@@ -171,12 +236,14 @@ PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Pres
   search.max_magnitude = options.max_factor * r.bound;
   std::map<double, double> peak_tilt;
   std::map<double, std::string> failure;
+  std::map<double, TrialOutcome> outcome;  // a stepping preset's, for its touchdown time
   const CapacitySearchResult found = FindCapacity(
       [&](double magnitude) {
         const TrialOutcome o = RunPushTrial(robot, preset, trial, magnitude, options.criteria);
         peak_tilt[magnitude] = o.peak_tilt_deg;
         failure[magnitude] = o.failure;
         if (o.before_push) r.stands = false;
+        if (preset.stepping) outcome[magnitude] = o;
         return o.recovered;
       },
       search);
@@ -191,6 +258,10 @@ PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Pres
                   ? r.capacity * trial.duration
                   : 0.0;
   if (peak_tilt.count(r.capacity)) r.peak_tilt_deg = peak_tilt[r.capacity];
+  if (preset.stepping && trial.kind == PushKind::kForce && std::isfinite(trial.duration) &&
+      outcome.count(r.capacity)) {
+    StepBound(robot, trial, outcome[r.capacity], &r);
+  }
   return r;
 }
 
@@ -218,6 +289,19 @@ std::string ToJson(const PushLimitResult& r) {
   j["first_failure"] =
       r.first_failure >= 0 ? nlohmann::ordered_json(r.first_failure) : nlohmann::ordered_json();
   j["stands"] = r.stands;
+  if (r.stepping) {
+    j["stepping"] = {
+        {"bound", r.step_bound > 0 ? nlohmann::ordered_json(r.step_bound) : nlohmann::ordered_json()},
+        {"bound_kind", "one step (N-step capturability, N = 1): ankle lever d + l e^(-w t_td)"},
+        {"capacity_over_bound",
+         r.step_bound > 0 ? nlohmann::ordered_json(r.step_share) : nlohmann::ordered_json()},
+        {"steps", r.steps},
+        {"touchdown_after_onset_s",
+         r.touchdown >= 0 ? nlohmann::ordered_json(r.touchdown) : nlohmann::ordered_json()},
+        {"first_step_length_m", r.step_length},
+        {"step_reach_m", r.step_reach},
+        {"edge_gain_m", r.step_edge_gain}};
+  }
   j["limited_by"] = r.limited_by;
   j["simulations"] = r.simulations;
   j["stance"] = {{"mass_kg", r.stance.geometry.mass},
@@ -236,6 +320,8 @@ std::string ToJson(const PushLimitResult& r) {
                    {"base_tilt_deg", c.tilt_deg},
                    {"quiet_before_push_s", c.quiet},
                    {"sustained_hold_s", c.sustained_hold},
+                   {"stepping_rest_speed_mps", c.rest_speed},
+                   {"stepping_max_steps", c.max_steps},
                    {"scan_step_of_bound", r.options.step_fraction},
                    {"resolution_of_bound", r.options.resolution_fraction}};
   // a name that is not UTF-8 (a model's body) is written with U+FFFD, not thrown at
@@ -254,13 +340,27 @@ std::string ToText(const PushLimitResult& r) {
       r.trial.direction.z(), duration, r.capacity, unit, 100 * r.share,
       force ? "ankle-strategy" : "static", r.bound, unit, r.simulations);
   if (r.impulse > 0) out += fmt::format(", impulse {:.3f} N s", r.impulse);
+  if (r.stepping && r.step_bound > 0) {
+    out += fmt::format(
+        "; {:.0f}% of the one-step bound {:.2f} {} ({} step{}, the first touching down {:.3f} s "
+        "after the onset, {:.3f} m long; the step moves the polygon's edge {:.3f} m)",
+        100 * r.step_share, r.step_bound, unit, r.steps, r.steps == 1 ? "" : "s", r.touchdown,
+        r.step_length, r.step_edge_gain);
+  } else if (r.stepping) {
+    out += "; no step in the largest push recovered";
+  }
   if (r.trial.faults.Any()) out += "; faults: " + ToString(r.trial.faults);
   if (!r.bracketed) out += "; every tested magnitude recovered (not bracketed)";
   if (r.first_failure >= 0) {
     out += fmt::format("; at {:.2f} {} {}", r.first_failure, unit, r.limited_by);
   }
   if (!r.stands) out += "; DOES NOT STAND: a trial fell before its push, no capacity to measure";
-  if (r.above_bound) {
+  if (r.stepping && r.step_bound > 0) {
+    // above the ankle bound is what a step is for; above the one-step bound is not
+    if (r.capacity > r.step_bound) {
+      out += fmt::format("; ABOVE the one-step bound, peak base rotation {:.1f} deg", r.peak_tilt_deg);
+    }
+  } else if (r.above_bound) {
     out += fmt::format("; ABOVE the bound, peak base rotation {:.1f} deg", r.peak_tilt_deg);
   }
   return out + "\n";

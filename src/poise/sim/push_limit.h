@@ -14,6 +14,7 @@
 #include "poise/sim/push.h"
 #include "poise/sim/stance_geometry.h"
 #include "poise/sim/stance_schedule.h"
+#include "poise/sim/step_planner.h"
 
 namespace poise::sim {
 
@@ -52,6 +53,12 @@ struct TrialCriteria {
   double max_slip = 0.01;       // m a foot may slide
   double max_lift = 0.01;       // m a foot may rise
   double sustained_hold = 4.0;  // s a sustained push is held (the run then ends)
+  // a preset that steps (qp-step) recovers by the stepping criterion instead of com_error and
+  // tilt_deg: no fall, the planted feet sliding at most max_slip, no contact between the legs,
+  // at most max_steps steps, and at the end of the window the COM slower than rest_speed
+  // with the capture point inside the polygon of the soles on the ground
+  double rest_speed = 0.02;     // m/s
+  int max_steps = 2;
 };
 
 struct PushTrial {
@@ -74,6 +81,8 @@ struct TrialOutcome {
   int saturated_ticks = 0;
   std::string failure;                // why it did not recover ("" if it did)
   bool before_push = false;           // it fell (or went unstable) before the push began
+  double push_start = 0;              // s of simulated time
+  std::vector<StepRecord> steps;      // the steps taken (a stepping preset)
 };
 
 // Simulates settle, quiet stance (on one foot: after the schedule has lifted the other
@@ -107,6 +116,19 @@ struct PushLimitResult {
   // false when a trial fell before its push: the robot does not stand in this scenario
   // (its faults, its stance), and the capacity means nothing
   bool stands = true;
+  // A stepping preset's force push with a duration: the one-step bound
+  // (math::StepStrategyForceBound) with the step's edge gain l (StepEdgeGain at the robot's
+  // step reach at its standing height) and the touchdown time t_td the controller itself
+  // took, after the push's onset, in the largest push it recovered from. step_bound 0: no
+  // step was taken there.
+  bool stepping = false;
+  double step_reach = 0;      // m, between the sole centres (mujoco::Robot::step_reach)
+  double step_edge_gain = 0;  // m, l
+  double touchdown = -1;      // s after the push's onset, t_td (-1: no step)
+  int steps = 0;              // taken in that push
+  double step_length = 0;     // m, the first step's
+  double step_bound = 0;      // N
+  double step_share = 0;      // capacity / step_bound
   int simulations = 0;
   SettledStance stance;
   PushLimitOptions options;

@@ -1,6 +1,8 @@
 #include "poise/sim/runner.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -8,6 +10,8 @@
 #include <fmt/format.h>
 
 #include "poise/math/rotation.h"
+#include "poise/math/support_polygon.h"
+#include "poise/sim/balance_picture.h"
 
 namespace poise::sim {
 
@@ -231,6 +235,29 @@ RunSummary Runner::Summary() const {
   s.faults = options_.faults.Any() ? ToString(options_.faults) : "";
   s.one_foot = options_.one_foot;
   s.steps = scheduler_.steps();
+  // at rest, and where: the COM's speed and the capture point against the soles that touch
+  s.final_com_speed = state_.v_WCom.head<2>().norm();
+  std::vector<Eigen::Vector2d> corners, hull;
+  double ground = 0;
+  for (size_t i = 0; i < state_.contacts.size(); ++i) {
+    if (contact_points_.size() <= static_cast<Eigen::Index>(i) || contact_points_(i) == 0) continue;
+    const control::ContactState& c = state_.contacts[i];
+    const math::SoleLimits& sole = robot_.info().contacts[i].sole;
+    for (const auto& [a, b] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
+      const Eigen::Vector3d p = c.p_WC + c.R_WC * Eigen::Vector3d(a * sole.half_length, b * sole.half_width, 0);
+      corners.emplace_back(p.x(), p.y());
+    }
+    ground += c.p_WC.z();
+  }
+  if (corners.empty()) {
+    s.final_capture_margin = -std::numeric_limits<double>::infinity();
+  } else {
+    ground /= static_cast<double>(corners.size() / 4);
+    const Eigen::Vector2d xi = CapturePoint(state_.p_WCom.head<2>(), state_.v_WCom.head<2>(),
+                                            state_.p_WCom.z() - ground, robot_.info().gravity);
+    math::ConvexHullInto(&corners, &hull);
+    s.final_capture_margin = -DistanceOutside(hull, xi);
+  }
   return s;
 }
 

@@ -115,6 +115,15 @@ Eigen::Vector2d NearestPointOnSole(const SoleRect& sole, const Eigen::Vector2d& 
 Eigen::Vector2d StepTarget(const Eigen::Vector2d& aim, const Eigen::Vector2d& stance,
                            const Eigen::Vector2d& outward, double min_separation, double reach);
 
+// How far one step can move the support polygon's edge out along the unit horizontal
+// direction u (m), for feet standing on these soles: either foot stays, the other lands with
+// its sole centre within `reach` of the stance sole's centre and at least their standing
+// distance out to its own side (StepTarget's region), its sole turned as before; the gain is
+// the new polygon's extent along u beyond the old one's (0 when no step extends it). The
+// stepping bound's l (math::StepStrategyForceBound).
+double StepEdgeGain(const SoleRect& foot0, const SoleRect& foot1, double reach,
+                    const Eigen::Vector2d& u);
+
 // How far p lies outside a convex counter-clockwise polygon: the largest distance beyond
 // one of its edges' lines (<= 0 inside; for a polygon of fewer than three points, the
 // distance to the nearest point).
