@@ -197,7 +197,7 @@ TEST(QpStep, SurvivesOnePointFourTimesTheAnkleBoundForwardAndBackward) {
 }
 
 // The stepping bound as push-limit reports it, and its honesty: forward, Dodo recovers from
-// at least 80% of the one-step bound (the floor; 97% measured), and a push at 1.5x
+// at least 80% of the one-step bound (the floor; 85% measured), and a push at 1.5x
 // that bound is not survived (if it were, the bound would be no bound).
 TEST(QpStep, TheOneStepBoundIsReachedAndNotBeatenByHalf) {
   const mujoco::Robot& robot = testing::Dodo();
@@ -212,7 +212,9 @@ TEST(QpStep, TheOneStepBoundIsReachedAndNotBeatenByHalf) {
   // the touchdown after the push's onset: trigger, unload 0.02 s and swing 0.25 s at least
   EXPECT_GT(r.touchdown, 0.27);
   EXPECT_LT(r.touchdown, 0.5);
-  EXPECT_NEAR(r.step_reach, robot.step_reach(), 1e-12);
+  EXPECT_NEAR(r.step_reach, PlannedStepReach(*step.stepping, robot.leg(), robot.scale().com_height), 1e-12);
+  // Dodo: 80% of 0.404 m (its hips 3 cm low), more than the 0.256 m straight at standing height
+  EXPECT_NEAR(r.step_reach, 0.8 * 0.404, 0.002);
   EXPECT_GE(r.capacity, 0.8 * r.step_bound);
   EXPECT_FALSE(RunPushTrial(robot, step, trial, 1.5 * r.step_bound, TrialCriteria{}).recovered);
 }

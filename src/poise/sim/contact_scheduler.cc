@@ -101,7 +101,7 @@ void ContactScheduler::EnableStepping(const control::SteppingParams& params,
     throw std::invalid_argument("stepping and a one-foot stance cannot run together");
   }
   const double drop = params.crouch * com_height;
-  const double reach = kReachShare * control::StepReach(leg, drop);
+  const double reach = PlannedStepReach(params, leg, com_height);
   if (!std::isfinite(reach) || !(reach > 0)) {
     throw std::invalid_argument("stepping: the leg's step reach must be finite and > 0");
   }

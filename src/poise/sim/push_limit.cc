@@ -166,10 +166,10 @@ namespace {
 
 // The one-step bound of PushLimitResult, from the settled stance's feet and the outcome of
 // the largest push recovered.
-void StepBound(const mujoco::Robot& robot, const PushTrial& trial, const TrialOutcome& o,
-               PushLimitResult* r) {
+void StepBound(const mujoco::Robot& robot, const control::SteppingParams& params,
+               const PushTrial& trial, const TrialOutcome& o, PushLimitResult* r) {
   r->stepping = true;
-  r->step_reach = robot.step_reach();
+  r->step_reach = PlannedStepReach(params, robot.leg(), robot.scale().com_height);
   const SettledStance& stance = r->stance;
   if (!stance.statics || stance.statics->state.contacts.size() != 2) return;
   SoleRect feet[2];
@@ -260,7 +260,7 @@ PushLimitResult MeasurePushLimit(const mujoco::Robot& robot, const control::Pres
   if (peak_tilt.count(r.capacity)) r.peak_tilt_deg = peak_tilt[r.capacity];
   if (preset.stepping && trial.kind == PushKind::kForce && std::isfinite(trial.duration) &&
       outcome.count(r.capacity)) {
-    StepBound(robot, trial, outcome[r.capacity], &r);
+    StepBound(robot, *preset.stepping, trial, outcome[r.capacity], &r);
   }
   return r;
 }

@@ -117,12 +117,12 @@ struct PushLimitResult {
   // (its faults, its stance), and the capacity means nothing
   bool stands = true;
   // A stepping preset's force push with a duration: the one-step bound
-  // (math::StepStrategyForceBound) with the step's edge gain l (StepEdgeGain at the robot's
-  // step reach at its standing height) and the touchdown time t_td the controller itself
-  // took, after the push's onset, in the largest push it recovered from. step_bound 0: no
-  // step was taken there.
+  // (math::StepStrategyForceBound) with the step's edge gain l (StepEdgeGain at the reach
+  // the preset plans within, PlannedStepReach: measured from the legs, at the height the
+  // robot steps at) and the touchdown time t_td the controller itself took, after the push's
+  // onset, in the largest push it recovered from. step_bound 0: no step was taken there.
   bool stepping = false;
-  double step_reach = 0;      // m, between the sole centres (mujoco::Robot::step_reach)
+  double step_reach = 0;      // m, between the sole centres
   double step_edge_gain = 0;  // m, l
   double touchdown = -1;      // s after the push's onset, t_td (-1: no step)
   int steps = 0;              // taken in that push

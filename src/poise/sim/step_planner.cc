@@ -58,6 +58,11 @@ Eigen::Vector2d StepTarget(const Eigen::Vector2d& aim, const Eigen::Vector2d& st
   return stance + base + l * d;
 }
 
+double PlannedStepReach(const control::SteppingParams& params, const control::LegGeometry& leg,
+                        double com_height) {
+  return kReachShare * control::StepReach(leg, params.crouch * com_height);
+}
+
 namespace {
 
 // The sole's extent along u from its centre.

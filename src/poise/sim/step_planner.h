@@ -33,6 +33,8 @@
 
 #include <Eigen/Core>
 
+#include "poise/control/stepping.h"
+
 namespace poise::sim {
 
 // One step taken (times in s of simulated time, positions of the contact frame in W, m).
@@ -114,6 +116,13 @@ Eigen::Vector2d NearestPointOnSole(const SoleRect& sole, const Eigen::Vector2d& 
 // along the line towards the point min_separation straight out until within reach.
 Eigen::Vector2d StepTarget(const Eigen::Vector2d& aim, const Eigen::Vector2d& stance,
                            const Eigen::Vector2d& outward, double min_separation, double reach);
+
+// The reach (m, between the sole centres) a stepping preset plans its steps within, for a
+// robot with this (shortest) leg standing with its COM com_height above the soles:
+// kReachShare of the legs' straight reach with the hips lowered by the crouch
+// (control::StepReach at params.crouch x com_height).
+double PlannedStepReach(const control::SteppingParams& params, const control::LegGeometry& leg,
+                        double com_height);
 
 // How far one step can move the support polygon's edge out along the unit horizontal
 // direction u (m), for feet standing on these soles: either foot stays, the other lands with
