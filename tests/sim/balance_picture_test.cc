@@ -9,6 +9,7 @@
 #include "poise/math/support_polygon.h"
 #include "poise/config/robot_config.h"
 #include "poise/sim/balance_picture.h"
+#include "poise/sim/push.h"
 #include "poise/sim/robot_presets.h"
 #include "poise/sim/runner.h"
 #include "support/dodo.h"
@@ -139,6 +140,101 @@ TEST(RunnerHooks, PresetSwitchedLiveKeepsStanding) {
   EXPECT_FALSE(r.metrics().fell());
   // report-pinv holds quiet stance to 5.3 mm (README); 1 cm
   EXPECT_LT(DescribeBalance(r).com_error.norm(), 1e-2);
+}
+
+// qp-step pushed 30 N forward for 0.1 s at 0.7 s (beyond qp's 23.3 N, within qp-step's 0.1 s
+// capacity: docs/stepping.md), until dur s
+Runner PushedRunner(const std::string& preset, double duration) {
+  RunOptions o;
+  o.duration = duration;
+  o.pushes = {ParsePush("force,dir=x,mag=30,start=0.7,dur=0.1")};
+  return Runner(testing::Dodo(), FindPreset(testing::Dodo(), preset), o);
+}
+
+// The picture reads the swing foot from the same mjData the scheduler's state came from
+// (no faults, no sensor noise) in the tick it lifts off: the same numbers, to rounding.
+constexpr double kSameSite = 1e-9;
+// The target is aimed within the step reach of the stance contact of the tick it was last
+// aimed (the first 70% of the swing); the planted stance foot then still moves a little as
+// it takes the whole load: 0.4 mm on this run. 1 mm.
+constexpr double kStanceDrift = 1e-3;
+
+TEST(BalancePicture, StepPlanWhileAFootSwings) {
+  Runner r = PushedRunner("qp-step", 3);
+  const StepPicture quiet = DescribeBalance(r).step;
+  EXPECT_TRUE(quiet.stepping);
+  EXPECT_FALSE(quiet.in_air);
+  EXPECT_EQ(quiet.steps, 0);
+  int swing_ticks = 0, halfway_checks = 0;
+  bool was_in_air = false;
+  Eigen::Vector3d p_WLiftOff = Eigen::Vector3d::Zero();
+  BalancePicture pic;
+  while (!r.Finished()) {
+    r.Step();
+    pic = DescribeBalance(r);
+    const StepPicture& step = pic.step;
+    if (!step.in_air) {
+      was_in_air = false;
+      continue;
+    }
+    ++swing_ticks;
+    ASSERT_GE(step.swing_foot, 0);
+    ASSERT_LE(step.swing_foot, 1);
+    const size_t sw = static_cast<size_t>(step.swing_foot), st = 1 - sw;
+    if (!was_in_air) p_WLiftOff = pic.feet[sw].p_WC;  // the tick it lifts off
+    was_in_air = true;
+    // the path: from the lift-off point to the target, kSwingPathPoints of it
+    ASSERT_EQ(step.path.size(), static_cast<size_t>(kSwingPathPoints));
+    EXPECT_LT((step.path.front() - p_WLiftOff).norm(), kSameSite) << r.data()->time;
+    EXPECT_LT((step.path.back().head<2>() - step.target.p_WC.head<2>()).norm(), kExact);
+    // the target: a sole of the swing foot's size on the ground, within the stance foot's
+    // step reach, the disc centred on that foot
+    const math::SoleLimits& sole = testing::Dodo().info().contacts[sw].sole;
+    EXPECT_EQ(step.target.half_length, sole.half_length);
+    EXPECT_EQ(step.target.half_width, sole.half_width);
+    EXPECT_NEAR(step.target.p_WC.z(), pic.ground_z, kExact);
+    EXPECT_EQ(step.reach, r.scheduler().step_reach());
+    EXPECT_GT(step.reach, 0.2);  // Dodo's crouched reach x 0.8: 0.32 m (robot check)
+    EXPECT_LT((step.p_WReachCentre.head<2>() - pic.feet[st].p_WC.head<2>()).norm(), kExact);
+    EXPECT_LE((step.target.p_WC.head<2>() - step.p_WReachCentre.head<2>()).norm(),
+              step.reach + kStanceDrift)
+        << r.data()->time;
+    // halfway, the foot is in the air indeed: its reference is at the bump's top, 3 cm
+    // (docs/stepping.md) above the line from start to target
+    const double s = (r.data()->time - (step.touchdown - r.scheduler().swing().duration)) /
+                     r.scheduler().swing().duration;
+    if (s >= 0.5 && s < 0.51) {
+      ++halfway_checks;
+      EXPECT_FALSE(pic.feet[sw].in_contact) << r.data()->time;
+      EXPECT_GT(pic.feet[sw].p_WC.z() - pic.feet[st].p_WC.z(), 0.01) << r.data()->time;
+      EXPECT_GT(step.touchdown, r.data()->time);
+    }
+  }
+  // it stepped (0.25 s swings of 1 ms ticks) and landed: a footprint for each step, the
+  // last one's length from where it started
+  EXPECT_GT(swing_ticks, 200);
+  EXPECT_GE(halfway_checks, 1);
+  const std::vector<StepRecord>& steps = r.scheduler().steps();
+  ASSERT_GE(steps.size(), 1u);
+  ASSERT_GE(steps.back().touchdown, 0);
+  EXPECT_EQ(pic.step.steps, static_cast<int>(steps.size()));
+  ASSERT_EQ(pic.step.footprints.size(), steps.size());
+  EXPECT_LT((pic.step.footprints.back().p_WC.head<2>() - steps.back().landed).norm(), kExact);
+  EXPECT_NEAR(pic.step.last_length, (steps.back().landed - steps.back().start).norm(), kExact);
+  EXPECT_GT(pic.step.last_length, 0.05);  // a step, not a shuffle (0.25 m on this run)
+}
+
+TEST(BalancePicture, NoStepPlanWithoutStepping) {
+  Runner r = PushedRunner("qp", 1.2);
+  while (!r.Finished()) {
+    r.Step();
+    const StepPicture step = DescribeBalance(r).step;
+    ASSERT_FALSE(step.stepping);
+    ASSERT_FALSE(step.in_air);
+    ASSERT_TRUE(step.path.empty());
+    ASSERT_TRUE(step.footprints.empty());
+    ASSERT_EQ(step.steps, 0);
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "poise/math/support_polygon.h"
 #include "poise/math/wrench_cone.h"
@@ -14,6 +15,67 @@ Eigen::Vector2d CapturePoint(const Eigen::Vector2d& p_xy, const Eigen::Vector2d&
   const double w = std::sqrt(gravity / std::max(height, 0.05));
   return p_xy + v_xy / w;
 }
+
+namespace {
+
+// the heading of contact site i: its forward (x) axis in the ground plane
+double SoleYaw(const Runner& runner, size_t i) {
+  const double* R = runner.data()->site_xmat + 9 * runner.robot().contact_sites()[i];
+  return std::atan2(R[3], R[0]);  // row-major: (R10, R00)
+}
+
+SolePicture SoleAt(const Runner& runner, size_t i, const Eigen::Vector2d& p_xy, double ground_z) {
+  const math::SoleLimits& sole = runner.robot().info().contacts[i].sole;
+  SolePicture s;
+  s.p_WC = Eigen::Vector3d(p_xy.x(), p_xy.y(), ground_z);
+  s.yaw = SoleYaw(runner, i);
+  s.half_length = sole.half_length;
+  s.half_width = sole.half_width;
+  return s;
+}
+
+// the stepper's plan (sim/step_planner.h) and the steps so far, as ContactScheduler has them
+StepPicture DescribeSteps(const Runner& runner, const BalancePicture& pic) {
+  const ContactScheduler& scheduler = runner.scheduler();
+  StepPicture step;
+  if (!scheduler.stepping_enabled()) return step;
+  step.stepping = true;
+  const control::RobotInfo& info = runner.robot().info();
+  auto index_of = [&info](const std::string& name) {
+    for (size_t i = 0; i < info.contacts.size(); ++i) {
+      if (info.contacts[i].name == name) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  // the steps taken: footprints where they landed, the last one's length
+  step.steps = static_cast<int>(scheduler.steps().size());
+  for (const StepRecord& r : scheduler.steps()) {
+    const int i = index_of(r.foot);
+    if (r.touchdown < 0 || i < 0) continue;
+    step.footprints.push_back(SoleAt(runner, static_cast<size_t>(i), r.landed, pic.ground_z));
+    step.last_length = (r.landed - r.start).norm();
+  }
+  // the foot in the air: its target, its path, the stance foot's reach (two feet: stepping
+  // refuses other robots)
+  const int swing = scheduler.swing_contact();
+  if (!scheduler.swinging() || swing < 0 || swing > 1 || pic.feet.size() != 2) return step;
+  const SwingPlan& plan = scheduler.swing();
+  step.in_air = true;
+  step.swing_foot = swing;
+  step.touchdown = plan.lift_off + plan.duration;
+  step.target = SoleAt(runner, static_cast<size_t>(swing), plan.target.head<2>(), pic.ground_z);
+  step.path.reserve(kSwingPathPoints);
+  for (int k = 0; k < kSwingPathPoints; ++k) {
+    const double s = static_cast<double>(k) / (kSwingPathPoints - 1);
+    step.path.push_back(EvaluateSwing(plan, plan.lift_off + s * plan.duration).position);
+  }
+  const Eigen::Vector3d& stance = pic.feet[static_cast<size_t>(1 - swing)].p_WC;
+  step.p_WReachCentre = Eigen::Vector3d(stance.x(), stance.y(), pic.ground_z);
+  step.reach = scheduler.step_reach();
+  return step;
+}
+
+}  // namespace
 
 BalancePicture DescribeBalance(const Runner& runner) {
   const mujoco::Robot& robot = runner.robot();
@@ -80,6 +142,7 @@ BalancePicture DescribeBalance(const Runner& runner) {
     pic.p_WCapture = Eigen::Vector3d(xi.x(), xi.y(), pic.ground_z);
     pic.p_WCopCommand = Eigen::Vector3d(cmd.cop_command.x(), cmd.cop_command.y(), pic.ground_z);
   }
+  pic.step = DescribeSteps(runner, pic);
   return pic;
 }
 

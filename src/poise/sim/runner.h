@@ -92,6 +92,8 @@ class Runner {
   const Eigen::Vector3d& push_torque() const { return disturbances_.torque_W(); }
   // The one-foot schedule's stance contact index, or -1.
   int stance_contact() const { return scheduler_.stance_contact(); }
+  // The contact schedule and, with a stepping preset, its steps (for pictures of them).
+  const ContactScheduler& scheduler() const { return scheduler_; }
   const MetricsTracker& metrics() const { return metrics_; }
 
  private:
