@@ -225,6 +225,43 @@ TEST(RecordCli, WritesTheVideoAsked) {
   EXPECT_GT(LinkPixels(last), 100) << "robot not in view at the end";
 }
 
+// Pixels of the step overlay's cyan (0.1 0.85 0.85 in overlays.h, lit and emissive): green
+// and blue both bright and alike, red low. The sky's blue has its red above 100 and blue
+// well above green; the floor is dark; the other overlays are red, green, yellow, orange,
+// magenta and a blue with green well below blue.
+int CyanPixels(const Image& img) {
+  int n = 0;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const unsigned char* p = img.at(x, y);
+      if (p[0] < 100 && p[1] > 150 && p[2] > 150 && std::abs(p[1] - p[2]) < 40) ++n;
+    }
+  }
+  return n;
+}
+
+TEST(RecordCli, DrawsTheStepPlanUnlessHidden) {
+  // qp-step pushed 30 N forward at 0.7 s (beyond qp's 23.3 N) lifts its left foot at 0.80 s
+  // and lands it at 1.04 s: the frame at 0.9 s is mid-swing
+  const auto dir = TempDir("record-step");
+  std::vector<int> cyan;
+  for (const std::string hide : {"text", "text,step"}) {
+    const std::string frames = (dir / ("frames-" + hide)).string();
+    const Outcome o = Shell(Poise() + "record" + Robot() +
+                            " -p qp-step -t 1 --fps 10 --width 320 --height 240"
+                            " --push force,dir=x,mag=30,start=0.7,dur=0.1 --hide " + hide +
+                            " --frames-dir " + frames);
+    ASSERT_EQ(o.code, 0) << hide << "\n" << o.output;
+    const Image img = ReadPng(frames + "/frame_00009.png");
+    ASSERT_EQ(img.width, 320) << hide;
+    cyan.push_back(CyanPixels(img));
+  }
+  // the reference run: 509 cyan pixels shown, 5 hidden (edges of the other overlays); a
+  // fifth of the one and ten times the other
+  EXPECT_GT(cyan[0], 100) << "no step plan drawn";
+  EXPECT_LT(cyan[1], 50) << "--hide step left it drawn";
+}
+
 TEST(RecordCli, NoFfmpegIsAClearError) {
   const auto dir = TempDir("record-noffmpeg");
   const std::string video = (dir / "clip.mp4").string();
@@ -254,6 +291,7 @@ TEST(RecordCli, RefusesBadInput) {
            {" -o /tmp/x.mp4 --fps 0", "--fps 0"},
            {" -o /tmp/x.mp4 --camera drone", "--camera 'drone'"},
            {" -o /tmp/x.mp4 --hide text,fog", "--hide 'fog'"},
+           {" -o /tmp/x.mp4 --hide step,steps", "--hide 'steps'"},
            {" -o /tmp/x.mp4 -t -1", "duration"},
            {" -o /tmp/x.mp4 --push force,dir=x,mag=-3,start=1,dur=0.1", "magnitude"}}) {
     const Outcome o = Shell(Poise() + "record" + Robot() + args);

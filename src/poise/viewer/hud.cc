@@ -1,5 +1,7 @@
 #include "poise/viewer/hud.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "poise/qp/dense_qp.h"
@@ -33,6 +35,17 @@ TextBlock StatusText(const sim::Runner& runner, const sim::BalancePicture& pic,
   row("solver", fmt::format("{} ({}), {:.1f} us", control::ToString(cmd.status), solver,
                             cmd.compute_us));
   row("saturated", fmt::format("{} of {} actuators", cmd.saturated, runner.robot().info().nu));
+  // the stepper: the foot in the air and where it lands, or the steps taken
+  const sim::StepPicture& step = pic.step;
+  if (step.in_air) {
+    row(fmt::format("step {}", step.steps),
+        fmt::format("{} foot in the air, landing in {:.2f} s at ({:.2f}, {:.2f}) m",
+                    runner.robot().info().contacts[static_cast<size_t>(step.swing_foot)].name,
+                    std::max(step.touchdown - runner.data()->time, 0.0), step.target.p_WC.x(),
+                    step.target.p_WC.y()));
+  } else if (step.steps > 0) {
+    row("steps", fmt::format("{} (the last {:.2f} m long)", step.steps, step.last_length));
+  }
   if (session.perturbation_force > 0) {
     row("mouse force", fmt::format("{:.1f} N", session.perturbation_force));
   }
@@ -54,6 +67,7 @@ const std::vector<KeyHelp>& KeyList() {
       {"C / S", "COM and its ground projection / support polygon"},
       {"F / O", "contact forces (blue planned, orange measured) / CoPs"},
       {"X", "capture point and commanded CoP"},
+      {"L", "steps (cyan): landing sole, swing path, step reach; footprints"},
       {"G / T", "live figures / status text"},
       {"V", "camera: track the robot / free"},
       {"Left / right drag", "orbit / pan (Shift: horizontal)"},

@@ -1,5 +1,6 @@
 #include "poise/viewer/overlays.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <Eigen/Core>
@@ -49,6 +50,57 @@ void Connector(mjvScene* scn, int type, double width, const Eigen::Vector3d& a,
   mjv_makeConnector(g, type, width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
 }
 
+// a sole's rectangle at its pose: a flat translucent box (filled) or four thin edges
+void Sole(mjvScene* scn, const sim::SolePicture& sole, double z_lift, bool filled,
+          const float rgba[4]) {
+  const double c = std::cos(sole.yaw), s = std::sin(sole.yaw);
+  const Eigen::Vector3d p = sole.p_WC + Eigen::Vector3d(0, 0, z_lift);
+  if (filled) {
+    mjvGeom* g = NewGeom(scn, rgba);
+    if (!g) return;
+    const mjtNum size[3] = {sole.half_length, sole.half_width, 0.001};
+    const mjtNum pos[3] = {p.x(), p.y(), p.z()};
+    const mjtNum mat[9] = {c, -s, 0, s, c, 0, 0, 0, 1};  // yaw about z, row-major
+    mjv_initGeom(g, mjGEOM_BOX, size, pos, mat, rgba);
+    g->category = mjCAT_DECOR;
+    g->emission = 0.3f;
+    return;
+  }
+  const Eigen::Vector3d x(c * sole.half_length, s * sole.half_length, 0);
+  const Eigen::Vector3d y(-s * sole.half_width, c * sole.half_width, 0);
+  const Eigen::Vector3d corners[4] = {p + x + y, p - x + y, p - x - y, p + x - y};
+  for (int i = 0; i < 4; ++i) {
+    Connector(scn, mjGEOM_CAPSULE, 0.002, corners[i], corners[(i + 1) % 4], rgba);
+  }
+}
+
+// a thin circle outline on the ground: kCircleSegments chords
+constexpr int kCircleSegments = 48;  // chords 6.5% of the radius long: round to the eye
+void Circle(mjvScene* scn, const Eigen::Vector3d& centre, double radius, const float rgba[4]) {
+  for (int k = 0; k < kCircleSegments; ++k) {
+    const double a0 = 2 * M_PI * k / kCircleSegments, a1 = 2 * M_PI * (k + 1) / kCircleSegments;
+    Connector(scn, mjGEOM_CAPSULE, 0.002,
+              centre + radius * Eigen::Vector3d(std::cos(a0), std::sin(a0), 0),
+              centre + radius * Eigen::Vector3d(std::cos(a1), std::sin(a1), 0), rgba);
+  }
+}
+
+// the step plan: the step reach around the stance foot, the swing path, the landing sole
+// (translucent), and the soles where the steps landed (outlines, fainter)
+void StepOverlay(const sim::StepPicture& step, double lift, mjvScene* scn) {
+  const float faint[4] = {kStepRgba[0], kStepRgba[1], kStepRgba[2], 0.5f};
+  for (const sim::SolePicture& print : step.footprints) Sole(scn, print, lift, false, faint);
+  if (!step.in_air) return;
+  if (step.reach > 0) {
+    Circle(scn, step.p_WReachCentre + Eigen::Vector3d(0, 0, lift), step.reach, kStepRgba);
+  }
+  for (size_t k = 1; k < step.path.size(); ++k) {
+    Connector(scn, mjGEOM_CAPSULE, 0.003, step.path[k - 1], step.path[k], kStepRgba);
+  }
+  const float translucent[4] = {kStepRgba[0], kStepRgba[1], kStepRgba[2], 0.35f};
+  Sole(scn, step.target, 2 * lift, true, translucent);
+}
+
 }  // namespace
 
 void HideOverlays(const std::string& list, OverlayFlags* flags) {
@@ -62,11 +114,13 @@ void HideOverlays(const std::string& list, OverlayFlags* flags) {
     else if (name == "forces") flags->forces = false;
     else if (name == "cop") flags->cop = false;
     else if (name == "capture") flags->capture_point = false;
+    else if (name == "step") flags->step = false;
     else if (name == "text") flags->text = false;
     else if (name == "figures") flags->figures = false;
     else {
       throw std::invalid_argument("--hide '" + name +
-                                  "': not one of com, polygon, forces, cop, capture, text, figures");
+                                  "': not one of com, polygon, forces, cop, capture, step, text, "
+                                  "figures");
     }
   }
 }
@@ -108,6 +162,7 @@ void AddBalanceOverlays(const sim::BalancePicture& pic, const OverlayFlags& flag
     const float command_rgba[4] = {kCaptureRgba[0], kCaptureRgba[1], kCaptureRgba[2], 0.5f};
     Disc(scn, pic.p_WCopCommand + lift, 0.011, command_rgba);
   }
+  if (flags.step && pic.step.stepping) StepOverlay(pic.step, lift.z(), scn);
 }
 
 }  // namespace poise::viewer

@@ -1,7 +1,7 @@
 #pragma once
 // Draws a balance picture into a MuJoCo scene as decor geoms: the COM and its ground
 // projection, the support polygon, planned and measured contact forces, each foot's centre
-// of pressure and the capture point. Only drawing: the numbers come from
+// of pressure, the capture point and the stepper's plan. Only drawing: the numbers come from
 // sim::DescribeBalance.
 
 #include <string>
@@ -19,6 +19,8 @@ struct OverlayFlags {
   bool forces = true;          // planned and measured contact forces
   bool cop = true;             // each foot's centre of pressure
   bool capture_point = true;   // capture point and the commanded CoP, where there is one
+  bool step = true;            // the step plan (landing sole, swing path, step reach) and
+                               // the footprints, where the preset steps
   bool text = true;            // status text
   bool figures = true;         // live figures
   bool help = false;           // the key list
@@ -26,7 +28,7 @@ struct OverlayFlags {
 };
 
 // Turns off the overlays named in a comma-separated list: com, polygon, forces, cop,
-// capture, text, figures. Throws std::invalid_argument "--hide '<name>': ..." for others,
+// capture, step, text, figures. Throws std::invalid_argument "--hide '<name>': ..." for others,
 // and for an empty item ("com,").
 void HideOverlays(const std::string& list, OverlayFlags* flags);
 
@@ -41,6 +43,7 @@ inline constexpr float kComRgba[4] = {0.9f, 0.1f, 0.1f, 1.0f};        // red
 inline constexpr float kPolygonRgba[4] = {0.2f, 0.9f, 0.3f, 1.0f};    // green
 inline constexpr float kCopRgba[4] = {1.0f, 0.9f, 0.1f, 1.0f};        // yellow
 inline constexpr float kCaptureRgba[4] = {0.9f, 0.2f, 0.9f, 1.0f};    // magenta
+inline constexpr float kStepRgba[4] = {0.1f, 0.85f, 0.85f, 1.0f};     // cyan
 
 // Appends the overlays to scn (after mjv_updateScene); stops quietly when the scene's geom
 // buffer is full.

@@ -64,6 +64,7 @@ class Session {
       case GLFW_KEY_F: flags_.forces = !flags_.forces; break;
       case GLFW_KEY_O: flags_.cop = !flags_.cop; break;
       case GLFW_KEY_X: flags_.capture_point = !flags_.capture_point; break;
+      case GLFW_KEY_L: flags_.step = !flags_.step; break;
       case GLFW_KEY_G: flags_.figures = !flags_.figures; break;
       case GLFW_KEY_T: flags_.text = !flags_.text; break;
       case GLFW_KEY_V: ToggleCamera(); break;
