@@ -62,6 +62,48 @@ TEST(ModelGains, ScalingLawsForALargerRobot) {
   EXPECT_NO_THROW(ValidatePreset(p));
 }
 
+// Dodo is the reference of the scaling: its stepping values come back as qp-step's
+// constants exactly, and qp, which does not step, is not made to.
+TEST(ModelGains, DodoGivesItsSteppingValues) {
+  const Preset derived = DeriveGains(DodoScale(), FindBuiltinPreset("qp-step"));
+  ASSERT_TRUE(derived.stepping.has_value());
+  const SteppingParams dodo;
+  EXPECT_EQ(derived.stepping->swing_time, dodo.swing_time);
+  EXPECT_EQ(derived.stepping->step_height, dodo.step_height);
+  EXPECT_EQ(derived.stepping->unload_time, dodo.unload_time);
+  EXPECT_EQ(derived.stepping->load_time, dodo.load_time);
+  EXPECT_EQ(derived.stepping->max_steps, dodo.max_steps);
+  EXPECT_EQ(derived.stepping->crouch, dodo.crouch);
+  EXPECT_FALSE(DeriveGains(DodoScale(), FindBuiltinPreset(kDefaultPreset)).stepping.has_value());
+}
+
+// The times scale as 1/w, the height as h. Gravity a quarter of Dodo's at Dodo's height
+// halves w alone: the times double (0.25 -> 0.5 s: exact after rounding to 3 digits), the
+// height stays. A COM 4 times as high halves w too and quadruples the height. The crouch
+// (a share) and max_steps (a count) never scale.
+TEST(ModelGains, SteppingTimesScaleAsOneOverWAndTheHeightAsH) {
+  const Preset step = FindBuiltinPreset("qp-step");
+  const SteppingParams dodo;
+  ModelScale low_gravity = DodoScale();
+  low_gravity.gravity /= 4;
+  const SteppingParams a = *DeriveGains(low_gravity, step).stepping;
+  EXPECT_EQ(a.swing_time, 2 * dodo.swing_time);
+  EXPECT_EQ(a.unload_time, 2 * dodo.unload_time);
+  EXPECT_EQ(a.load_time, 2 * dodo.load_time);
+  EXPECT_EQ(a.step_height, dodo.step_height);
+  EXPECT_EQ(a.crouch, dodo.crouch);
+  EXPECT_EQ(a.max_steps, dodo.max_steps);
+  ModelScale tall = DodoScale();
+  tall.com_height *= 4;
+  const SteppingParams b = *DeriveGains(tall, step).stepping;
+  EXPECT_EQ(b.swing_time, 0.5);
+  EXPECT_EQ(b.load_time, 0.1);
+  EXPECT_EQ(b.step_height, 0.12);
+  EXPECT_EQ(b.crouch, dodo.crouch);
+  EXPECT_EQ(b.max_steps, dodo.max_steps);
+  EXPECT_NO_THROW(ValidatePreset(DeriveGains(tall, step)));
+}
+
 TEST(ModelGains, RoundsToThreeDigits) {
   EXPECT_EQ(RoundToThreeDigits(123456.0), 123000.0);
   EXPECT_EQ(RoundToThreeDigits(0.0012345), 0.00123);

@@ -51,10 +51,11 @@ TEST(PresetFields, NamesAreUniqueAndEveryRowSaysWhereItLives) {
   EXPECT_EQ(FindPresetField("no_such_field"), nullptr);
 }
 
-// Setting one field through the table changes that field and no other (on the preset that
-// has every feature on, qp-hip).
+// Setting one field through the table changes that field and no other (on a preset that
+// has every feature on: qp-hip, stepping as qp-step does).
 TEST(PresetFields, EachRowSetsItsOwnParameterOnly) {
-  const Preset base = FindBuiltinPreset("qp-hip");
+  Preset base = FindBuiltinPreset("qp-hip");
+  base.stepping = SteppingParams{};
   for (const PresetField& f : PresetFields()) {
     SCOPED_TRACE(f.name);
     Preset p = base;
@@ -141,7 +142,95 @@ TEST(PresetFields, DerivedGainsAreTheScaledRows) {
   EXPECT_EQ(scaled, (std::vector<std::string>{"K_t", "D_t", "K_r", "D_r", "dcm_gain",
                                               "push_observer_gain", "acceleration_weight",
                                               "joint_damping", "foot_hold_kp",
-                                              "foot_hold_kd", "posture_kp", "posture_kd"}));
+                                              "foot_hold_kd", "posture_kp", "posture_kd",
+                                              "swing_time", "step_height", "unload_time",
+                                              "load_time"}));
+  // a share and a count do not scale with a robot's size
+  EXPECT_EQ(FindPresetField("crouch")->scaling, GainScaling::kNone);
+  EXPECT_EQ(FindPresetField("max_steps")->scaling, GainScaling::kNone);
+}
+
+// swing_time switches stepping: off turns it off, a value turns it on with the other
+// fields at Dodo's values; the other stepping fields need it on and say so.
+TEST(PresetFields, SwingTimeSwitchesStepping) {
+  Eigen::VectorXd x(1);
+  x << 0.4;
+  Preset qp = FindBuiltinPreset("qp");
+  ASSERT_FALSE(qp.stepping.has_value());
+  for (const char* name : {"step_height", "unload_time", "load_time", "max_steps", "crouch"}) {
+    SCOPED_TRACE(name);
+    EXPECT_FALSE(FindPresetField(name)->get(qp).has_value());
+    try {
+      FindPresetField(name)->set(x, &qp);
+      ADD_FAILURE() << "set on a preset that does not step";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("stepping is off"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(qp.stepping.has_value());
+  }
+  FindPresetField("swing_time")->set(x, &qp);
+  ASSERT_TRUE(qp.stepping.has_value());
+  EXPECT_EQ(qp.stepping->swing_time, 0.4);
+  EXPECT_EQ(qp.stepping->step_height, SteppingParams{}.step_height);
+  EXPECT_EQ(qp.stepping->max_steps, SteppingParams{}.max_steps);
+  // now the others may be set; a count is stored as the whole number it is
+  x << 3;
+  FindPresetField("max_steps")->set(x, &qp);
+  EXPECT_EQ(qp.stepping->max_steps, 3);
+  // only swing_time may be off: off elsewhere is refused while stepping is on
+  EXPECT_FALSE(FindPresetField("step_height")->optional);
+  EXPECT_THROW(FindPresetField("step_height")->set(std::nullopt, &qp), std::invalid_argument);
+  FindPresetField("swing_time")->set(std::nullopt, &qp);
+  EXPECT_FALSE(qp.stepping.has_value());
+}
+
+// The stepping ranges: times and height > 0, max_steps a whole number >= 1, crouch in
+// [0, 1) (no crouch is allowed; a COM lowered by its whole height is not).
+TEST(PresetFields, SteppingRanges) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const char* name : {"swing_time", "step_height", "unload_time", "load_time"}) {
+    SCOPED_TRACE(name);
+    const PresetField& f = *FindPresetField(name);
+    EXPECT_TRUE(ValueInRange(f, 1e-3));
+    EXPECT_FALSE(ValueInRange(f, 0.0));
+    EXPECT_FALSE(ValueInRange(f, -0.1));
+    EXPECT_FALSE(ValueInRange(f, nan));
+  }
+  const PresetField& n = *FindPresetField("max_steps");
+  EXPECT_TRUE(ValueInRange(n, 1));
+  EXPECT_FALSE(ValueInRange(n, 0));
+  EXPECT_FALSE(ValueInRange(n, 2.5));
+  const PresetField& crouch = *FindPresetField("crouch");
+  EXPECT_TRUE(ValueInRange(crouch, 0.0));
+  EXPECT_TRUE(ValueInRange(crouch, 0.99));
+  EXPECT_FALSE(ValueInRange(crouch, 1.0));
+  EXPECT_FALSE(ValueInRange(crouch, -0.01));
+  EXPECT_EQ(CheckFieldValue(crouch, Eigen::VectorXd::Constant(1, 1.0)), " = 1 must be in [0, 1)");
+}
+
+// ValidatePreset names the preset and the stepping field out of range.
+TEST(PresetFields, ValidatePresetRefusesBadSteppingByName) {
+  const Preset step = FindBuiltinPreset("qp-step");
+  EXPECT_NO_THROW(ValidatePreset(step));
+  const auto message = [&step](void (*edit)(SteppingParams*)) {
+    Preset p = step;
+    edit(&*p.stepping);
+    try {
+      ValidatePreset(p);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message([](SteppingParams* s) { s->crouch = 1; }),
+            "preset 'qp-step': crouch = 1 must be in [0, 1)");
+  EXPECT_EQ(message([](SteppingParams* s) { s->max_steps = 0; }),
+            "preset 'qp-step': max_steps = 0 must be a whole number in [1, 100000]");
+  EXPECT_EQ(message([](SteppingParams* s) { s->unload_time = -0.02; }),
+            "preset 'qp-step': unload_time = -0.02 must be finite and > 0");
+  EXPECT_EQ(message([](SteppingParams* s) { s->swing_time = std::nan(""); }),
+            "preset 'qp-step': swing_time = nan must be finite and > 0");
+  EXPECT_EQ(message([](SteppingParams* s) { s->crouch = 0; }), "accepted");
 }
 
 TEST(PresetFields, EveryBuiltinPresetIsInsideEveryRange) {

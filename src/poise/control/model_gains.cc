@@ -75,14 +75,18 @@ Preset DeriveGains(const ModelScale& s, Preset p) {
   CheckPositive("rotational inertia", s.rotational_inertia);
   CheckPositive("leg inertia", s.leg_inertia);
   const ModelScale dodo = DodoScale();
-  const Preset tuned = DodoTunedGains();
-  // ratios to Dodo: mass, rotational inertia, leg inertia, natural frequency
+  // Dodo's stepping values are qp-step's (the qp preset does not step)
+  Preset tuned = DodoTunedGains();
+  tuned.stepping = FindBuiltinPreset("qp-step").stepping;
+  // ratios to Dodo: mass, COM height, rotational inertia, leg inertia, natural frequency
   const double rm = s.mass / dodo.mass;
+  const double rh = s.com_height / dodo.com_height;
   const double rI = s.rotational_inertia / dodo.rotational_inertia;
   const double rL = s.leg_inertia / dodo.leg_inertia;
   const double rw = s.NaturalFrequency() / dodo.NaturalFrequency();
   // K ~ m w^2, D ~ m w (translation); the same with I for rotation; rates ~ w;
-  // acceleration gains ~ w^2 (stiffness) and w (damping); joint damping ~ L w
+  // acceleration gains ~ w^2 (stiffness) and w (damping); joint damping ~ L w; the
+  // stepping times ~ 1/w (a pendulum's fall time), its height ~ h (the legs' length)
   const auto scale = [&](GainScaling kind, double x) {
     switch (kind) {
       case GainScaling::kMassStiffness: return x * (rm * rw * rw);
@@ -93,12 +97,16 @@ Preset DeriveGains(const ModelScale& s, Preset p) {
       case GainScaling::kRateSquared: return x * rw * rw;
       case GainScaling::kLegDamping: return x * rL * rw;
       case GainScaling::kInertiaSquared: return x * rI * rI;
+      case GainScaling::kTime: return x / rw;
+      case GainScaling::kLength: return x * rh;
       case GainScaling::kNone: break;
     }
     return x;
   };
   for (const PresetField& f : PresetFields()) {
     if (f.scaling == GainScaling::kNone) continue;
+    // a feature the preset has off stays off (qp does not step)
+    if (!f.get(p)) continue;
     std::optional<Eigen::VectorXd> v = f.get(tuned);
     if (v) {
       for (Eigen::Index i = 0; i < v->size(); ++i) (*v)(i) = RoundToThreeDigits(scale(f.scaling, (*v)(i)));

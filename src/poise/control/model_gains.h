@@ -11,12 +11,17 @@
 //   foot_hold_kd, posture_kd            x (w / w_Dodo)
 //   joint_damping = joint_damping,Dodo (L / L_Dodo) (w / w_Dodo) (a torque per velocity)
 //   acceleration_weight                 x (I / I_Dodo)^2         (moment^2 per acceleration^2)
+//   swing_time, unload_time, load_time  x (w_Dodo / w)           (times: a pendulum of
+//                                                                 height h falls in ~ 1/w)
+//   step_height                         x (h / h_Dodo)           (a clearance: legs ~ h)
 //
 // with m the total mass, I the whole-body rotational inertia about the COM (mean of its
 // roll and pitch moments, at the keyframe) and L the mean joint-space inertia M_ii of the
-// leg joints at the keyframe. Which field scales how is its row's GainScaling in the table
-// of preset fields (preset_fields.h). Every derived value is rounded to 3 significant
-// digits, so Dodo's own quantities give back exactly its tuned gains.
+// leg joints at the keyframe. The stepping fields are scaled from qp-step's values (Dodo's);
+// its crouch (a share) and max_steps (a count) are not scaled. Which field scales how is
+// its row's GainScaling in the table of preset fields (preset_fields.h). Every derived
+// value is rounded to 3 significant digits, so Dodo's own quantities give back exactly its
+// tuned gains (and qp-step's stepping constants).
 
 #include <string>
 #include <vector>
@@ -48,7 +53,8 @@ Preset DodoTunedGains();
 const std::vector<std::string>& DerivedGainFields();
 
 // The preset with the fields of DerivedGainFields() replaced by their values scaled from
-// Dodo's tuned gains to s, the push observer's kept to half its stable limit at s's
+// Dodo's tuned gains to s (a field of a feature the preset has off, such as stepping in
+// qp, stays off), the push observer's kept to half its stable limit at s's
 // timestep (kMaxObserverGainSteps: a coarse step slows it). Throws std::invalid_argument naming the quantity when one of s
 // is not finite and positive.
 Preset DeriveGains(const ModelScale& s, Preset preset);

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace poise::control {
 
@@ -177,6 +178,54 @@ PresetField MaxIterations() {
   return f;
 }
 
+// The stepping strategy's fields. swing_time switches it: off never steps, and a value on a
+// preset that does not step turns stepping on with the other fields at Dodo's values
+// (SteppingParams), as dcm_gain does for the capture-point law. The other fields need
+// stepping on and say so: a step height alone does not make a preset step.
+PresetField SwingTime() {
+  PresetField f = Row("swing_time", "s", "stepping",
+                      "time from lift-off to touchdown; off: never step (a value turns "
+                      "stepping on, the other stepping fields at their defaults)",
+                      FieldType::kNumber, FieldRange::kPositive, GainScaling::kTime);
+  f.optional = true;
+  f.get = [](const Preset& p) -> Value {
+    return p.stepping ? Value(One(p.stepping->swing_time)) : std::nullopt;
+  };
+  f.set = [](const Value& v, Preset* p) {
+    if (!v) {
+      p->stepping.reset();
+      return;
+    }
+    if (!p->stepping) p->stepping.emplace();
+    p->stepping->swing_time = (*v)(0);
+  };
+  return f;
+}
+
+// access(SteppingParams) -> double& or int&
+template <typename Access>
+PresetField SteppingField(std::string name, std::string unit, std::string help, FieldType type,
+                          FieldRange range, GainScaling scaling, Access access) {
+  PresetField f = Row(name, std::move(unit), "stepping", std::move(help), type, range, scaling);
+  f.get = [access](const Preset& p) -> Value {
+    return p.stepping ? Value(One(access(*p.stepping))) : std::nullopt;
+  };
+  f.set = [access, name](const Value& v, Preset* p) {
+    // off where stepping is off already: nothing to set
+    if (!v && !p->stepping) return;
+    if (!v) {
+      throw std::invalid_argument(name + " cannot be off (swing_time: off turns stepping off)");
+    }
+    if (!p->stepping) {
+      throw std::invalid_argument("stepping is off in this preset (swing_time turns it on; "
+                                  "qp-step steps)");
+    }
+    using T = std::remove_reference_t<decltype(access(*p->stepping))>;
+    access(*p->stepping) = static_cast<T>((*v)(0));
+  };
+  return f;
+}
+
 std::vector<PresetField> MakeFields() {
   std::vector<PresetField> t;
   // step 1: the COM wrench law (report eq. 3-5)
@@ -275,6 +324,29 @@ std::vector<PresetField> MakeFields() {
       "posture_kd", "1/s", tq, "inverse dynamics: damping of the joint posture",
       FieldRange::kNonNegative, GainScaling::kRate,
       [](auto& p) -> auto& { return p.torques.inverse_dynamics.posture_kd; }));
+  // stepping (sim/step_planner.h): times scale with the fall time 1/w, the height with h
+  t.push_back(SwingTime());
+  t.push_back(SteppingField(
+      "step_height", "m", "the swing foot's highest rise", FieldType::kNumber,
+      FieldRange::kPositive, GainScaling::kLength,
+      [](auto& s) -> auto& { return s.step_height; }));
+  t.push_back(SteppingField(
+      "unload_time", "s", "the swing foot's load limit ramping to zero before it lifts",
+      FieldType::kNumber, FieldRange::kPositive, GainScaling::kTime,
+      [](auto& s) -> auto& { return s.unload_time; }));
+  t.push_back(SteppingField(
+      "load_time", "s", "the landed foot's load limit ramping up to the weight",
+      FieldType::kNumber, FieldRange::kPositive, GainScaling::kTime,
+      [](auto& s) -> auto& { return s.load_time; }));
+  t.push_back(SteppingField(
+      "max_steps", "", "steps after one push (a further push may start again)",
+      FieldType::kCount, FieldRange::kPositive, GainScaling::kNone,
+      [](auto& s) -> auto& { return s.max_steps; }));
+  t.push_back(SteppingField(
+      "crouch", "", "share of the standing COM height the COM target is lowered by while "
+      "stepping (bent legs reach further)",
+      FieldType::kNumber, FieldRange::kPartShare, GainScaling::kNone,
+      [](auto& s) -> auto& { return s.crouch; }));
   return t;
 }
 
@@ -344,6 +416,8 @@ std::string DescribeRange(const PresetField& f) {
       return "finite and > 0";
     case FieldRange::kShare:
       return "in (0, 1]";
+    case FieldRange::kPartShare:
+      return "in [0, 1)";
   }
   return "?";
 }
@@ -367,6 +441,8 @@ bool ValueInRange(const PresetField& f, double x) {
       return x > 0;
     case FieldRange::kShare:
       return x > 0 && x <= 1;
+    case FieldRange::kPartShare:
+      return x >= 0 && x < 1;
   }
   return false;
 }

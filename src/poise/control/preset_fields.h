@@ -29,10 +29,13 @@ enum class FieldRange {
   kNonNegative,  // finite, >= 0
   kPositive,     // finite, > 0
   kShare,        // in (0, 1]
+  kPartShare,    // in [0, 1): a share that may be none but never the whole (the crouch: a
+                 // COM lowered by all of its height is on the floor)
 };
 
-// How a gain scales from Dodo's tuned value to a robot of mass m, rotational inertia I, leg
-// joint inertia L and natural frequency w = sqrt(g / h), as ratios to Dodo's (model_gains.h).
+// How a gain scales from Dodo's tuned value to a robot of mass m, COM height h, rotational
+// inertia I, leg joint inertia L and natural frequency w = sqrt(g / h), as ratios to
+// Dodo's (model_gains.h).
 enum class GainScaling {
   kNone,              // not derived from the model
   kMassStiffness,     // x m w^2
@@ -43,6 +46,9 @@ enum class GainScaling {
   kRateSquared,       // x w^2
   kLegDamping,        // x L w
   kInertiaSquared,    // x I^2
+  kTime,              // x 1/w: a pendulum of height h falls in a time ~ 1/w, so a step that
+                      // must land before the COM has gone too far takes that long
+  kLength,            // x h: a step's clearance scales with the leg, whose length is ~ h
 };
 
 struct PresetField {

@@ -23,6 +23,9 @@ inline double StepReach(const LegGeometry& leg, double drop) {
   return 2.0 * std::sqrt(std::max(0.0, leg.length * leg.length - h * h));
 }
 
+// Dodo's values (the built-in qp-step); a robot's are scaled from them by its size
+// (model_gains.h: the times x w_Dodo / w, the height x h / h_Dodo). Ranges: the times and
+// the height > 0, max_steps >= 1, crouch in [0, 1) (preset_fields.h).
 struct SteppingParams {
   double swing_time = 0.25;   // s from lift-off to touchdown
   double step_height = 0.03;  // m, the swing foot's highest rise
