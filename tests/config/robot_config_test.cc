@@ -167,6 +167,21 @@ TEST(RobotConfig, EveryBadEditIsRefusedNamingTheKey) {
        {"presets.qp.qp_max_iterations", "whole number"}},
       {"bad_distribution", "dcm_gain: 40", "dcm_gain: 40\n    distribution: lp",
        {"presets.qp.distribution", "one of pinv, report-qp, sole-qp"}},
+      // stepping (qp-step): ranges, and stepping fields where stepping is off
+      {"nan_swing", "  qp:\n", "  qp-step: {swing_time: .nan}\n  qp:\n", {"presets.qp-step.swing_time", "finite"}},
+      {"zero_swing", "  qp:\n", "  qp-step: {swing_time: 0}\n  qp:\n", {"presets.qp-step.swing_time", "> 0", "off"}},
+      {"negative_step_height", "  qp:\n", "  qp-step: {step_height: -0.03}\n  qp:\n",
+       {"presets.qp-step.step_height", "> 0", "got -0.03"}},
+      {"negative_load_time", "  qp:\n", "  qp-step: {load_time: -1}\n  qp:\n", {"presets.qp-step.load_time", "> 0"}},
+      {"no_steps", "  qp:\n", "  qp-step: {max_steps: 0}\n  qp:\n", {"presets.qp-step.max_steps", "whole number", "got 0"}},
+      {"fractional_steps", "  qp:\n", "  qp-step: {max_steps: 2.5}\n  qp:\n",
+       {"presets.qp-step.max_steps", "whole number", "got 2.5"}},
+      {"whole_crouch", "  qp:\n", "  qp-step: {crouch: 1}\n  qp:\n", {"presets.qp-step.crouch", "in [0, 1)", "got 1"}},
+      {"no_crouch", "  qp:\n", "  qp-step: {crouch: 0}\n  qp:\n", {}},  // accepted
+      {"stepping_off", "  qp:\n", "  qp-step: {swing_time: off}\n  qp:\n", {}},  // accepted
+      {"step_height_without_stepping", "dcm_gain: 40", "dcm_gain: 40\n    step_height: 0.05",
+       {"presets.qp.step_height", "stepping is off", "swing_time"}},
+      {"off_step_height", "  qp:\n", "  qp-step: {step_height: off}\n  qp:\n", {"presets.qp-step.step_height", "number"}},
       {"flag_not_bool", "dcm_gain: 40", "dcm_gain: 40\n    torque_limits: 1", {"presets.qp.torque_limits", "true or false"}},
       {"unset_env", "model: /", "model: ${POISE_NO_SUCH_VARIABLE}/", {"model", "POISE_NO_SUCH_VARIABLE"}},
       {"empty_env_name", "model: /", "model: ${:-x}/", {"model", "empty variable name"}},
@@ -357,13 +372,48 @@ TEST(RobotConfig, DerivedGainsKeepDodosTunedOnes) {
   EXPECT_EQ(a.distribution.sole_margin, 0.95);
   EXPECT_EQ(b.distribution.sole_margin, control::FindBuiltinPreset("qp").distribution.sole_margin);
   // what was derived and what was set
-  EXPECT_EQ(sim::ResolvePresets(derived).derived_fields.size(), control::DerivedGainFields().size());
+  // all of qp's but the 4 stepping fields, which qp (not stepping) has none of
+  EXPECT_EQ(sim::ResolvePresets(derived).derived_fields.size(), control::DerivedGainFields().size() - 4);
   EXPECT_EQ(sim::ResolvePresets(tuned).derived_fields,
             (std::vector<std::string>{"acceleration_weight", "foot_hold_kp", "foot_hold_kd",
                                       "posture_kp", "posture_kd"}));
   // Dodo's scale is the derivation's reference (to its 6 printed digits)
   EXPECT_NEAR(tuned.scale().mass, control::DodoScale().mass, 1e-6 * control::DodoScale().mass);
   EXPECT_NEAR(tuned.scale().com_height, control::DodoScale().com_height, 1e-5 * 0.378);
+}
+
+// qp-step's stepping fields on Dodo, the reference robot: derived, they are its constants
+// exactly (so Dodo steps as before); a config's value overrides the derived one; a
+// swing_time on qp makes qp step, its other stepping fields at their defaults.
+TEST(RobotConfig, SteppingFieldsAreDerivedAndOverridden) {
+  const Robot dodo(LoadRobotConfig(testing::DodoConfig()));
+  const RobotPresets resolved = sim::ResolvePresets(dodo);
+  const control::Preset& step = resolved.Find("qp-step");
+  ASSERT_TRUE(step.stepping.has_value());
+  const control::SteppingParams defaults;
+  EXPECT_EQ(step.stepping->swing_time, defaults.swing_time);
+  EXPECT_EQ(step.stepping->step_height, defaults.step_height);
+  EXPECT_EQ(step.stepping->unload_time, defaults.unload_time);
+  EXPECT_EQ(step.stepping->load_time, defaults.load_time);
+  EXPECT_EQ(resolved.derived_by_preset.at("qp-step"),
+            (std::vector<std::string>{"acceleration_weight", "foot_hold_kp", "foot_hold_kd",
+                                      "posture_kp", "posture_kd", "swing_time", "step_height",
+                                      "unload_time", "load_time"}));
+  EXPECT_FALSE(resolved.Find("qp").stepping.has_value());
+  // set by the config: kept, the rest derived
+  const Robot set(LoadRobotConfig(
+      DodoVariant("step_set", "  qp:\n", "  qp-step: {swing_time: 0.3, max_steps: 1}\n  qp:\n")));
+  const control::Preset set_step = sim::FindPreset(set, "qp-step");
+  EXPECT_EQ(set_step.stepping->swing_time, 0.3);
+  EXPECT_EQ(set_step.stepping->max_steps, 1);
+  EXPECT_EQ(set_step.stepping->load_time, defaults.load_time);
+  // on qp: qp steps, and qp-step (built on it) takes the value too
+  const Robot on_qp(LoadRobotConfig(DodoVariant("step_on_qp", "dcm_gain: 40", "dcm_gain: 40\n    swing_time: 0.3")));
+  const control::Preset qp = sim::FindPreset(on_qp, "qp");
+  ASSERT_TRUE(qp.stepping.has_value());
+  EXPECT_EQ(qp.stepping->swing_time, 0.3);
+  EXPECT_EQ(qp.stepping->crouch, defaults.crouch);
+  EXPECT_EQ(sim::FindPreset(on_qp, "qp-step").stepping->swing_time, 0.3);
 }
 
 // docs/robots.md lists every field of the table, so the config format's documentation

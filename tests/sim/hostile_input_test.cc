@@ -76,6 +76,18 @@ class Fixtures {
     Write("doc_end.yaml", base_ + "...\nname: second\n");
     Write("yaml_directive.yaml", "%YAML 1.2\n---\n" + base_);
     Write("margin_1p.yaml", Edit(base_, "sole_margin: 0.95", "sole_margin: 1.0000001"));
+    // the stepping fields: a crouch of the whole COM height, no steps, a fraction of a step,
+    // a stepping field where stepping is off
+    const auto step = [this](const std::string& fields) {
+      return Edit(base_, "presets:\n", "presets:\n  qp-step: {" + fields + "}\n");
+    };
+    Write("crouch_1.yaml", step("crouch: 1"));
+    Write("crouch_0.yaml", step("crouch: 0, max_steps: 1"));
+    Write("max_steps_0.yaml", step("max_steps: 0"));
+    Write("max_steps_2p5.yaml", step("max_steps: 2.5"));
+    Write("swing_nan.yaml", step("swing_time: .nan"));
+    Write("height_negative.yaml", step("step_height: -0.03"));
+    Write("height_no_stepping.yaml", Edit(base_, "    dcm_gain: 40", "    dcm_gain: 40\n    step_height: 0.05"));
     // models: contact off, the floor 1 m down, a motor on the free joint, a body whose name
     // is not UTF-8 (a push on it reaches the summary's JSON)
     Model("contact_off", Edit(xml, "<size njmax", "<option><flag contact=\"disable\"/></option>\n  <size njmax"));
@@ -283,6 +295,13 @@ const std::vector<Case>& Cases() {
       {"run -q -t 0.2 -r {T}/doc_end.yaml", 2, "after the end of the YAML document"},
       {"run -q -t 0.2 -r {T}/yaml_directive.yaml --summary /dev/null", 0, ""},
       {"run -q -t 0.2 -r {T}/margin_1p.yaml", 2, "sole_margin: must be in (0, 1], got 1.0000001"},
+      {"run -q -t 0.2 -r {T}/crouch_1.yaml", 2, "presets.qp-step.crouch: must be in [0, 1), got 1"},
+      {"run -q -t 0.2 -p qp-step -r {T}/crouch_0.yaml --summary /dev/null", 0, ""},  // no crouch
+      {"run -q -t 0.2 -r {T}/max_steps_0.yaml", 2, "presets.qp-step.max_steps: must be a whole number in [1, 100000], got 0"},
+      {"run -q -t 0.2 -r {T}/max_steps_2p5.yaml", 2, "presets.qp-step.max_steps: must be a whole number in [1, 100000], got 2.5"},
+      {"run -q -t 0.2 -r {T}/swing_nan.yaml", 2, "presets.qp-step.swing_time: must be finite"},
+      {"run -q -t 0.2 -r {T}/height_negative.yaml", 2, "presets.qp-step.step_height: must be finite and > 0, got -0.03"},
+      {"presets -r {T}/height_no_stepping.yaml", 2, "presets.qp.step_height: stepping is off in this preset"},
       {"run -q -r {R} -t 1 --fault torque-scale=1e-300", 2, "torque-scale = 1e-300: must be in [0.01, 10]"},
       {"run -q -t 0.2 -r {T}/contact_off.yaml", 2, "<flag contact=\"disable\"/>"},
       {"robot check {T}/contact_off.yaml", 2, "<flag contact=\"disable\"/>"},

@@ -3,6 +3,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "poise/control/preset_fields.h"
+
 namespace poise::config {
 
 const control::Preset& RobotPresets::Find(const std::string& name) const {
@@ -30,9 +32,11 @@ RobotPresets ResolvePresets(const RobotConfig& config, const control::ModelScale
     const std::set<std::string> set_by_config = set_by(p.name);
     std::vector<std::string> derived;
     for (const std::string& f : control::DerivedGainFields()) {
-      if (!set_by_config.count(f)) derived.push_back(f);
+      // a field of a feature that is off has no value to derive
+      if (!set_by_config.count(f) && control::FindPresetField(f)->get(p)) derived.push_back(f);
     }
     if (default_preset) r.derived_fields = derived;
+    r.derived_by_preset[p.name] = derived;
     try {
       control::CopyGainFields(control::DeriveGains(s, p), derived, &p);
       control::ValidatePreset(p);

@@ -3,6 +3,7 @@
 // the gains the config leaves unset derived from the model's size (model_gains.h) for the
 // default preset and the presets built on it.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct RobotPresets {
   // of the default preset: the fields derived from the model, and those the config set
   std::vector<std::string> derived_fields;
   std::vector<std::string> set_fields;
+  // per preset derived from the model (the default one and those built on it): the fields
+  // derived, in the table's order; a field of a feature the preset has off (qp's stepping)
+  // is not
+  std::map<std::string, std::vector<std::string>> derived_by_preset;
 
   // The preset of that name (the default one when name is empty); throws ConfigError
   // listing the known names.
