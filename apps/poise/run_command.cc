@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 
@@ -138,6 +139,17 @@ void AddPresetsCommand(CLI::App& app, std::function<int()>* action) {
           for (const std::string& f : presets.set_fields) set += " " + f;
           fmt::print("  derived from the model:{}\n  set by the robot config:{}\n",
                      derived.empty() ? " (none)" : derived, set.empty() ? " (none)" : set);
+        } else if (const auto it = presets.derived_by_preset.find(p.name);
+                   it != presets.derived_by_preset.end()) {
+          // a preset built on the default one: the fields it derives beyond the default's
+          // (qp-step's stepping times and height)
+          const std::vector<std::string>& base =
+              presets.derived_by_preset.at(control::kDefaultPreset);
+          std::string more;
+          for (const std::string& f : it->second) {
+            if (std::find(base.begin(), base.end(), f) == base.end()) more += " " + f;
+          }
+          if (!more.empty()) fmt::print("  also derived from the model:{}\n", more);
         }
       }
       return kExitOk;

@@ -60,7 +60,11 @@ TEST(RobotCheck, DodoHasNoProblem) {
   const RobotReport r = CheckRobot(config::LoadRobotConfig(testing::DodoConfig()));
   EXPECT_TRUE(r.problems.empty()) << Problems(r);
   for (const char* item : {"mass: 4.02 kg", "sole 0.15 x 0.075 m (given)", "support polygon",
-                           "static stance", "l_ankle_pitch 9", "derived from the model"}) {
+                           "static stance", "l_ankle_pitch 9", "derived from the model",
+                           // Dodo's stepping constants, derived (Dodo is the scaling's reference)
+                           "qp-step stepping: swing_time 0.25  step_height 0.03  unload_time 0.02  "
+                           "load_time 0.05  max_steps 2  crouch 0.08; derived from the model: "
+                           "swing_time step_height unload_time load_time"}) {
     EXPECT_NE(Text(r).find(item), std::string::npos) << item << "\n" << Text(r);
   }
 }

@@ -265,8 +265,12 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
 
   // how far a step can go (qp-step): both legs straight, at the standing height and crouched
   if (robot.leg().length > 0) {
-    const control::SteppingParams stepping;
-    const double drop = stepping.crouch * robot.scale().com_height;
+    // qp-step's crouch as the config leaves it (a share: not derived from the model)
+    const control::Preset& qp_step =
+        control::FindPresetIn(robot.config().unresolved_presets, "qp-step");
+    const double crouch =
+        qp_step.stepping ? qp_step.stepping->crouch : control::SteppingParams{}.crouch;
+    const double drop = crouch * robot.scale().com_height;
     line("step reach (both legs straight)")
         << Fmt(robot.step_reach()) << " m between the sole centres at the standing height, "
         << Fmt(control::StepReach(robot.leg(), drop)) << " m with the hips " << Fmt(drop)
@@ -476,7 +480,8 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   std::ostringstream& gains = line("qp gains");
   bool first = true;
   for (const control::PresetField& f : control::PresetFields()) {
-    if (f.scaling == control::GainScaling::kNone) continue;
+    // qp does not step: its stepping fields are qp-step's line below
+    if (f.scaling == control::GainScaling::kNone || f.component == "stepping") continue;
     gains << (first ? "" : "  ") << f.name << " " << control::FormatFieldValue(f, f.get(p));
     first = false;
   }
@@ -486,6 +491,20 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   }
   std::ostringstream& set = line("set by the config");
   for (size_t i = 0; i < presets.set_fields.size(); ++i) set << (i ? " " : "") << presets.set_fields[i];
+  // qp-step's stepping fields, and which of them the model's size set
+  const control::Preset& step = presets.Find("qp-step");
+  std::ostringstream& stepping = line("qp-step stepping");
+  first = true;
+  for (const control::PresetField& f : control::PresetFields()) {
+    if (f.component != "stepping") continue;
+    stepping << (first ? "" : "  ") << f.name << " " << control::FormatFieldValue(f, f.get(step));
+    first = false;
+  }
+  std::string step_derived;
+  for (const std::string& f : presets.derived_by_preset.at("qp-step")) {
+    if (control::FindPresetField(f)->component == "stepping") step_derived += " " + f;
+  }
+  stepping << "; derived from the model:" << (step_derived.empty() ? " (none)" : step_derived);
   line.Close();
   return r;
 }
