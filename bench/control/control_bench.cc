@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "poise/mujoco/robot.h"
+#include "poise/sim/push.h"
 #include "poise/sim/robot_presets.h"
 #include "poise/sim/runner.h"
 
@@ -83,6 +84,40 @@ void BM_ControlStep(benchmark::State& st, const poise::mujoco::Robot* robot) {
     benchmark::DoNotOptimize(cmd.ctrl.data());
   }
 }
+
+// The whole control step on Dodo with qp-step while a foot is in the air: pushed 30 N
+// forward for 0.1 s, stopped 0.1 s into the first swing (the swing foot tracked, one foot
+// loaded). The contact flags and load limits the scheduler set on that tick are kept.
+void BM_ControlStepSwinging(benchmark::State& st) {
+  poise::sim::RunOptions options;
+  options.duration = 3.0;
+  options.pushes = {poise::sim::ParsePush("force,dir=x,mag=30,start=0.7,dur=0.1")};
+  poise::sim::Runner runner(Dodo(), poise::sim::FindPreset(Dodo(), "qp-step"), options);
+  runner.Reset();
+  while (!runner.Finished() &&
+         !(runner.scheduler().swinging() &&
+           runner.state().time > runner.scheduler().swing().lift_off + 0.1)) {
+    runner.Step();
+  }
+  if (!runner.scheduler().swinging()) {
+    st.SkipWithError("qp-step took no step");
+    return;
+  }
+  poise::control::RobotState s = runner.state();
+  const std::vector<poise::control::ContactState> scheduled = s.contacts;
+  poise::control::BalanceController& c = runner.controller();
+  poise::control::Command cmd = c.MakeCommand();
+  for (auto _ : st) {
+    Dodo().ExtractState(runner.mutable_data(), &s);
+    for (size_t i = 0; i < s.contacts.size(); ++i) {
+      s.contacts[i].active = scheduled[i].active;
+      s.contacts[i].max_normal_force = scheduled[i].max_normal_force;
+    }
+    c.Compute(s, &cmd);
+    benchmark::DoNotOptimize(cmd.ctrl.data());
+  }
+}
+BENCHMARK(BM_ControlStepSwinging);
 
 // One physics step of the robot standing (the controller's last torques held fixed; the
 // state is restored every 100 steps so the robot never drifts far from stance).
