@@ -241,13 +241,17 @@ int RunPushSweep(const SweepArgs& a) {
   // per preset and duration: the smallest and mean share of the bound
   for (const control::Preset& p : presets) {
     for (double T : durations) {
-      double worst = 1e9, sum = 0;
-      int n = 0, fallen = 0;
+      double worst = 1e9, sum = 0, step_worst = 1e9;
+      int n = 0, fallen = 0, stepped = 0;
       for (const sim::PushLimitResult& r : results) {
         if (r.preset != p.name || DurationLabel(r.trial.duration) != DurationLabel(T)) continue;
         worst = std::min(worst, r.share);
         sum += r.share;
         ++n;
+        if (r.step_bound > 0) {
+          step_worst = std::min(step_worst, r.step_share);
+          ++stepped;
+        }
         if (!r.stands) ++fallen;
       }
       if (fallen > 0) {
@@ -255,8 +259,13 @@ int RunPushSweep(const SweepArgs& a) {
                     "its push)\n", p.name.c_str(), DurationLabel(T).c_str(), fallen, n);
         continue;
       }
-      std::printf("  %-12s %-10s capacity/bound: min %3.0f%%, mean %3.0f%%\n", p.name.c_str(),
+      std::printf("  %-12s %-10s capacity/bound: min %3.0f%%, mean %3.0f%%", p.name.c_str(),
                   DurationLabel(T).c_str(), 100 * worst, 100 * sum / n);
+      if (stepped > 0) {
+        std::printf("; of the one-step bound where it stepped (%d of %d directions): min %3.0f%%",
+                    stepped, n, 100 * step_worst);
+      }
+      std::printf("\n");
     }
   }
   std::printf("wrote %s.csv, %s.json\n", a.out.c_str(), a.out.c_str());

@@ -81,16 +81,22 @@ std::vector<PushLimitResult> RunSweep(const mujoco::Robot& robot,
 std::string SweepCsv(const std::vector<PushLimitResult>& results) {
   std::string out =
       "robot,preset,kind,dir_x,dir_y,dir_z,angle_deg,duration_s,capacity,impulse_Ns,bound,"
-      "capacity_over_bound,above_bound,peak_base_rotation_deg,bracketed,simulations,limited_by\n";
+      "capacity_over_bound,above_bound,peak_base_rotation_deg,bracketed,simulations,limited_by,"
+      "step_bound,capacity_over_step_bound,steps,touchdown_s,step_length_m\n";
   for (const PushLimitResult& r : results) {
     const Eigen::Vector3d& d = r.trial.direction;
-    out += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.3f},{},{:.6g},{:.6g},{:.6g},{:.4f},{},{:.3f},{},{},\"{}\"\n",
+    // a stepping preset's one-step bound and its step; empty where no step was taken
+    const std::string step =
+        r.step_bound > 0 ? fmt::format(",{:.6g},{:.4f},{},{:.4f},{:.4f}", r.step_bound, r.step_share,
+                                       r.steps, r.touchdown, r.step_length)
+                         : std::string(",,,,,");
+    out += fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.3f},{},{:.6g},{:.6g},{:.6g},{:.4f},{},{:.3f},{},{},\"{}\"{}\n",
                        r.robot, r.preset, ToString(r.trial.kind), d.x(), d.y(), d.z(),
                        std::atan2(d.y(), d.x()) * 180.0 / M_PI,
                        std::isinf(r.trial.duration) ? std::string("sustained")
                                                     : fmt::format("{:g}", r.trial.duration),
                        r.capacity, r.impulse, r.bound, r.share, r.above_bound ? 1 : 0,
-                       r.peak_tilt_deg, r.bracketed ? 1 : 0, r.simulations, r.limited_by);
+                       r.peak_tilt_deg, r.bracketed ? 1 : 0, r.simulations, r.limited_by, step);
   }
   return out;
 }
