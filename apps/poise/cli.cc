@@ -246,7 +246,11 @@ const char* kRecoveryHelp =
     "Recovered means: no fall (base below 60% of its standing height or tilted past 45 "
     "deg), no foot slid or lifted more than 1 cm, and within 3 s of the push's end the COM "
     "back within 2 cm of its target and the base within 5 deg of upright (a sustained push "
-    "is held 4 s and the COM may lean into it). Each trial settles, balances 0.5 s, then "
-    "pushes.";
+    "is held 4 s and the COM may lean into it). A preset that steps (qp-step) recovers by "
+    "the stepping criterion instead: no fall, no planted foot slid more than 1 cm from where "
+    "it was put down, no contact between the legs, at most 2 steps, and 3 s after the push "
+    "the COM slower than 2 cm/s with the capture point inside the polygon of the soles on "
+    "the ground; it also reports the one-step bound (docs/push_bounds.md). Each trial "
+    "settles, balances 0.5 s, then pushes.";
 
 }  // namespace poise::app
