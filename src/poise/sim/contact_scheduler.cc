@@ -142,13 +142,7 @@ SoleRect ContactScheduler::SoleOf(const control::RobotState& state, int i) const
 
 void ContactScheduler::HullOfSoles(const control::RobotState& state) {
   corners_.clear();
-  for (int i = 0; i < 2; ++i) {
-    const SoleRect s = SoleOf(state, i);
-    const Eigen::Vector2d side(-s.axis.y(), s.axis.x());
-    for (const auto& [a, b] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
-      corners_.push_back(s.centre + a * s.half_length * s.axis + b * s.half_width * side);
-    }
-  }
+  for (int i = 0; i < 2; ++i) AppendCorners(SoleOf(state, i), &corners_);
   math::ConvexHullInto(&corners_, &hull_);
 }
 
@@ -175,13 +169,7 @@ bool ContactScheduler::StepCanCatch(const control::RobotState& state, int swing,
   landed.centre = AimOf(state, swing, xi, w, push_offset, dt, &predicted);
   // the capture point on the landed sole, or between it and the stance sole
   corners_.clear();
-  for (int i = 0; i < 2; ++i) {
-    const SoleRect s = i == swing ? landed : SoleOf(state, i);
-    const Eigen::Vector2d side(-s.axis.y(), s.axis.x());
-    for (const auto& [a, b] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
-      corners_.push_back(s.centre + a * s.half_length * s.axis + b * s.half_width * side);
-    }
-  }
+  for (int i = 0; i < 2; ++i) AppendCorners(i == swing ? landed : SoleOf(state, i), &corners_);
   math::ConvexHullInto(&corners_, &hull_);
   return DistanceOutside(hull_, predicted) <= 0;
 }

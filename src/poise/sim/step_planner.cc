@@ -33,6 +33,15 @@ Eigen::Vector2d PredictCapturePoint(const Eigen::Vector2d& xi, const Eigen::Vect
   return cop + (xi - cop) * e + push_offset * (e - 1);
 }
 
+void AppendCorners(const SoleRect& sole, std::vector<Eigen::Vector2d>* corners) {
+  const Eigen::Vector2d side(-sole.axis.y(), sole.axis.x());
+  for (const double a : {1.0, -1.0}) {
+    for (const double b : {1.0, -1.0}) {
+      corners->push_back(sole.centre + a * sole.half_length * sole.axis + b * sole.half_width * side);
+    }
+  }
+}
+
 Eigen::Vector2d NearestPointOnSole(const SoleRect& sole, const Eigen::Vector2d& p) {
   const Eigen::Vector2d side(-sole.axis.y(), sole.axis.x());
   const Eigen::Vector2d r = p - sole.centre;

@@ -107,6 +107,9 @@ struct SoleRect {
   double half_width = 0;
 };
 
+// Appends the sole's four corners to *corners.
+void AppendCorners(const SoleRect& sole, std::vector<Eigen::Vector2d>* corners);
+
 // The point of the sole nearest to p.
 Eigen::Vector2d NearestPointOnSole(const SoleRect& sole, const Eigen::Vector2d& p);
 
