@@ -53,6 +53,7 @@ void ContactScheduler::Reset(control::BalanceController* controller) {
   feet_captured_ = false;
   com_shift_.setZero();
   com_z_offset_ = 0;
+  last_time_ = 0;
   steps_.clear();
 }
 
@@ -178,7 +179,7 @@ int ContactScheduler::FootToStep(const control::RobotState& state, const Eigen::
                                  double w, const Eigen::Vector2d& push_offset) {
   HullOfSoles(state);
   // a foot the COM would come to rest out of one leg's reach of must step too, or its leg
-  // ends overstretched: reach / 2 (a leg straight at the standing height) beyond where the
+  // ends overstretched: reach / 2 (one leg's share of the planned reach) beyond where the
   // COM stands over the feet's midpoint, half their standing separation to the side
   int overreached = -1;
   double farthest = std::hypot(0.5 * reach_, 0.5 * min_separation_);

@@ -6,7 +6,11 @@
 // With the capture point xi = x + v / w (capture_point.h, w = sqrt(g / z)), the robot cannot
 // be stopped in place once xi lies outside the support polygon (the soles shrunk by the
 // preset's sole margin) by more than kStepTriggerMargin: the ankle strategy's centre of
-// pressure is at the edge and xi still runs away (docs/push_bounds.md). Then
+// pressure is at the edge and xi still runs away (docs/push_bounds.md). It steps then, and
+// already when xi comes within kStepTriggerShare of a sole's half width of the edge if that
+// step can catch it. Then
+//   crouch  the COM target comes down by crouch x the standing COM height (the legs bend and
+//           reach farther: PlannedStepReach), back up slowly once the COM is at rest
 //   choose  the swing foot: the one on the capture point's side of the feet's midline when it
 //           is off to a side (a sideways step, never crossing the other leg), otherwise the
 //           one trailing behind it (a forward or backward step)
@@ -17,16 +21,17 @@
 //           in height, aimed again every tick for the first kReplanShare of the swing, as the
 //           capture point moves
 //   land    it is a contact again, held where it landed, its load ramping up (load_time); the
-//           COM target moves with the feet' midpoint
+//           COM target goes where the COM can rest (xi, or the new polygon's point nearest
+//           to it), then on to over the feet's midpoint at kComRelaxSpeed
 // and if the capture point is still outside the new polygon, the other foot steps (at most
 // max_steps after one push).
 //
-// The target: the capture point predicted at touchdown with the centre of pressure at the
-// stance sole's point nearest to it,
+// The target: the capture point predicted halfway through the landed foot's load ramp, with
+// the centre of pressure until then at the stance sole's point nearest to it,
 //     xi_td = p + (xi - p) e^(w dt) + a (e^(w dt) - 1),   a = f_push / (m w^2)
-// (the observed push taken to last until touchdown), with the swing foot kept at least its
-// standing distance from the stance foot along the feet's lateral axis and within the leg's
-// step reach (LegReach) of the stance foot.
+// (the observed push taken to last), with the swing foot kept at least its standing distance
+// from the stance foot along the feet's lateral axis and within the planned step reach of
+// the stance foot.
 
 #include <string>
 #include <vector>
