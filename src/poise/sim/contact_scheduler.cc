@@ -294,9 +294,9 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
     com_shift_ += to_mid.norm() <= relax ? to_mid : Eigen::Vector2d(relax * to_mid.normalized());
   }
   const double want = steps_since_rest_ > 0 ? -drop_ : 0.0;
-  // down within a quarter of the swing, up again slowly (kRiseShare): a quick rise jolts the
-  // base, and a tilt it leaves in double support is not corrected
-  const double down = dt > 0 ? dt * drop_ / (0.25 * step_params_.swing_time) : 0.0;
+  // down within kCrouchShare of the swing, up again slowly (kRiseShare): a quick rise jolts
+  // the base, and a tilt it leaves in double support is not corrected
+  const double down = dt > 0 ? dt * drop_ / (kCrouchShare * step_params_.swing_time) : 0.0;
   const double up = dt > 0 ? dt * drop_ / (kRiseShare * step_params_.swing_time) : 0.0;
   com_z_offset_ += std::clamp(want - com_z_offset_, -down, up);
   controller->SetComOffset(Eigen::Vector3d(com_shift_.x(), com_shift_.y(), com_z_offset_));

@@ -50,7 +50,7 @@ class ContactScheduler {
 
   // Steps with these parameters for a robot with this (shortest) leg and standing COM height
   // (m), the capture point judged against the soles shrunk by sole_margin (the preset's).
-  // While it steps, the COM target is lowered by crouch x com_height (ramped over a quarter
+  // While it steps, the COM target is lowered by crouch x com_height (ramped over kCrouchShare
   // of the swing time, and back up once at rest), and the steps stay within kReachShare of
   // the leg's StepReach at that lower height. Throws std::invalid_argument unless the robot
   // has exactly two contacts (feet) and no one-foot schedule, or when that reach is not

@@ -75,8 +75,14 @@ inline constexpr double kReachShare = 0.8;
 // come to rest to over the feet's midpoint: slowly enough to ask for no more than the
 // standing controller's tracking gives (a few mm of error).
 inline constexpr double kComRelaxSpeed = 0.05;
+// The COM target's drop when a step starts takes this share of the swing time: a quicker
+// drop asks the legs to let the body fall, the feet's load all but vanishes (Dodo's planned
+// vertical force fell to 6 of its 39 N in a quarter swing) and the stance foot slides; a
+// slower one is not down before the landing. 0.6: Dodo's forward capacity 146% -> 154% of
+// the ankle bound against a quarter swing, 22.5 deg off forward 138% -> 143%.
+inline constexpr double kCrouchShare = 0.6;
 // The COM target's rise after the steps, back to the standing height, takes this many swing
-// times (its drop takes a quarter of one).
+// times.
 inline constexpr double kRiseShare = 2.0;
 // Below this COM speed (m/s) the robot is at rest again and may take max_steps new steps.
 inline constexpr double kRestSpeed = 0.02;
