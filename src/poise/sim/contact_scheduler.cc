@@ -130,15 +130,7 @@ void ContactScheduler::Land(control::RobotState* state, control::BalanceControll
 }
 
 SoleRect ContactScheduler::SoleOf(const control::RobotState& state, int i) const {
-  SoleRect s;
-  s.centre = state.contacts[i].p_WC.head<2>();
-  const Eigen::Vector3d x = state.contacts[i].R_WC.col(0);
-  s.axis = Eigen::Vector2d(x.x(), x.y());
-  if (s.axis.norm() < 1e-9) s.axis = Eigen::Vector2d::UnitX();
-  s.axis.normalize();
-  s.half_length = sole_margin_ * soles_[i].half_length;
-  s.half_width = sole_margin_ * soles_[i].half_width;
-  return s;
+  return SoleRectOf(state.contacts[i], soles_[i], sole_margin_);
 }
 
 void ContactScheduler::HullOfSoles(const control::RobotState& state) {

@@ -174,13 +174,7 @@ void StepBound(const mujoco::Robot& robot, const control::SteppingParams& params
   if (!stance.statics || stance.statics->state.contacts.size() != 2) return;
   SoleRect feet[2];
   for (int i = 0; i < 2; ++i) {
-    const control::ContactState& c = stance.statics->state.contacts[i];
-    const math::SoleLimits& sole = stance.statics->info.contacts[i].sole;
-    feet[i].centre = c.p_WC.head<2>();
-    const Eigen::Vector2d x(c.R_WC(0, 0), c.R_WC(1, 0));
-    feet[i].axis = x.norm() > 1e-9 ? Eigen::Vector2d(x.normalized()) : Eigen::Vector2d::UnitX();
-    feet[i].half_length = sole.half_length;
-    feet[i].half_width = sole.half_width;
+    feet[i] = SoleRectOf(stance.statics->state.contacts[i], stance.statics->info.contacts[i].sole);
   }
   const Eigen::Vector2d u = trial.direction.head<2>().normalized();
   r->step_edge_gain = StepEdgeGain(feet[0], feet[1], r->step_reach, u);

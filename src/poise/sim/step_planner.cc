@@ -33,6 +33,17 @@ Eigen::Vector2d PredictCapturePoint(const Eigen::Vector2d& xi, const Eigen::Vect
   return cop + (xi - cop) * e + push_offset * (e - 1);
 }
 
+SoleRect SoleRectOf(const control::ContactState& contact, const math::SoleLimits& sole,
+                    double margin) {
+  SoleRect s;
+  s.centre = contact.p_WC.head<2>();
+  const Eigen::Vector2d x(contact.R_WC(0, 0), contact.R_WC(1, 0));
+  s.axis = x.norm() > 1e-9 ? Eigen::Vector2d(x.normalized()) : Eigen::Vector2d::UnitX();
+  s.half_length = margin * sole.half_length;
+  s.half_width = margin * sole.half_width;
+  return s;
+}
+
 void AppendCorners(const SoleRect& sole, std::vector<Eigen::Vector2d>* corners) {
   const Eigen::Vector2d side(-sole.axis.y(), sole.axis.x());
   for (const double a : {1.0, -1.0}) {

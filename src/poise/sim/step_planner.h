@@ -38,7 +38,9 @@
 
 #include <Eigen/Core>
 
+#include "poise/control/robot_state.h"
 #include "poise/control/stepping.h"
+#include "poise/math/wrench_cone.h"
 
 namespace poise::sim {
 
@@ -117,6 +119,11 @@ struct SoleRect {
   double half_length = 0;
   double half_width = 0;
 };
+
+// A contact's sole in the plane: centred on its contact frame, along the frame's x axis
+// (projected; W's x when the frame points straight up or down), its half sizes x margin.
+SoleRect SoleRectOf(const control::ContactState& contact, const math::SoleLimits& sole,
+                    double margin = 1.0);
 
 // Appends the sole's four corners to *corners.
 void AppendCorners(const SoleRect& sole, std::vector<Eigen::Vector2d>* corners);
