@@ -65,6 +65,24 @@ TEST_P(WrenchLawTest, VelocityGivesDamping) {
   EXPECT_LT((F_d.tail<3>() + p.wrench.D_r.cwiseProduct(state_.w_WB - targets_.w_WB)).norm(), kLinearTol);
 }
 
+// A moving COM target (a schedule's crouch): its acceleration is fed forward as m a_d and its
+// velocity through the damper, D_t (v_d - v); at the moving target with its velocity the
+// force is m (g e_z + a_d) exactly.
+TEST_P(WrenchLawTest, MovingTargetFeedsItsVelocityAndAccelerationForward) {
+  const Preset& p = GetParam();
+  targets_.v_WCom = Eigen::Vector3d(0.05, -0.02, -0.24);
+  targets_.a_WCom = Eigen::Vector3d(0.3, 0.1, -1.96);
+  state_.v_WCom = Eigen::Vector3d(0.1, 0.0, -0.1);
+  const Vector6d F_d = DesiredComWrench(info_, p.wrench, targets_, state_);
+  const Eigen::Vector3d expected = info_.mass * (info_.gravity * Eigen::Vector3d::UnitZ() + targets_.a_WCom) +
+                                   p.wrench.D_t.cwiseProduct(targets_.v_WCom - state_.v_WCom);
+  EXPECT_LT((F_d.head<3>() - expected).norm(), kLinearTol) << F_d.head<3>().transpose();
+  state_.v_WCom = targets_.v_WCom;
+  const Vector6d on_track = DesiredComWrench(info_, p.wrench, targets_, state_);
+  EXPECT_LT((on_track.head<3>() - info_.mass * (info_.gravity * Eigen::Vector3d::UnitZ() + targets_.a_WCom)).norm(),
+            kLinearTol);
+}
+
 // base rolled by theta about x from the target: m = -K_r,x sin(theta) e_x (isotropic K_r in
 // every built-in preset).
 TEST_P(WrenchLawTest, RolledBaseGivesRestoringMoment) {

@@ -167,6 +167,8 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
     cmd->phase = Phase::kBalance;
     BalanceTargets targets = targets_;
     targets.p_WCom = com_target();
+    targets.v_WCom = com_offset_velocity_;
+    targets.a_WCom = com_offset_acceleration_;
     // step 1: desired COM wrench
     cmd->wrench_desired = DesiredComWrench(info_, preset_.wrench, targets, state);
     cmd->push_estimate =

@@ -79,7 +79,15 @@ class BalanceController {
   // com_offset (W, m) from the captured one; a foot goes to its captured pose plus its
   // reference's offset (inverse-dynamics torque mapping only). Which feet carry load, and
   // how much, the schedule says through ContactState::active and max_normal_force.
-  void SetComOffset(const Eigen::Vector3d& com_offset) { com_offset_ = com_offset; }
+  // A moving offset's velocity (m/s) and acceleration (m/s^2) are fed forward in step 1
+  // (wrench_law.h); zero for a held one.
+  void SetComOffset(const Eigen::Vector3d& com_offset,
+                    const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero(),
+                    const Eigen::Vector3d& acceleration = Eigen::Vector3d::Zero()) {
+    com_offset_ = com_offset;
+    com_offset_velocity_ = velocity;
+    com_offset_acceleration_ = acceleration;
+  }
   void SetFootReference(int contact, const FootReference& reference) {
     inverse_dynamics_.SetFootReference(contact, reference);
   }
@@ -114,6 +122,8 @@ class BalanceController {
   Eigen::Vector3d last_ground_force_ = Eigen::Vector3d::Zero();  // planned at the last tick
   BalanceTargets targets_;
   Eigen::Vector3d com_offset_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_offset_velocity_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_offset_acceleration_ = Eigen::Vector3d::Zero();
   bool balancing_ = false;
   // workspace
   Matrix6Xd G_;
