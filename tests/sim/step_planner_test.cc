@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "poise/control/stepping.h"
@@ -50,6 +51,35 @@ TEST(Swing, VelocityAndAccelerationAreTheDerivatives) {
     EXPECT_LT((m.velocity - (b.position - a.position) / (2 * h)).norm(), 1e-6) << s;
     EXPECT_LT((m.acceleration - (b.velocity - a.velocity) / (2 * h)).norm(), 1e-4) << s;
   }
+}
+
+// The crouch's follower: from rest to rest on the goal, never accelerating harder than asked,
+// never past the goal, and about as quick as the continuous bang-bang profile 2 sqrt(d / a)
+// (a tick's lag at the switch and one at the end: within 3 ticks); going back up, never
+// faster than its speed cap.
+TEST(SmoothFollower, GoesToRestOnTheGoalWithinItsAccelerationAndSpeed) {
+  const double dt = 0.002, a = 0.2 * 9.81, d = 0.03;
+  SmoothFollower f;
+  double t = 0, lowest = 0;
+  while ((f.value != -d || f.speed != 0) && t < 1.0) {
+    f.Step(-d, dt, a, std::numeric_limits<double>::infinity());
+    t += dt;
+    EXPECT_LE(std::abs(f.acceleration), a) << t;
+    lowest = std::min(lowest, f.value);
+  }
+  EXPECT_EQ(f.value, -d);
+  EXPECT_EQ(f.speed, 0.0);
+  EXPECT_GE(lowest, -d);  // no overshoot
+  EXPECT_NEAR(t, 2 * std::sqrt(d / a), 3 * dt);
+  const double cap = d / 0.5;
+  double fastest = 0;
+  for (int k = 0; k < 2000 && f.value != 0; ++k) {
+    f.Step(0, dt, a, cap);
+    fastest = std::max(fastest, f.speed);
+    EXPECT_LE(f.value, 0.0);
+  }
+  EXPECT_EQ(f.value, 0.0);
+  EXPECT_LE(fastest, cap + a * dt);  // one tick of acceleration at most past the cap
 }
 
 TEST(CapturePointPrediction, MatchesTheIntegratedPendulum) {

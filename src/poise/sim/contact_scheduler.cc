@@ -52,7 +52,7 @@ void ContactScheduler::Reset(control::BalanceController* controller) {
   steps_since_rest_ = 0;
   feet_captured_ = false;
   com_shift_.setZero();
-  com_z_offset_ = 0;
+  crouch_ = SmoothFollower{};
   last_time_ = 0;
   steps_.clear();
 }
@@ -142,7 +142,7 @@ void ContactScheduler::HullOfSoles(const control::RobotState& state) {
 Eigen::Vector2d ContactScheduler::AimOf(const control::RobotState& state, int swing,
                                         const Eigen::Vector2d& xi, double w,
                                         const Eigen::Vector2d& push_offset, double dt,
-                                        Eigen::Vector2d* predicted) const {
+                                        bool closing, Eigen::Vector2d* predicted) const {
   const int st = 1 - swing;
   const SoleRect stance = SoleOf(state, st);
   const Eigen::Vector2d cop = NearestPointOnSole(stance, xi);
@@ -150,7 +150,38 @@ Eigen::Vector2d ContactScheduler::AimOf(const control::RobotState& state, int sw
   Eigen::Vector2d outward = state.contacts[swing].p_WC.head<2>() - stance.centre;
   const Eigen::Vector2d across(-stance.axis.y(), stance.axis.x());
   outward = outward.dot(across) >= 0 ? across : Eigen::Vector2d(-across);
-  return StepTarget(*predicted, stance.centre, outward, min_separation_, reach_);
+  // the last step allowed: the capture point at least kAimMarginShare of a sole's half width
+  // inside the polygon of the stance and the landed sole, aiming farther out along the line
+  // from the stance sole through it, as far as needed (bisection) and the reach allows
+  SoleRect landed = SoleOf(state, swing);
+  const double margin = kAimMarginShare * std::min(landed.half_width, stance.half_width);
+  auto outside = [&](const Eigen::Vector2d& aim) {
+    landed.centre = StepTarget(aim, stance.centre, outward, min_separation_, reach_);
+    corners_.clear();
+    AppendCorners(stance, &corners_);
+    AppendCorners(landed, &corners_);
+    math::ConvexHullInto(&corners_, &hull_);
+    return DistanceOutside(hull_, *predicted) + margin;
+  };
+  // (not beyond the reach: a step that cannot get there keeps its direction, the one that
+  // gains most)
+  const Eigen::Vector2d away = *predicted - stance.centre;
+  const double room = reach_ - away.norm();
+  if (!closing || room <= 0 || outside(*predicted) <= 0) {
+    return StepTarget(*predicted, stance.centre, outward, min_separation_, reach_);
+  }
+  const Eigen::Vector2d u = away.normalized();
+  double lo = 0, hi = room;
+  if (outside(*predicted + hi * u) > 0) {
+    lo = hi;  // not even at the reach's end: as far as it goes
+  } else {
+    for (int k = 0; k < kAimBisections; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (outside(*predicted + mid * u) > 0 ? lo : hi) = mid;
+    }
+    lo = hi;
+  }
+  return StepTarget(*predicted + lo * u, stance.centre, outward, min_separation_, reach_);
 }
 
 bool ContactScheduler::StepCanCatch(const control::RobotState& state, int swing,
@@ -159,7 +190,8 @@ bool ContactScheduler::StepCanCatch(const control::RobotState& state, int swing,
   Eigen::Vector2d predicted;
   const double dt = step_params_.unload_time + step_params_.swing_time + 0.5 * step_params_.load_time;
   SoleRect landed = SoleOf(state, swing);
-  landed.centre = AimOf(state, swing, xi, w, push_offset, dt, &predicted);
+  landed.centre = AimOf(state, swing, xi, w, push_offset, dt,
+                        steps_since_rest_ + 1 >= step_params_.max_steps, &predicted);
   // the capture point on the landed sole, or between it and the stance sole
   corners_.clear();
   for (int i = 0; i < 2; ++i) AppendCorners(i == swing ? landed : SoleOf(state, i), &corners_);
@@ -263,7 +295,7 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
       const Eigen::Vector2d target = AimOf(*state, sw, xi, w, push_offset,
                                            swing_plan_.lift_off + swing_plan_.duration - t +
                                                0.5 * step_params_.load_time,
-                                           &predicted);
+                                           steps_since_rest_ >= step_params_.max_steps, &predicted);
       swing_plan_.target = Eigen::Vector3d(target.x(), target.y(),
                                            contacts[st].p_WC.z() - kLandingDepth);
       steps_.back().target = target;
@@ -286,12 +318,15 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
     com_shift_ += to_mid.norm() <= relax ? to_mid : Eigen::Vector2d(relax * to_mid.normalized());
   }
   const double want = steps_since_rest_ > 0 ? -drop_ : 0.0;
-  // down within kCrouchShare of the swing, up again slowly (kRiseShare): a quick rise jolts
+  // down with at most kCrouchAccelShare g, up again slowly (kRiseShare): a quick rise jolts
   // the base, and a tilt it leaves in double support is not corrected
-  const double down = dt > 0 ? dt * drop_ / (kCrouchShare * step_params_.swing_time) : 0.0;
-  const double up = dt > 0 ? dt * drop_ / (kRiseShare * step_params_.swing_time) : 0.0;
-  com_z_offset_ += std::clamp(want - com_z_offset_, -down, up);
-  controller->SetComOffset(Eigen::Vector3d(com_shift_.x(), com_shift_.y(), com_z_offset_));
+  const double accel = kCrouchAccelShare * gravity_;
+  const double speed = want < crouch_.value ? std::numeric_limits<double>::infinity()
+                                            : drop_ / (kRiseShare * step_params_.swing_time);
+  crouch_.Step(want, dt, accel, speed);
+  controller->SetComOffset(Eigen::Vector3d(com_shift_.x(), com_shift_.y(), crouch_.value),
+                           Eigen::Vector3d(0, 0, crouch_.speed),
+                           Eigen::Vector3d(0, 0, crouch_.acceleration));
 
   // the swing foot's part: load limit, contact, reference
   const double inf = std::numeric_limits<double>::infinity();

@@ -50,8 +50,8 @@ class ContactScheduler {
 
   // Steps with these parameters for a robot with this (shortest) leg and standing COM height
   // (m), the capture point judged against the soles shrunk by sole_margin (the preset's).
-  // While it steps, the COM target is lowered by crouch x com_height (ramped over kCrouchShare
-  // of the swing time, and back up once at rest), and the steps stay within kReachShare of
+  // While it steps, the COM target is lowered by crouch x com_height (accelerating at most
+  // kCrouchAccelShare of g, and back up once at rest), and the steps stay within kReachShare of
   // the leg's StepReach at that lower height. Throws std::invalid_argument unless the robot
   // has exactly two contacts (feet) and no one-foot schedule, or when that reach is not
   // finite and positive.
@@ -109,9 +109,10 @@ class ContactScheduler {
                  const Eigen::Vector2d& push_offset);
   // Where foot `swing` would land, stepping now and touching down in dt (s): the capture
   // point predicted then (into *predicted) with the centre of pressure on the other sole,
-  // moved to StepTarget's allowed region.
+  // moved to StepTarget's allowed region; for the closing step (the last one max_steps
+  // allows), farther on, to leave the capture point kAimMarginShare inside the new polygon.
   Eigen::Vector2d AimOf(const control::RobotState& state, int swing, const Eigen::Vector2d& xi,
-                        double w, const Eigen::Vector2d& push_offset, double dt,
+                        double w, const Eigen::Vector2d& push_offset, double dt, bool closing,
                         Eigen::Vector2d* predicted) const;
   // Whether a step of foot `swing` started now leaves the capture point predicted at its
   // touchdown inside the polygon of the landed sole and the stance sole.
@@ -121,7 +122,7 @@ class ContactScheduler {
   control::SteppingParams step_params_;
   double reach_ = 0;
   double drop_ = 0;                     // m, the COM target's drop while stepping
-  double com_z_offset_ = 0;             // m, its part of the COM offset now (<= 0)
+  SmoothFollower crouch_;               // m, the COM offset's height part now (<= 0)
   double last_time_ = 0;                // s, the last tick's time
   Eigen::Vector2d com_shift_ = Eigen::Vector2d::Zero();  // m, W: the feet's midpoint's move
   std::vector<std::string> contact_names_;

@@ -27,6 +27,27 @@ SwingPoint EvaluateSwing(const SwingPlan& plan, double t) {
   return p;
 }
 
+void SmoothFollower::Step(double goal, double dt, double max_accel, double max_speed) {
+  if (!(dt > 0)) return;
+  const double e = goal - value;
+  const double s = e >= 0 ? 1.0 : -1.0;
+  // the speed at the end of this tick from which braking at max_accel stops on the goal: with
+  // the trapezoid step, the distance left after the tick, s e - (v + v') dt / 2, is v'^2 / 2a
+  const double a = max_accel;
+  const double left = s * e - 0.5 * s * speed * dt;
+  double want = left > 0 ? -0.5 * a * dt + std::sqrt(0.25 * a * a * dt * dt + 2 * a * left) : 0.0;
+  want = s * std::min(want, max_speed);
+  acceleration = std::clamp((want - speed) / dt, -a, a);
+  const double next = speed + acceleration * dt;
+  value += 0.5 * (speed + next) * dt;
+  speed = next;
+  // arrived (or passed it at a crawl): at rest on the goal
+  if ((goal - value) * e <= 0 && std::abs(speed) <= a * dt) {
+    value = goal;
+    speed = 0;
+  }
+}
+
 Eigen::Vector2d PredictCapturePoint(const Eigen::Vector2d& xi, const Eigen::Vector2d& cop,
                                     const Eigen::Vector2d& push_offset, double w, double dt) {
   const double e = std::exp(w * std::max(dt, 0.0));

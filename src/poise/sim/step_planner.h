@@ -77,17 +77,37 @@ inline constexpr double kReachShare = 0.8;
 // come to rest to over the feet's midpoint: slowly enough to ask for no more than the
 // standing controller's tracking gives (a few mm of error).
 inline constexpr double kComRelaxSpeed = 0.05;
-// The COM target's drop when a step starts takes this share of the swing time: a quicker
-// drop asks the legs to let the body fall, the feet's load all but vanishes (Dodo's planned
-// vertical force fell to 6 of its 39 N in a quarter swing) and the stance foot slides; a
-// slower one is not down before the landing. 0.6: Dodo's forward capacity 146% -> 154% of
-// the ankle bound against a quarter swing, 22.5 deg off forward 138% -> 143%.
-inline constexpr double kCrouchShare = 0.6;
-// The COM target's rise after the steps, back to the standing height, takes this many swing
-// times.
+// The COM target's drop when a step starts, and its rise after, accelerate at most this share
+// of g (fed forward: the feet's load falls by this share at most). A drop at a constant speed
+// from rest asked for that speed at once and the PD on height cut the planned vertical force:
+// the Unitree G1's lowest fell to 0.20 of its weight (80 N backward, 0.1 s; 0.39 with this
+// bound), and its stance foot slid. 0.2: Dodo's 3 cm crouch is down in 0.25 s, the G1's
+// 5.6 cm in 0.34 s.
+inline constexpr double kCrouchAccelShare = 0.2;
+// The COM target's rise after the steps, back to the standing height, goes no faster than
+// the drop over this many swing times.
 inline constexpr double kRiseShare = 2.0;
 // Below this COM speed (m/s) the robot is at rest again and may take max_steps new steps.
 inline constexpr double kRestSpeed = 0.02;
+
+// A step aims for the capture point this share of the (shrunk) soles' half width inside the
+// polygon of the stance and the landed sole, not on its edge: with the capture point on the
+// edge the centre of pressure has no room left to bring it back, and the robot ends leaning
+// on it (the Booster T1 drifted off a diagonal stance's edge 1 s after its second step).
+inline constexpr double kAimMarginShare = 0.5;
+// Bisections of the aim's move outwards (to a thousandth of the reach).
+inline constexpr int kAimBisections = 10;
+
+// A value moving to a goal with bounded acceleration and speed and coming to rest on it (the
+// crouch's height): each tick it heads for the goal at the speed from which it can still brake
+// to rest there, min(max_speed, sqrt(2 max_accel |goal - value|)), changing speed by at most
+// max_accel dt.
+struct SmoothFollower {
+  double value = 0;         // now
+  double speed = 0;         // d/dt
+  double acceleration = 0;  // over the last tick
+  void Step(double goal, double dt, double max_accel, double max_speed);
+};
 
 // A swing from `start` to `target` (contact frame origins, W) beginning at lift_off.
 struct SwingPlan {
