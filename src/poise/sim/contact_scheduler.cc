@@ -202,12 +202,15 @@ bool ContactScheduler::StepCanCatch(const control::RobotState& state, int swing,
 int ContactScheduler::FootToStep(const control::RobotState& state, const Eigen::Vector2d& xi,
                                  double w, const Eigen::Vector2d& push_offset) {
   HullOfSoles(state);
-  // a foot the COM would come to rest out of one leg's reach of must step too, or its leg
-  // ends overstretched: reach / 2 (one leg's share of the planned reach) beyond where the
-  // COM stands over the feet's midpoint, half their standing separation to the side
+  // while the robot recovers (a step taken, the COM not yet at rest), a foot the COM would
+  // come to rest out of one leg's reach of must step too, or its leg ends overstretched:
+  // reach / 2 (one leg's share of the planned reach) beyond where the COM stands over the
+  // feet's midpoint, half their standing separation to the side. Once at rest the stance
+  // holds it: a step then would only be another step after the push, and the COM target
+  // moves on to the feet's midpoint anyway.
   int overreached = -1;
   double farthest = std::hypot(0.5 * reach_, 0.5 * min_separation_);
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < 2 && steps_since_rest_ > 0; ++i) {
     const double far = (xi - state.contacts[i].p_WC.head<2>()).norm();
     if (far > farthest) {
       farthest = far;

@@ -80,10 +80,11 @@ inline constexpr double kComRelaxSpeed = 0.05;
 // The COM target's drop when a step starts, and its rise after, accelerate at most this share
 // of g (fed forward: the feet's load falls by this share at most). A drop at a constant speed
 // from rest asked for that speed at once and the PD on height cut the planned vertical force:
-// the Unitree G1's lowest fell to 0.20 of its weight (80 N backward, 0.1 s; 0.39 with this
-// bound), and its stance foot slid. 0.2: Dodo's 3 cm crouch is down in 0.25 s, the G1's
-// 5.6 cm in 0.34 s.
-inline constexpr double kCrouchAccelShare = 0.2;
+// the Unitree G1's lowest fell to 0.20 of its weight (80 N backward, 0.1 s; 0.47 with this
+// bound), and its stance foot slid. 0.15: Dodo's 3 cm crouch is down in 0.29 s (about when
+// its foot lands), the G1's 5.6 cm in 0.39 s; 0.2 and 0.3 cost Dodo 4-6% of its capacity
+// 22.5 deg off forward.
+inline constexpr double kCrouchAccelShare = 0.15;
 // The COM target's rise after the steps, back to the standing height, goes no faster than
 // the drop over this many swing times.
 inline constexpr double kRiseShare = 2.0;
