@@ -209,7 +209,7 @@ TEST(QpStep, AStepStopsAPushTheAnkleStrategyCannot) {
 // The floor on Dodo: 0.1 s pushes at 1.4x the ankle-strategy bound forward and
 // backward are survived by the push trial's own criteria (no fall, planted feet sliding at
 // most 1 cm, back within bounds 3 s after the push); qp does not survive them. Measured
-// capacities: 1.54x forward, 1.82x backward (docs/stepping.md), so 1.4x leaves 10% and 30%.
+// capacities: 1.56x forward, 1.83x backward (docs/stepping.md), so 1.4x leaves 10% and 30%.
 TEST(QpStep, SurvivesOnePointFourTimesTheAnkleBoundForwardAndBackward) {
   const mujoco::Robot& robot = testing::Dodo();
   const control::Preset step = FindPreset(robot, "qp-step");
@@ -227,7 +227,7 @@ TEST(QpStep, SurvivesOnePointFourTimesTheAnkleBoundForwardAndBackward) {
 }
 
 // The stepping bound as push-limit reports it, and its honesty: forward, Dodo recovers from
-// at least 80% of the one-step bound (the floor; 90% measured), and a push at 1.5x
+// at least 80% of the one-step bound (the floor; 91% measured), and a push at 1.5x
 // that bound is not survived (if it were, the bound would be no bound).
 TEST(QpStep, TheOneStepBoundIsReachedAndNotBeatenByHalf) {
   const mujoco::Robot& robot = testing::Dodo();
