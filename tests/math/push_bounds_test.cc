@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -304,6 +306,22 @@ void ExpectStrictlyConvexCcw(const Points& hull) {
 
 bool Contains(const Points& set, const Eigen::Vector2d& p) {
   return std::find(set.begin(), set.end(), p) != set.end();
+}
+
+// A sole 0.2 x 0.1 m at (1, 2, 0.5) turned 90 deg about z, shrunk to 0.5: its corners
+// (+-0.05 along the turned x, i.e. along W's y; +-0.025 along W's -x) in the documented
+// order, exact to rounding of the rotation (cos 90 deg ~ 6e-17).
+TEST(SoleCorners, TurnedAndShrunkInTheDocumentedOrder) {
+  SoleLimits sole;
+  sole.half_length = 0.1;
+  sole.half_width = 0.05;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Points corners = {Eigen::Vector2d(9, 9)};  // appended after what is there
+  AppendSoleCorners(sole, Eigen::Vector3d(1, 2, 0.5), R, 0.5, &corners);
+  ASSERT_EQ(corners.size(), 5u);
+  EXPECT_EQ(corners[0], Eigen::Vector2d(9, 9));
+  const Points expected = {{1 - 0.025, 2 + 0.05}, {1 + 0.025, 2 + 0.05}, {1 - 0.025, 2 - 0.05}, {1 + 0.025, 2 - 0.05}};
+  for (int k = 0; k < 4; ++k) EXPECT_LT((corners[k + 1] - expected[k]).norm(), 1e-15) << k;
 }
 
 TEST(ConvexHull, SquareWithInteriorAndCollinearPointsKeepsOnlyTheCorners) {

@@ -34,12 +34,7 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info,
   for (size_t i = 0; i < state.contacts.size(); ++i) {
     const ContactState& c = state.contacts[i];
     if (!c.active || (any_unlimited && c.max_normal_force < weight)) continue;
-    const double a = sole_margin * info.contacts[i].sole.half_length;
-    const double b = sole_margin * info.contacts[i].sole.half_width;
-    for (const auto& [sx, sy] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
-      const Eigen::Vector3d p = c.p_WC + c.R_WC * Eigen::Vector3d(sx * a, sy * b, 0.0);
-      corners_.emplace_back(p.x(), p.y());
-    }
+    math::AppendSoleCorners(info.contacts[i].sole, c.p_WC, c.R_WC, sole_margin, &corners_);
     ground_z += c.p_WC.z();
     ++active;
   }

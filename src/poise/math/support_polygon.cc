@@ -1,5 +1,7 @@
 #include "poise/math/support_polygon.h"
 
+#include <utility>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -79,6 +81,16 @@ Eigen::Vector2d NearestPointInPolygon(const std::vector<Eigen::Vector2d>& polygo
     if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
   }
   return inside ? p : best;
+}
+
+void AppendSoleCorners(const SoleLimits& sole, const Eigen::Vector3d& p_WS,
+                       const Eigen::Matrix3d& R_WS, double share,
+                       std::vector<Eigen::Vector2d>* corners) {
+  const double a = share * sole.half_length, b = share * sole.half_width;
+  for (const auto& [sx, sy] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
+    const Eigen::Vector3d p = p_WS + R_WS * Eigen::Vector3d(sx * a, sy * b, 0.0);
+    corners->emplace_back(p.x(), p.y());
+  }
 }
 
 }  // namespace poise::math

@@ -5,7 +5,16 @@
 
 #include <Eigen/Core>
 
+#include "poise/math/wrench_cone.h"
+
 namespace poise::math {
+
+// Appends the corners of a rectangular sole, its half sizes times `share`, centred on a
+// contact frame at p_WS with orientation R_WS, as points of the horizontal plane (x, y of
+// p_WS + R_WS (+-a, +-b, 0)), in the order (+a, +b), (+a, -b), (-a, +b), (-a, -b).
+void AppendSoleCorners(const SoleLimits& sole, const Eigen::Vector3d& p_WS,
+                       const Eigen::Matrix3d& R_WS, double share,
+                       std::vector<Eigen::Vector2d>* corners);
 
 // Convex hull of points in the plane, counter-clockwise, without collinear points. Fewer
 // than three distinct points give the points themselves (a segment or a point).

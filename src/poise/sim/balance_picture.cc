@@ -121,12 +121,7 @@ BalancePicture DescribeBalance(const Runner& runner) {
       foot.has_cop = true;
     }
     // the whole sole's corners
-    const math::SoleLimits& sole = info.contacts[i].sole;
-    for (const auto& [sx, sy] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
-      const Eigen::Vector3d c =
-          foot.p_WC + R_WC * Eigen::Vector3d(sx * sole.half_length, sy * sole.half_width, 0.0);
-      corners.emplace_back(c.x(), c.y());
-    }
+    math::AppendSoleCorners(info.contacts[i].sole, foot.p_WC, R_WC, 1.0, &corners);
   }
   pic.ground_z = n_contact > 0 ? z_contact / n_contact : (m > 0 ? z_all / m : 0.0);
   if (n_contact > 0) pic.support_polygon = math::ConvexHull(corners);

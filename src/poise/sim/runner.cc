@@ -242,11 +242,7 @@ RunSummary Runner::Summary() const {
   for (size_t i = 0; i < state_.contacts.size(); ++i) {
     if (contact_points_.size() <= static_cast<Eigen::Index>(i) || contact_points_(i) == 0) continue;
     const control::ContactState& c = state_.contacts[i];
-    const math::SoleLimits& sole = robot_.info().contacts[i].sole;
-    for (const auto& [a, b] : {std::pair{1, 1}, {1, -1}, {-1, 1}, {-1, -1}}) {
-      const Eigen::Vector3d p = c.p_WC + c.R_WC * Eigen::Vector3d(a * sole.half_length, b * sole.half_width, 0);
-      corners.emplace_back(p.x(), p.y());
-    }
+    math::AppendSoleCorners(robot_.info().contacts[i].sole, c.p_WC, c.R_WC, 1.0, &corners);
     ground += c.p_WC.z();
   }
   if (corners.empty()) {

@@ -89,16 +89,8 @@ SettledStance MeasureSettledStance(const mujoco::Robot& robot, const control::Pr
   std::vector<Eigen::Vector2d> corners;
   for (int i = 0; i < feet; ++i) {
     if (touching[i] == 0) continue;
-    const math::SoleLimits& sole = robot.info().contacts[i].sole;
-    const Eigen::Vector3d p = robot.ContactPosition(d, i);
-    const Eigen::Matrix3d R = robot.ContactRotation(d, i);
-    for (const double sx : {-1.0, 1.0}) {
-      for (const double sy : {-1.0, 1.0}) {
-        const Eigen::Vector3d corner =
-            p + R * Eigen::Vector3d(sx * sole.half_length, sy * sole.half_width, 0.0);
-        corners.emplace_back(corner.head<2>());
-      }
-    }
+    math::AppendSoleCorners(robot.info().contacts[i].sole, robot.ContactPosition(d, i),
+                            robot.ContactRotation(d, i), 1.0, &corners);
   }
   SettledStance s;
   s.contact_points = points;
