@@ -17,7 +17,7 @@ namespace poise::io {
 namespace {
 
 std::string TempPath(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "poise-io-tests";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("poise-io-tests-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

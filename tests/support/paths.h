@@ -2,6 +2,7 @@
 // Paths the tests use: the repository (POISE_SOURCE_DIR) and the workplace's shared data
 // (POISE_SHARED, or the POISE_SHARED_DIR the build was configured with).
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -29,7 +30,7 @@ inline std::string ReadTextFile(const std::string& path) {
 
 // A fresh file under the system temp folder with the given text; returns its path.
 inline std::string WriteTempFile(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "poise-tests";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("poise-tests-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = dir / name;
   std::ofstream(path) << text;

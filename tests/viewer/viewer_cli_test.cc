@@ -7,6 +7,7 @@
 #include <png.h>
 #include <sys/wait.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -28,7 +29,8 @@ std::string Poise() { return std::string(POISE_BINARY) + " "; }
 std::string Robot() { return " -r " + poise::testing::DodoConfig(); }
 
 std::filesystem::path TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "poise-tests" / name;
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("poise-tests-" + std::to_string(getpid())) / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
