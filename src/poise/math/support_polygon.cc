@@ -1,10 +1,9 @@
 #include "poise/math/support_polygon.h"
 
-#include <utility>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace poise::math {
 
