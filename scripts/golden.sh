@@ -47,12 +47,14 @@ run dodo_push_y -t 4 --push force,dir=y,mag=10,start=1,dur=0.1
 run dodo_torque_x -t 4 --push torque,dir=x,mag=3,start=1,dur=0.1
 run dodo_push_x_pinv -p report-pinv -t 4 --push force,dir=x,mag=10,start=1,dur=0.1
 run dodo_one_foot -t 10 --one-foot left,hold=4
+run dodo_step_x -p qp-step -t 4 --push force,dir=x,mag=30,start=1,dur=0.1
 for fault in delay=5 payload=1 floor-tilt=5; do
   run "dodo_fault_${fault%%=*}" -t 4 --fault "$fault" --push force,dir=x,mag=10,start=1,dur=0.1
 done
 limit dodo_x_0.1 --dir x --duration 0.1
 limit dodo_y_1 --dir y --duration 1
 limit dodo_one_foot_x --dir x --duration 0.1 --one-foot left
+limit dodo_step_x_0.1 -p qp-step --dir x --duration 0.1
 robots=(booster_t1 berkeley_humanoid unitree_g1 robotis_op3 pal_talos apptronik_apollo)
 if [[ -d "$shared/robots" ]]; then
   for r in "${robots[@]}"; do

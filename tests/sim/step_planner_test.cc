@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -204,6 +205,43 @@ TEST(QpStep, AStepStopsAPushTheAnkleStrategyCannot) {
   EXPECT_GT(step.steps[0].landed.x() - step.steps[0].start.x(), 0.05);  // forward
   EXPECT_EQ(step.leg_contact_ticks, 0);
   EXPECT_LT(step.max_foot_slip, 0.01);
+}
+
+// Once the steps have landed the COM target moves on from where the COM could come to rest
+// to over the feet's midpoint: its horizontal offset's speed and acceleration, fed forward,
+// stay within kComRelaxSpeedShare sqrt(g h) and kComRelaxAccelShare g (a tick's rounding
+// over), and 5 s on it is over the midpoint (to 1 mm, a few ticks of the follower's last
+// creep) and at rest.
+TEST(QpStep, TheComTargetMovesOnToTheFeetsMidpointWithinItsBounds) {
+  RunOptions options;
+  options.duration = 7.0;
+  options.pushes = {ParsePush("force,dir=x,mag=30,start=2,dur=0.1")};
+  const mujoco::Robot& robot = testing::Dodo();
+  Runner runner(robot, FindPreset(robot, "qp-step"), options);
+  const double g = robot.scale().gravity, h = robot.scale().com_height;
+  double top_speed = 0, top_accel = 0;
+  Eigen::Vector2d mid0 = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  const RunSummary s = runner.Run([&](const Runner& r) {
+    const auto& c = r.state().contacts;
+    if (r.controller().balancing() && std::isnan(mid0.x())) {
+      mid0 = 0.5 * (c[0].p_WC.head<2>() + c[1].p_WC.head<2>());
+    }
+    const Eigen::Vector3d& v = r.controller().com_offset_velocity();
+    const Eigen::Vector3d& a = r.controller().com_offset_acceleration();
+    top_speed = std::max({top_speed, std::abs(v.x()), std::abs(v.y())});
+    top_accel = std::max({top_accel, std::abs(a.x()), std::abs(a.y())});
+  });
+  ASSERT_FALSE(s.fell);
+  ASSERT_GE(s.steps.size(), 1u);
+  EXPECT_GT(top_speed, 0.5 * kComRelaxSpeedShare * std::sqrt(g * h));  // it did move
+  EXPECT_LE(top_speed, kComRelaxSpeedShare * std::sqrt(g * h) * (1 + 1e-9));
+  EXPECT_LE(top_accel, kComRelaxAccelShare * g * (1 + 1e-9));
+  // the captured target moved as the feet's midpoint moved
+  const control::RobotState& st = runner.state();
+  const Eigen::Vector2d mid = 0.5 * (st.contacts[0].p_WC.head<2>() + st.contacts[1].p_WC.head<2>());
+  const Eigen::Vector2d want = runner.controller().targets().p_WCom.head<2>() + (mid - mid0);
+  EXPECT_LT((runner.controller().com_target().head<2>() - want).norm(), 1e-3);
+  EXPECT_LT(st.v_WCom.head<2>().norm(), 0.02);
 }
 
 // The floor on Dodo: 0.1 s pushes at 1.4x the ankle-strategy bound forward and

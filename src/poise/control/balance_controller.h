@@ -100,6 +100,8 @@ class BalanceController {
     return inverse_dynamics_.hold_position(contact);
   }
   const Eigen::Vector3d& com_offset() const { return com_offset_; }
+  const Eigen::Vector3d& com_offset_velocity() const { return com_offset_velocity_; }
+  const Eigen::Vector3d& com_offset_acceleration() const { return com_offset_acceleration_; }
   // The COM target of this tick: the captured one plus the schedule's offset, W.
   Eigen::Vector3d com_target() const { return targets_.p_WCom + com_offset_; }
 

@@ -53,6 +53,7 @@ void ContactScheduler::Reset(control::BalanceController* controller) {
   feet_captured_ = false;
   com_shift_.setZero();
   crouch_ = SmoothFollower{};
+  relax_[0] = relax_[1] = SmoothFollower{};
   last_time_ = 0;
   steps_.clear();
 }
@@ -111,6 +112,8 @@ void ContactScheduler::EnableStepping(const control::SteppingParams& params,
   reach_ = reach;
   drop_ = drop;
   sole_margin_ = sole_margin;
+  relax_speed_ = kComRelaxSpeedShare * std::sqrt(gravity_ * com_height);
+  relax_accel_ = kComRelaxAccelShare * gravity_;
 }
 
 void ContactScheduler::Land(control::RobotState* state, control::BalanceController* controller,
@@ -125,6 +128,7 @@ void ContactScheduler::Land(control::RobotState* state, control::BalanceControll
   // polygon's point nearest to it (it then moves on to the feet's midpoint, in ApplyStep)
   HullOfSoles(*state);
   com_shift_ = math::NearestPointInPolygon(hull_, xi) - controller->targets().p_WCom.head<2>();
+  for (int k = 0; k < 2; ++k) relax_[k] = SmoothFollower{com_shift_(k), 0, 0};
   phase_ = StepPhase::kLoad;
   phase_start_ = state->time;
 }
@@ -315,10 +319,18 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
   last_time_ = state->time;
   const Eigen::Vector2d mid_shift = 0.5 * (contacts[0].p_WC.head<2>() + contacts[1].p_WC.head<2>()) -
                                     feet_mid0_;
-  const Eigen::Vector2d to_mid = mid_shift - com_shift_;
-  const double relax = dt > 0 ? dt * kComRelaxSpeed : 0.0;
+  // (each axis a SmoothFollower, its speed and acceleration fed forward; held while a foot
+  // steps)
+  Eigen::Vector3d v_shift = Eigen::Vector3d::Zero(), a_shift = Eigen::Vector3d::Zero();
   if (steps_.size() > 0 && phase_ == StepPhase::kStanding) {
-    com_shift_ += to_mid.norm() <= relax ? to_mid : Eigen::Vector2d(relax * to_mid.normalized());
+    for (int k = 0; k < 2; ++k) {
+      relax_[k].Step(mid_shift(k), dt, relax_accel_, relax_speed_);
+      com_shift_(k) = relax_[k].value;
+      v_shift(k) = relax_[k].speed;
+      a_shift(k) = relax_[k].acceleration;
+    }
+  } else {
+    for (int k = 0; k < 2; ++k) relax_[k] = SmoothFollower{com_shift_(k), 0, 0};
   }
   const double want = steps_since_rest_ > 0 ? -drop_ : 0.0;
   // down with at most kCrouchAccelShare g, up again slowly (kRiseShare): a quick rise jolts
@@ -328,8 +340,8 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
                                             : drop_ / (kRiseShare * step_params_.swing_time);
   crouch_.Step(want, dt, accel, speed);
   controller->SetComOffset(Eigen::Vector3d(com_shift_.x(), com_shift_.y(), crouch_.value),
-                           Eigen::Vector3d(0, 0, crouch_.speed),
-                           Eigen::Vector3d(0, 0, crouch_.acceleration));
+                           Eigen::Vector3d(v_shift.x(), v_shift.y(), crouch_.speed),
+                           Eigen::Vector3d(a_shift.x(), a_shift.y(), crouch_.acceleration));
 
   // the swing foot's part: load limit, contact, reference
   const double inf = std::numeric_limits<double>::infinity();

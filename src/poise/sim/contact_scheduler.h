@@ -122,6 +122,9 @@ class ContactScheduler {
   control::SteppingParams step_params_;
   double reach_ = 0;
   double drop_ = 0;                     // m, the COM target's drop while stepping
+  SmoothFollower relax_[2];             // m, W: com_shift_ moving on to the feet's midpoint
+  double relax_speed_ = 0;              // m/s, its bound (kComRelaxSpeedShare)
+  double relax_accel_ = 0;              // m/s^2 (kComRelaxAccelShare)
   SmoothFollower crouch_;               // m, the COM offset's height part now (<= 0)
   double last_time_ = 0;                // s, the last tick's time
   Eigen::Vector2d com_shift_ = Eigen::Vector2d::Zero();  // m, W: the feet's midpoint's move

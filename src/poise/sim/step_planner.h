@@ -22,7 +22,7 @@
 //           capture point moves
 //   land    it is a contact again, held where it landed, its load ramping up (load_time); the
 //           COM target goes where the COM can rest (xi, or the new polygon's point nearest
-//           to it), then on to over the feet's midpoint at kComRelaxSpeed
+//           to it), then on to over the feet's midpoint (kComRelaxSpeedShare, kComRelaxAccelShare)
 // and if the capture point is still outside the new polygon, the other foot steps (at most
 // max_steps after one push).
 //
@@ -73,10 +73,16 @@ inline constexpr double kLandingDepth = 0.002;
 // may use: a leg is never planned straight, where its knee is singular and the swing of the
 // trailing leg can no longer follow its reference.
 inline constexpr double kReachShare = 0.8;
-// How fast (m/s) the COM target moves on, once a step has landed, from where the COM could
-// come to rest to over the feet's midpoint: slowly enough to ask for no more than the
-// standing controller's tracking gives (a few mm of error).
-inline constexpr double kComRelaxSpeed = 0.05;
+// How fast the COM target moves on, once a step has landed, from where the COM could come to
+// rest to over the feet's midpoint, as a share of sqrt(g h) (h the standing COM height: the
+// pendulum's speed scale): slowly enough to ask for no more than the standing controller's
+// tracking gives (a few mm of error). 0.026: Dodo's 5 cm/s, the Booster T1's 6.2 cm/s.
+inline constexpr double kComRelaxSpeedShare = 0.026;
+// Its acceleration, at most this share of g, fed forward with its speed. Starting and stopping
+// at once, at a constant speed, the Booster T1 was still moving at 2.2 cm/s 3 s after a 0.1 s
+// push backward at its ankle bound (the COM speed at rest must be below 2 cm/s); with 0.05 it
+// recovers from 1.03 x that bound.
+inline constexpr double kComRelaxAccelShare = 0.05;
 // The COM target's drop when a step starts, and its rise after, accelerate at most this share
 // of g (fed forward: the feet's load falls by this share at most). A drop at a constant speed
 // from rest asked for that speed at once and the PD on height cut the planned vertical force:
