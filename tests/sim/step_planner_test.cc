@@ -15,6 +15,7 @@
 #include "poise/sim/runner.h"
 #include "poise/sim/step_planner.h"
 #include "support/dodo.h"
+#include "support/straight_dodo.h"
 
 namespace poise::sim {
 namespace {
@@ -262,6 +263,23 @@ TEST(QpStep, SurvivesOnePointFourTimesTheAnkleBoundForwardAndBackward) {
     const TrialOutcome stepped = RunPushTrial(robot, step, trial, 1.4 * bound, TrialCriteria{});
     EXPECT_TRUE(stepped.recovered) << sign << ": " << stepped.failure;
   }
+}
+
+// A robot whose keyframe stands on straight legs (singular: mujoco/leg_bend.h) is bent before
+// it balances, and steps as a bent one does: Dodo with its knees at their stops recovers from
+// a 0.1 s push at 1.4x its ankle bound forward (measured: 1.54x; 1.04x without the bend,
+// when neither the hips nor a lifted foot could move vertically).
+TEST(QpStep, AStraightLeggedKeyframeStillSteps) {
+  const mujoco::Robot robot(config::LoadRobotConfig(testing::StraightLeggedDodoConfig()));
+  ASSERT_GT(robot.leg_bend().drop, 0.0);
+  const control::Preset step = FindPreset(robot, "qp-step");
+  const SettledStance stance = MeasureSettledStance(robot, step, TrialCriteria{}.quiet, {});
+  PushTrial trial;
+  trial.direction = Eigen::Vector3d::UnitX();
+  trial.duration = 0.1;
+  const double bound = stance.ForceBound(trial.direction, trial.duration);
+  const TrialOutcome stepped = RunPushTrial(robot, step, trial, 1.4 * bound, TrialCriteria{});
+  EXPECT_TRUE(stepped.recovered) << stepped.failure;
 }
 
 // The stepping bound as push-limit reports it, and its honesty: forward, Dodo recovers from

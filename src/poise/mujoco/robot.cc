@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "poise/mujoco/foot_geometry.h"
+#include "poise/mujoco/leg_bend.h"
 
 namespace poise::mujoco {
 
@@ -248,6 +249,19 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
   if (std::isfinite(lowest) && std::abs(lowest) > kFloorTolerance) {
     standing_qpos_(2) -= lowest;
     floor_offset_ = lowest;
+    ResetToKeyframe(data.get());
+  }
+
+  // straight legs at the keyframe: bent, the base lowered, the soles kept (leg_bend.h); the
+  // joint posture the controller returns to is the bent one
+  {
+    std::vector<BendFoot> feet;
+    for (size_t i = 0; i < foot_bodies_.size(); ++i) feet.push_back({foot_bodies_[i], p_FC_[i]});
+    const double length = MeasureLeg(data.get()).length;
+    bend_ = BendStraightLegs(m, data.get(), base_body_, feet, length, &standing_qpos_);
+    for (int k = 0; k < info_.nu; ++k) {
+      info_.q_home(k) = standing_qpos_(m->jnt_qposadr[m->actuator_trnid[2 * actuator_ids_[k]]]);
+    }
     ResetToKeyframe(data.get());
   }
 

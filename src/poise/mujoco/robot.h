@@ -15,6 +15,7 @@
 #include "poise/control/model_gains.h"
 #include "poise/control/robot_state.h"
 #include "poise/control/stepping.h"
+#include "poise/mujoco/leg_bend.h"
 #include "poise/mujoco/model.h"
 #include "poise/config/robot_config.h"
 
@@ -56,6 +57,9 @@ class Robot {
   // How far the keyframe was lowered to stand its lowest sole centre (contact frame origin)
   // on the floor, m (0 when it was within 0.5 mm; negative when it was raised).
   double floor_offset() const { return floor_offset_; }
+  // The keyframe's straight legs bent (leg_bend.h): their vertical lever before and after,
+  // and how far the base came down (0 when they were bent enough).
+  const LegBend& leg_bend() const { return bend_; }
   // The quantities the qp preset's default gains are derived from (model_gains.h), measured
   // at the standing keyframe.
   const control::ModelScale& scale() const { return scale_; }
@@ -120,6 +124,7 @@ class Robot {
   std::vector<Eigen::Matrix3d> R_FC_;
   Eigen::VectorXd standing_qpos_;
   double floor_offset_ = 0;
+  LegBend bend_;
   control::LegGeometry leg_;
   control::ModelScale scale_;
 };

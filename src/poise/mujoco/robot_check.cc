@@ -190,6 +190,14 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
                     Fmt(std::abs(robot.floor_offset())) +
                     " m to stand its lowest sole centre on the floor)"
               : std::string());
+  const LegBend& bend = robot.leg_bend();
+  line("legs at the keyframe")
+      << "least lever " << Fmt(bend.lever, 3) << " m/rad (least singular value of a sole's Jacobian"
+      << " over its leg's joints)"
+      << (bend.drop > 0 ? ": straight (singular); bent, the base lowered " + Fmt(bend.drop, 3) +
+                              " m with the soles kept, to a lever of " + Fmt(bend.lever_after, 3) +
+                              " m/rad: the stance poise starts in and returns to"
+                        : std::string());
   line("mass") << Fmt(s.mass, 6) << " kg  COM height: " << Fmt(s.com_height, 6)
                << " m  w = sqrt(g/h): " << Fmt(s.NaturalFrequency(), 4) << " 1/s";
   line("rotational inertia about the COM (roll/pitch mean)")
