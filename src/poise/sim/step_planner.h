@@ -88,7 +88,7 @@ inline constexpr double kComRelaxAccelShare = 0.05;
 // from rest asked for that speed at once and the PD on height cut the planned vertical force:
 // the Unitree G1's lowest fell to 0.20 of its weight (80 N backward, 0.1 s; 0.47 with this
 // bound), and its stance foot slid. 0.15: Dodo's 3 cm crouch is down in 0.29 s (about when
-// its foot lands), the G1's 5.6 cm in 0.39 s; 0.2 and 0.3 cost Dodo 4-6% of its capacity
+// its foot lands), the G1's 5.4 cm in 0.38 s; 0.2 and 0.3 cost Dodo 4-6% of its capacity
 // 22.5 deg off forward.
 inline constexpr double kCrouchAccelShare = 0.15;
 // The COM target's rise after the steps, back to the standing height, goes no faster than
