@@ -413,6 +413,14 @@ def rotated_base(root, out_dir):
     set_stand_key(root, [0, 0, stand_height()], base_quat=q)
 
 
+def straight_legs(root, out_dir):
+    """Dodo's keyframe with straight legs: every leg joint at 0, the knees at their stops,
+    the torso raised so the soles touch the floor (as many published models stand): a
+    singular stance, where no leg joint moves a sole up or down."""
+    joints = {side + name: 0.0 for side in ("l_", "r_") for name in STAND_JOINTS}
+    set_stand_key(root, [0, 0, HIP_DROP + SOLE_BELOW_ANKLE + LEG_LENGTH], joints=joints)
+
+
 def joint_friction(root, out_dir):
     """Dry friction (frictionloss) in every leg joint: 1 N m at the hips, 2 N m at the
     knees (above the knee's static torque), 0.5 N m at the ankles (geared motors)."""
@@ -513,6 +521,8 @@ VARIANTS = [
     ("springs", "passive joint springs and an unactuated (passive) leg joint", springs),
     ("rotated_base", "base frame not z-up (CAD/other-simulator conventions)", rotated_base),
     ("joint_friction", "geared motors with dry friction in the joints", joint_friction),
+    ("straight_legs", "a keyframe on straight legs, knees at their stops (published models)",
+     straight_legs),
     ("spine", "an articulated trunk (waist yaw/pitch/roll) with weak motors, weak ankles",
      spine),
     ("soft_contacts", "MuJoCo's default contacts: pyramidal cones, impratio 1, soft solimp",

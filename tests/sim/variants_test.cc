@@ -1,7 +1,8 @@
 // The generated robot variants (scripts/make_variants.py: Dodo edited into one class of
 // robot each — legs without ankle roll, mesh or capsule feet, light 7-joint arms, a heavy
 // torso, long legs, springs and a passive joint, a base frame that is not z-up, dry
-// friction, a jointed spine, half and double size, MuJoCo's default soft contacts), each
+// friction, a jointed spine, half and double size, MuJoCo's default soft contacts, a
+// keyframe on straight legs), each
 // with the config `poise robot init` writes, unedited, and the qp preset's model-derived
 // gains:
 //   - robot check finds no problem;
@@ -51,7 +52,7 @@ const std::vector<std::string>& VariantNames() {
       "dodo",         "no_ankle_roll", "capsule_feet",  "long_arms",
       "arms_no_ankle_roll", "heavy_torso", "long_legs", "springs",       "rotated_base",
       "joint_friction", "spine",       "scaled_half",    "scaled_double", "mesh_feet",
-      "soft_contacts"};
+      "soft_contacts", "straight_legs"};
   return names;
 }
 
