@@ -58,6 +58,23 @@ Eigen::MatrixXd SoleJacobian(const mjModel* m, mjData* d, const BendFoot& f,
   return J;
 }
 
+// The singular value decomposition of the sole's Jacobian over the leg's joints, its angular
+// rows x leg_length (both in m/rad), and the index of the leg's least singular value (its
+// last, or the 6th of a leg with more joints).
+struct LegSvd {
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+  int last = 0;
+  double Least() const { return svd.singularValues()(last); }
+};
+
+LegSvd DecomposeLeg(const mjModel* m, mjData* d, const BendFoot& f, const std::vector<int>& joints,
+                    double leg_length, bool with_v) {
+  Eigen::MatrixXd J = SoleJacobian(m, d, f, joints);
+  J.bottomRows<3>() *= leg_length;
+  return {Eigen::JacobiSVD<Eigen::MatrixXd>(J, with_v ? Eigen::ComputeFullV : 0),
+          std::min<int>(6, static_cast<int>(joints.size())) - 1};
+}
+
 void Kinematics(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos) {
   for (int i = 0; i < m->nq; ++i) d->qpos[i] = qpos(i);
   mj_kinematics(m, d);
@@ -67,16 +84,12 @@ void Kinematics(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos) {
 }  // namespace
 
 double LeastLever(const mjModel* m, mjData* d, int base_body, const std::vector<BendFoot>& feet,
-                          double leg_length) {
+                  double leg_length) {
   double least = std::numeric_limits<double>::infinity();
   for (const BendFoot& f : feet) {
     const std::vector<int> joints = LegHinges(m, base_body, f.body);
     if (joints.empty()) return 0;
-    Eigen::MatrixXd J = SoleJacobian(m, d, f, joints);
-    J.bottomRows<3>() *= leg_length;
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
-    const int k = std::min<int>(6, static_cast<int>(joints.size()));
-    least = std::min(least, svd.singularValues()(k - 1));
+    least = std::min(least, DecomposeLeg(m, d, f, joints, leg_length, false).Least());
   }
   return std::isfinite(least) ? least : 0.0;
 }
@@ -104,12 +117,9 @@ LegBend BendStraightLegs(const mjModel* m, mjData* d, int base_body, const std::
   // farthest inside its range (a knee at its stop bends away from the stop)
   Eigen::VectorXd best = *qpos;
   for (size_t i = 0; i < feet.size(); ++i) {
-    Eigen::MatrixXd J = SoleJacobian(m, d, feet[i], legs[i]);
-    J.bottomRows<3>() *= leg_length;
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
-    const int k = std::min<int>(6, static_cast<int>(legs[i].size()));
-    if (svd.singularValues()(k - 1) >= kSingularLever * leg_length) continue;
-    Eigen::VectorXd v = svd.matrixV().col(k - 1);
+    const LegSvd leg = DecomposeLeg(m, d, feet[i], legs[i], leg_length, true);
+    if (leg.Least() >= kSingularLever * leg_length) continue;
+    Eigen::VectorXd v = leg.svd.matrixV().col(leg.last);
     v *= kSeedBend / v.cwiseAbs().maxCoeff();
     double margin[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     for (int sign = 0; sign < 2; ++sign) {

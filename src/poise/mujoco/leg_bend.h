@@ -46,13 +46,15 @@ struct LegBend {
 // to base_body; of a leg with fewer than 6, its last) at d's kinematics (mj_kinematics and
 // mj_comPos done).
 double LeastLever(const mjModel* m, mjData* d, int base_body, const std::vector<BendFoot>& feet,
-                          double leg_length);
+                  double leg_length);
 
 // If the legs' least lever at qpos is below kSingularLever x leg_length, bends each singular
-// leg a little out of its singularity and lowers the base (a free joint at qpos[0..6]) in steps of 1% of leg_length, each time moving the legs'
-// hinge joints (Gauss-Newton, within their ranges) so that every sole keeps its position and
-// orientation, until kMinLever x leg_length is reached or the drop reaches kMaxBendDrop x leg_length, and
-// writes the result into *qpos. Uses d as scratch (its kinematics are left at *qpos).
+// leg a little out of its singularity and lowers the base (a free joint at qpos[0..6]) in
+// steps of 1% of leg_length, each time moving the legs' hinge joints (Gauss-Newton, within
+// their ranges) so that every sole keeps its position and orientation, until the lever is
+// kMinLever x leg_length or the drop kMaxBendDrop x leg_length (or the soles can no longer
+// be kept), and writes the result into *qpos. Uses d as scratch (its kinematics are left at
+// *qpos).
 LegBend BendStraightLegs(const mjModel* m, mjData* d, int base_body, const std::vector<BendFoot>& feet,
                          double leg_length, Eigen::VectorXd* qpos);
 

@@ -57,8 +57,8 @@ class Robot {
   // How far the keyframe was lowered to stand its lowest sole centre (contact frame origin)
   // on the floor, m (0 when it was within 0.5 mm; negative when it was raised).
   double floor_offset() const { return floor_offset_; }
-  // The keyframe's straight legs bent (leg_bend.h): their vertical lever before and after,
-  // and how far the base came down (0 when they were bent enough).
+  // The keyframe's straight legs bent (leg_bend.h): their least lever before and after, and
+  // how far the base came down (0 when they were bent enough).
   const LegBend& leg_bend() const { return bend_; }
   // The quantities the qp preset's default gains are derived from (model_gains.h), measured
   // at the standing keyframe.

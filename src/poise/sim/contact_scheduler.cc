@@ -128,7 +128,6 @@ void ContactScheduler::Land(control::RobotState* state, control::BalanceControll
   // polygon's point nearest to it (it then moves on to the feet's midpoint, in ApplyStep)
   HullOfSoles(*state);
   com_shift_ = math::NearestPointInPolygon(hull_, xi) - controller->targets().p_WCom.head<2>();
-  for (int k = 0; k < 2; ++k) relax_[k] = SmoothFollower{com_shift_(k), 0, 0};
   phase_ = StepPhase::kLoad;
   phase_start_ = state->time;
 }
