@@ -12,6 +12,7 @@
 #include "poise/mujoco/robot.h"
 #include "poise/mujoco/robot_check.h"
 #include "poise/config/robot_config.h"
+#include "support/edited_dodo.h"
 #include "support/paths.h"
 
 namespace poise::mujoco {
@@ -26,13 +27,7 @@ std::string Replace(std::string text, const std::string& from, const std::string
 
 // Dodo's config on an edited copy of dodo.xml (every occurrence of `from` replaced).
 config::RobotConfig DodoWithModel(const std::string& name, const std::string& from, const std::string& to) {
-  std::string xml = testing::ReadTextFile(testing::SourcePath("models/dodo/dodo.xml"));
-  for (size_t at = xml.find(from); at != std::string::npos; at = xml.find(from, at + to.size())) {
-    xml.replace(at, from.size(), to);
-  }
-  const std::string model = testing::WriteTempFile(name + ".xml", xml);
-  const std::string yaml = Replace(testing::ReadTextFile(testing::DodoConfig()), "model: dodo.xml", "model: " + model);
-  return config::LoadRobotConfig(testing::WriteTempFile(name + ".yaml", yaml));
+  return config::LoadRobotConfig(testing::EditedDodoConfig(name, {{from, to}}));
 }
 
 // A problem of that kind whose message says needle.

@@ -22,17 +22,6 @@ constexpr double kDropStep = 0.01;
 // How far (rad) a singular leg's seed bends its joint that moves most.
 constexpr double kSeedBend = 0.1;
 
-// The hinge joints between a foot and the base.
-std::vector<int> LegHinges(const mjModel* m, int base_body, int foot) {
-  std::vector<int> joints;
-  for (int b = foot; b > 0 && b != base_body; b = m->body_parentid[b]) {
-    for (int j = m->body_jntadr[b]; j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
-      if (m->jnt_type[j] == mjJNT_HINGE) joints.push_back(j);
-    }
-  }
-  return joints;
-}
-
 Eigen::Vector3d SolePosition(const mjData* d, const BendFoot& f) {
   const Eigen::Map<const Eigen::Vector3d> p(d->xpos + 3 * f.body);
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->xmat + 9 * f.body);
@@ -82,6 +71,16 @@ void Kinematics(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos) {
 }
 
 }  // namespace
+
+std::vector<int> LegHinges(const mjModel* m, int base_body, int foot) {
+  std::vector<int> joints;
+  for (int b = foot; b > 0 && b != base_body; b = m->body_parentid[b]) {
+    for (int j = m->body_jntadr[b] + m->body_jntnum[b] - 1; j >= m->body_jntadr[b]; --j) {
+      if (m->jnt_type[j] == mjJNT_HINGE) joints.push_back(j);
+    }
+  }
+  return joints;
+}
 
 double LeastLever(const mjModel* m, mjData* d, int base_body, const std::vector<BendFoot>& feet,
                   double leg_length) {

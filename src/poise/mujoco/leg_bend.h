@@ -41,6 +41,10 @@ struct LegBend {
   double drop = 0;           // how far the base came down, m (0: the legs were bent enough)
 };
 
+// The hinge joints on the path from `foot` up to base_body (not its own), foot first: each
+// body's joints from its last to its first, then its parent's.
+std::vector<int> LegHinges(const mjModel* m, int base_body, int foot);
+
 // The least, over the feet, of the least singular value (m/rad) of the sole's Jacobian (its
 // angular rows x leg_length) over the leg's hinge joints (those on the path from the foot up
 // to base_body; of a leg with fewer than 6, its last) at d's kinematics (mj_kinematics and

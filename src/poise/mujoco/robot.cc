@@ -301,12 +301,7 @@ control::LegGeometry Robot::MeasureLeg(const mjData* d) const {
   for (size_t i = 0; i < foot_bodies_.size(); ++i) {
     // the joints from the foot up to the base, and the hip pitch: the one nearest the base
     // whose axis lies within 30 degrees of the world's y axis at the keyframe
-    std::vector<int> chain;  // joint ids, foot first
-    for (int b = foot_bodies_[i]; b > 0 && b != base_body_; b = m->body_parentid[b]) {
-      for (int j = m->body_jntadr[b] + m->body_jntnum[b] - 1; j >= m->body_jntadr[b]; --j) {
-        if (m->jnt_type[j] == mjJNT_HINGE) chain.push_back(j);
-      }
-    }
+    const std::vector<int> chain = LegHinges(m, base_body_, foot_bodies_[i]);  // foot first
     int pitch = -1;
     for (size_t k = 0; k < chain.size(); ++k) {
       if (std::abs(d->xaxis[3 * chain[k] + 1]) >= std::cos(M_PI / 6)) pitch = static_cast<int>(k);
