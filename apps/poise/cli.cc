@@ -248,7 +248,7 @@ const char* kRecoveryHelp =
     "back within 2 cm of its target and the base within 5 deg of upright (a sustained push "
     "is held 4 s and the COM may lean into it). A preset that steps (qp-step) recovers by "
     "the stepping criterion instead: no fall, no planted foot slid more than 1 cm from where "
-    "it was put down, no contact between the legs, at most 2 steps, and 3 s after the push "
+    "it touched down, no contact between the legs, at most 2 steps, and 3 s after the push "
     "the COM slower than 2 cm/s with the capture point inside the polygon of the soles on "
     "the ground; it also reports the one-step bound (docs/push_bounds.md). Each trial "
     "settles, balances 0.5 s, then pushes.";

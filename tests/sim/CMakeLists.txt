@@ -18,6 +18,7 @@ poise_test(fault_test SOURCES fault_test.cc DEPS poise::sim LABELS sim)
 poise_test(robustness_test SOURCES robustness_test.cc DEPS poise::sim LABELS sim)
 poise_test(one_foot_test SOURCES one_foot_test.cc DEPS poise::sim LABELS sim)
 poise_test(step_planner_test SOURCES step_planner_test.cc DEPS poise::sim LABELS sim)
+poise_test(metrics_test SOURCES metrics_test.cc DEPS poise::sim LABELS sim)
 poise_test(shared_robots_test SOURCES shared_robots_test.cc DEPS poise::sim LABELS sim)
 poise_test(runner_parts_test SOURCES sensor_model_test.cc disturbances_test.cc DEPS poise::sim
            LABELS sim)

@@ -43,6 +43,7 @@ void MetricsTracker::Add(const Tick& t) {
   if (!started_) {
     contact_start_ = *t.contact_positions;
     was_planted_.assign(contact_start_.size(), true);
+    awaiting_touch_.assign(contact_start_.size(), false);
     started_ = true;
   }
   const double err = t.com_error.norm();
@@ -51,9 +52,11 @@ void MetricsTracker::Add(const Tick& t) {
   s.max_tilt_deg = std::max(s.max_tilt_deg, t.tilt_from_target_deg);
   for (size_t i = 0; i < contact_start_.size(); ++i) {
     const bool planted = !t.planted || (*t.planted)[i];
-    if (planted && !was_planted_[i]) {
-      // planted again (a step, or a lowered foot): its slip counts from where it landed
+    if (planted && !was_planted_[i]) awaiting_touch_[i] = true;
+    if (planted && awaiting_touch_[i]) {
+      // planted again (a step, or a lowered foot): its slip counts from where it touched down
       contact_start_[i] = (*t.contact_positions)[i];
+      awaiting_touch_[i] = t.touching && !(*t.touching)[i];
     }
     was_planted_[i] = planted;
     const Eigen::Vector3d d = (*t.contact_positions)[i] - contact_start_[i];

@@ -43,7 +43,8 @@ struct RunSummary {
   bool recovered = false;         // see RecoveryCriteria (true with no pushes if it stands)
   double recovery_time = -1;      // s after the last push's end, or -1
   double max_foot_slip = 0;       // m, horizontal displacement of a planted contact frame since
-                                  // balancing began or since it was last put down
+                                  // balancing began or since it last touched down (a foot put
+                                  // down counts from where the ground first bears it)
   double max_foot_lift = 0;       // m, rise of a contact frame since balancing began (feet
                                   // on the ground only: a foot a schedule lifts is not counted)
   double max_lifted_rise = 0;     // m, the highest rise of a foot a schedule lifted
@@ -68,6 +69,12 @@ struct RunSummary {
   RecoveryCriteria recovery_criteria;
 };
 
+// A foot touches the ground once the simulator's contact force on it bears this share of the
+// robot's weight: a foot a step puts down while it still hovers (its swing's end reached, its
+// tracking behind) moves on through the air, and that is no slip. 1%: a few contact points'
+// first touch, above the force noise of a foot in the air (0).
+inline constexpr double kTouchShare = 0.01;
+
 // Accumulates a RunSummary tick by tick.
 class MetricsTracker {
  public:
@@ -86,6 +93,8 @@ class MetricsTracker {
     // (m) feet meant to be on the ground (a lifted foot's rise and travel is no slip); null:
     // every foot
     const std::vector<bool>* planted = nullptr;
+    // (m) feet the ground bears at this tick (kTouchShare); null: every planted foot
+    const std::vector<bool>* touching = nullptr;
     bool solver_failed;
     bool invalid_state;
     int saturated;
@@ -105,8 +114,9 @@ class MetricsTracker {
   double last_push_end_ = 0;
   double last_unrecovered_time_ = -1;  // latest tick after the pushes that was not recovered
   bool started_ = false;
-  std::vector<Eigen::Vector3d> contact_start_;  // where each planted foot was put down
+  std::vector<Eigen::Vector3d> contact_start_;  // where each planted foot touched down
   std::vector<bool> was_planted_;
+  std::vector<bool> awaiting_touch_;  // put down, not yet borne by the ground
   double compute_sum_ = 0;
   int balance_ticks_ = 0;
 };

@@ -101,6 +101,7 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
   measured_.setZero(m6);
   contact_points_.setZero(m6 / 6);
   contact_positions_.resize(robot_.info().contacts.size());
+  touching_.assign(robot_.info().contacts.size(), true);
   Reset();
 }
 
@@ -170,6 +171,12 @@ MetricsTracker::Tick Runner::TrueTick() {
   }
   t.contact_positions = &contact_positions_;
   t.planted = &scheduler_.planted();
+  // (the contact forces of the last step: MeasureContactWrenches after it)
+  const double touch = kTouchShare * robot_.info().mass * robot_.info().gravity;
+  for (size_t i = 0; i < touching_.size(); ++i) {
+    touching_[i] = measured_.segment<3>(6 * static_cast<Eigen::Index>(i)).norm() > touch;
+  }
+  t.touching = &touching_;
   return t;
 }
 

@@ -123,6 +123,7 @@ class Runner {
   // the base's orientation in the standing keyframe: the tilt of the fall test is from it
   Eigen::Quaterniond keyframe_base_ = Eigen::Quaterniond::Identity();
   std::vector<Eigen::Vector3d> contact_positions_;  // (m) for the metrics
+  std::vector<bool> touching_;                      // (m) for the metrics (kTouchShare)
   double reset_time_ = -1;  // RunSummary::simulation_reset_time
   int leg_contact_ticks_ = 0;  // RunSummary::leg_contact_ticks
   MetricsTracker metrics_;
