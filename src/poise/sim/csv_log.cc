@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
 namespace poise::sim {
 
 namespace {
@@ -32,6 +34,7 @@ CsvLog::CsvLog(const std::string& path, const Runner& runner, int every_n, bool 
   for (const control::ContactInfo& c : info.contacts) {
     for (const char* a : {"x", "y", "z"}) h += fmt::format(",foot_{}_{}", c.name, a);
   }
+  h += ",base_err_x,base_err_y,base_err_z";
   h += '\n';
   out_.Write(h);
 }
@@ -73,6 +76,13 @@ void CsvLog::Write(const Runner& r) {
   for (const control::ContactState& f : s.contacts) {
     for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", f.p_WC(k));
   }
+  // the base's orientation error: the rotation (W, angle x axis, rad) taking it to its target
+  Eigen::Vector3d base_err = Eigen::Vector3d::Zero();
+  if (c.phase == control::Phase::kBalance) {
+    const Eigen::AngleAxisd e(r.controller().targets().q_WB * s.q_WB.conjugate());
+    base_err = e.angle() * e.axis();
+  }
+  for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", base_err(k));
   b.push_back('\n');
   out_.Write(std::string_view(b.data(), b.size()));
 }

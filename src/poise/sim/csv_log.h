@@ -1,7 +1,8 @@
 #pragma once
 // A per-tick CSV log of a run: COM, its error, desired wrench, the capture-point law's
 // centre of pressure, planned wrenches, the contact wrenches MuJoCo measured, joint torques,
-// solver status and time, the applied push and where each foot is.
+// solver status and time, the applied push, where each foot is and the base's orientation
+// error.
 
 #include <string>
 
