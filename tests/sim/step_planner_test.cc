@@ -55,6 +55,34 @@ TEST(Swing, VelocityAndAccelerationAreTheDerivatives) {
   }
 }
 
+// A swing's time: the quintic's peak horizontal acceleration (10 / sqrt(3) d / T^2, found
+// here by sampling the swing) stays at that of a full-reach step in the nominal time, so a
+// step over a quarter of the reach takes half the time, only down to kMinSwingShare of it.
+TEST(SwingTime, ShortStepsAreQuickWithTheFullReachsPeakAcceleration) {
+  const double reach = 0.32, nominal = 0.25;
+  auto peak = [](double travel, double duration) {
+    SwingPlan p;
+    p.target = Eigen::Vector3d(travel, 0, 0);
+    p.duration = duration;
+    double a = 0;
+    for (int k = 0; k <= 1000; ++k) {
+      a = std::max(a, std::abs(EvaluateSwing(p, duration * k / 1000.0).acceleration.x()));
+    }
+    return a;
+  };
+  EXPECT_DOUBLE_EQ(SwingTime(reach, reach, nominal), nominal);
+  EXPECT_DOUBLE_EQ(SwingTime(2 * reach, reach, nominal), nominal);  // never slower
+  const double full = peak(reach, nominal);
+  for (double share : {0.6, 0.8, 0.95}) {
+    const double t = SwingTime(share * reach, reach, nominal);
+    EXPECT_NEAR(t, nominal * std::sqrt(share), 1e-12) << share;
+    // (sampled to 1/1000 of the swing: the peak's estimate is within 1e-5 of it)
+    EXPECT_NEAR(peak(share * reach, t) / full, 1.0, 1e-4) << share;
+  }
+  EXPECT_DOUBLE_EQ(SwingTime(0.25 * reach, reach, nominal), kMinSwingShare * nominal);
+  EXPECT_DOUBLE_EQ(SwingTime(0.0, reach, nominal), kMinSwingShare * nominal);
+}
+
 // The crouch's follower: from rest to rest on the goal, never accelerating harder than asked,
 // never past the goal, and about as quick as the continuous bang-bang profile 2 sqrt(d / a)
 // (a tick's lag at the switch and one at the end: within 3 ticks); going back up, never

@@ -176,7 +176,18 @@ Eigen::Vector2d ContactScheduler::AimOf(const control::RobotState& state, int sw
   const Eigen::Vector2d u = away.normalized();
   double lo = 0, hi = room;
   if (outside(*predicted + hi * u) > 0) {
-    lo = hi;  // not even at the reach's end: as far as it goes
+    // not even at the reach's end: the shortest aim that leaves the capture point least far
+    // outside (a capture point beyond the stance sole's outer side gains nothing from a long
+    // step ahead; the stance foot's ankle has to hold it)
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= kAimSamples; ++k) {
+      const double along = room * k / kAimSamples;
+      const double d = outside(*predicted + along * u);
+      if (d < least - kAimGainTolerance) {
+        least = d;
+        lo = along;
+      }
+    }
   } else {
     for (int k = 0; k < kAimBisections; ++k) {
       const double mid = 0.5 * (lo + hi);
@@ -187,14 +198,28 @@ Eigen::Vector2d ContactScheduler::AimOf(const control::RobotState& state, int sw
   return StepTarget(*predicted + lo * u, stance.centre, outward, min_separation_, reach_);
 }
 
+double ContactScheduler::PlanSwingTime(const control::RobotState& state, int swing,
+                                       const Eigen::Vector2d& xi, double w,
+                                       const Eigen::Vector2d& push_offset, double to_lift_off,
+                                       bool closing, Eigen::Vector2d* target,
+                                       Eigen::Vector2d* predicted) const {
+  const Eigen::Vector2d start = state.contacts[swing].p_WC.head<2>();
+  double duration = step_params_.swing_time;
+  for (int k = 0; k < kSwingTimePasses; ++k) {
+    *target = AimOf(state, swing, xi, w, push_offset,
+                    to_lift_off + duration + 0.5 * step_params_.load_time, closing, predicted);
+    duration = SwingTime((*target - start).norm(), reach_, step_params_.swing_time);
+  }
+  return duration;
+}
+
 bool ContactScheduler::StepCanCatch(const control::RobotState& state, int swing,
                                     const Eigen::Vector2d& xi, double w,
                                     const Eigen::Vector2d& push_offset) const {
   Eigen::Vector2d predicted;
-  const double dt = step_params_.unload_time + step_params_.swing_time + 0.5 * step_params_.load_time;
   SoleRect landed = SoleOf(state, swing);
-  landed.centre = AimOf(state, swing, xi, w, push_offset, dt,
-                        steps_since_rest_ + 1 >= step_params_.max_steps, &predicted);
+  PlanSwingTime(state, swing, xi, w, push_offset, step_params_.unload_time,
+                steps_since_rest_ + 1 >= step_params_.max_steps, &landed.centre, &predicted);
   // the capture point on the landed sole, or between it and the stance sole
   corners_.clear();
   for (int i = 0; i < 2; ++i) AppendCorners(i == swing ? landed : SoleOf(state, i), &corners_);
@@ -286,7 +311,10 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
     swing_plan_.start = contacts[swing_contact_].p_WC;
     swing_plan_.target = swing_plan_.start;
     swing_plan_.lift_off = t;
-    swing_plan_.duration = step_params_.swing_time;
+    Eigen::Vector2d target, predicted;
+    swing_plan_.duration =
+        PlanSwingTime(*state, swing_contact_, xi, w, push_offset, 0.0,
+                      steps_since_rest_ >= step_params_.max_steps, &target, &predicted);
     swing_plan_.height = step_params_.step_height;
     steps_.back().lift_off = t;
     phase_ = StepPhase::kSwing;

@@ -114,6 +114,12 @@ class ContactScheduler {
   Eigen::Vector2d AimOf(const control::RobotState& state, int swing, const Eigen::Vector2d& xi,
                         double w, const Eigen::Vector2d& push_offset, double dt, bool closing,
                         Eigen::Vector2d* predicted) const;
+  // How long (s) foot `swing`'s swing takes when it lifts off in `to_lift_off` (s) and lands
+  // where AimOf puts it (into *target, with the capture point predicted halfway through the
+  // load ramp into *predicted): SwingTime of its travel, a fixed point (kSwingTimePasses).
+  double PlanSwingTime(const control::RobotState& state, int swing, const Eigen::Vector2d& xi,
+                       double w, const Eigen::Vector2d& push_offset, double to_lift_off,
+                       bool closing, Eigen::Vector2d* target, Eigen::Vector2d* predicted) const;
   // Whether a step of foot `swing` started now leaves the capture point predicted at its
   // touchdown inside the polygon of the landed sole and the stance sole.
   bool StepCanCatch(const control::RobotState& state, int swing, const Eigen::Vector2d& xi,

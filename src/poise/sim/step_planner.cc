@@ -27,6 +27,11 @@ SwingPoint EvaluateSwing(const SwingPlan& plan, double t) {
   return p;
 }
 
+double SwingTime(double travel, double reach, double nominal) {
+  const double share = reach > 0 ? std::sqrt(std::max(travel, 0.0) / reach) : 1.0;
+  return nominal * std::clamp(share, kMinSwingShare, 1.0);
+}
+
 void SmoothFollower::Step(double goal, double dt, double max_accel, double max_speed) {
   if (!(dt > 0)) return;
   const double e = goal - value;

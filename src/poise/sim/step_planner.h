@@ -104,6 +104,16 @@ inline constexpr double kRestSpeed = 0.02;
 inline constexpr double kAimMarginShare = 0.5;
 // Bisections of the aim's move outwards (to a thousandth of the reach).
 inline constexpr int kAimBisections = 10;
+// When no aim within the reach brings the capture point kAimMarginShare inside, the aim is
+// sampled at this many steps along its line, and the shortest that leaves the capture point
+// least far outside is taken (a longer one only if it gains more than kAimGainTolerance, m).
+inline constexpr int kAimSamples = 16;
+inline constexpr double kAimGainTolerance = 1e-3;
+// A swing is never shorter than this share of the nominal swing time (SwingTime).
+inline constexpr double kMinSwingShare = 0.75;
+// Passes of the fixed point between a swing's time and its length (the capture point runs on
+// while the foot is in the air, so a longer swing needs a longer step): ContactScheduler.
+inline constexpr int kSwingTimePasses = 3;
 
 // A value moving to a goal with bounded acceleration and speed and coming to rest on it (the
 // crouch's height): each tick it heads for the goal at the speed from which it can still brake
@@ -133,6 +143,14 @@ struct SwingPoint {
 
 // The swing's reference at time t (held at the ends outside [lift_off, lift_off + duration]).
 SwingPoint EvaluateSwing(const SwingPlan& plan, double t);
+
+// How long (s) a swing of this horizontal travel (m) takes: the quintic's peak acceleration,
+// 10 / sqrt(3) travel / T^2, bounded by that of a step across the whole planned reach in the
+// nominal swing time (a foot acceleration of the robot's size: the reach scales with its
+// height, the nominal time with 1 / w), i.e. nominal sqrt(travel / reach), within
+// [kMinSwingShare, 1] x nominal. Short steps are quick: the capture point runs on for a
+// shorter time, and the step it needs is shorter still.
+double SwingTime(double travel, double reach, double nominal);
 
 // The capture point after dt (s) with the centre of pressure held at cop and a push's offset
 // a = f / (m w^2) (m) acting throughout: cop + (xi - cop) e^(w dt) + a (e^(w dt) - 1).
