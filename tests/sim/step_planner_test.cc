@@ -83,6 +83,24 @@ TEST(SwingTime, ShortStepsAreQuickWithTheFullReachsPeakAcceleration) {
   EXPECT_DOUBLE_EQ(SwingTime(0.0, reach, nominal), kMinSwingShare * nominal);
 }
 
+// The closing step's aim along its line: where the gap closes, to the bisection's
+// resolution (room / 2^kAimBisections, never short of it); and when it never closes, the
+// shortest aim that is within kAimGainTolerance of the least gap, not the line's end.
+TEST(AimDistance, WhereTheGapClosesOrTheShortestThatGainsMost) {
+  const double room = 0.2;
+  const double resolution = room / (1 << kAimBisections);
+  const double d = AimDistance([](double x) { return 0.05 - x; }, room);
+  EXPECT_GE(d, 0.05);
+  EXPECT_LE(d, 0.05 + resolution);
+  // a gap no step along the line shrinks (a capture point beyond the stance sole's side)
+  EXPECT_EQ(AimDistance([](double) { return 0.03; }, room), 0.0);
+  // one that shrinks by 5 cm up to half the line and no more: half the line, not its end
+  EXPECT_NEAR(AimDistance([](double x) { return 0.1 - 0.5 * std::min(x, 0.1); }, room), 0.1,
+              1e-12);
+  // a gain below the tolerance is not worth the longer step
+  EXPECT_EQ(AimDistance([](double x) { return 0.03 - 0.004 * x; }, room), 0.0);
+}
+
 // The crouch's follower: from rest to rest on the goal, never accelerating harder than asked,
 // never past the goal, and about as quick as the continuous bang-bang profile 2 sqrt(d / a)
 // (a tick's lag at the switch and one at the end: within 3 ticks); going back up, never

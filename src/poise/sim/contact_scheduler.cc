@@ -174,28 +174,9 @@ Eigen::Vector2d ContactScheduler::AimOf(const control::RobotState& state, int sw
     return StepTarget(*predicted, stance.centre, outward, min_separation_, reach_);
   }
   const Eigen::Vector2d u = away.normalized();
-  double lo = 0, hi = room;
-  if (outside(*predicted + hi * u) > 0) {
-    // not even at the reach's end: the shortest aim that leaves the capture point least far
-    // outside (a capture point beyond the stance sole's outer side gains nothing from a long
-    // step ahead; the stance foot's ankle has to hold it)
-    double least = std::numeric_limits<double>::infinity();
-    for (int k = 0; k <= kAimSamples; ++k) {
-      const double along = room * k / kAimSamples;
-      const double d = outside(*predicted + along * u);
-      if (d < least - kAimGainTolerance) {
-        least = d;
-        lo = along;
-      }
-    }
-  } else {
-    for (int k = 0; k < kAimBisections; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (outside(*predicted + mid * u) > 0 ? lo : hi) = mid;
-    }
-    lo = hi;
-  }
-  return StepTarget(*predicted + lo * u, stance.centre, outward, min_separation_, reach_);
+  const double along =
+      AimDistance([&](double d) { return outside(*predicted + d * u); }, room);
+  return StepTarget(*predicted + along * u, stance.centre, outward, min_separation_, reach_);
 }
 
 double ContactScheduler::PlanSwingTime(const control::RobotState& state, int swing,

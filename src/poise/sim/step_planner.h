@@ -106,9 +106,36 @@ inline constexpr double kAimMarginShare = 0.5;
 inline constexpr int kAimBisections = 10;
 // When no aim within the reach brings the capture point kAimMarginShare inside, the aim is
 // sampled at this many steps along its line, and the shortest that leaves the capture point
-// least far outside is taken (a longer one only if it gains more than kAimGainTolerance, m).
+// within kAimGainTolerance (m) of the least far outside is taken.
 inline constexpr int kAimSamples = 16;
 inline constexpr double kAimGainTolerance = 1e-3;
+
+// How far (m, in [0, room]) along its line the closing step aims, with gap(d) how far the
+// capture point would lie outside the margin with the aim d along (> 0: outside; gap(0) > 0):
+// the shortest d with gap(d) <= 0 (bisection, kAimBisections, erring long), or, when even
+// gap(room) > 0, the shortest of kAimSamples + 1 samples whose gap is within
+// kAimGainTolerance of the least (a capture point beyond the stance sole's outer side gains
+// nothing from a long step ahead; the stance foot's ankle has to hold it).
+template <class Gap>
+double AimDistance(const Gap& gap, double room) {
+  if (gap(room) > 0) {
+    double samples[kAimSamples + 1];
+    double least = samples[0] = gap(0.0);
+    for (int k = 1; k <= kAimSamples; ++k) {
+      samples[k] = gap(room * k / kAimSamples);
+      least = samples[k] < least ? samples[k] : least;
+    }
+    int k = 0;
+    while (samples[k] > least + kAimGainTolerance) ++k;
+    return room * k / kAimSamples;
+  }
+  double lo = 0, hi = room;
+  for (int k = 0; k < kAimBisections; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (gap(mid) > 0 ? lo : hi) = mid;
+  }
+  return hi;
+}
 // A swing is never shorter than this share of the nominal swing time (SwingTime).
 inline constexpr double kMinSwingShare = 0.75;
 // Passes of the fixed point between a swing's time and its length (the capture point runs on
