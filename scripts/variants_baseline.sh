@@ -9,7 +9,9 @@
 # COM error, tilt, foot slip, saturated ticks, solver failures, MuJoCo warnings, and from
 # its log how much the measured foot loads and the torques chatter) and
 # `push-limit` force searches along x, -x, y, -y for 0.1 s and 1 s pushes (capacity over the
-# ankle-strategy bound, and what limited it). Writes the tables to OUT_DIR/baseline.md;
+# ankle-strategy bound, and what limited it), and with `-p qp-step` along x, 22.5deg,
+# 157.5deg and -x for 0.1 s pushes (also the share of the one-step bound and the steps).
+# Writes the tables to OUT_DIR/baseline.md;
 # every command's output stays in OUT_DIR/<variant>/.
 #
 # POISE: the poise binary (default build/poise). PYTHON: a python3 (default /usr/bin/python3).
@@ -32,6 +34,9 @@ step=0.1
 resolution=0.02
 directions=(x -x y -y)
 durations=(0.1 1)
+# the stepping preset: 0.1 s pushes forward, backward and 22.5 deg off them
+step_directions=(x 22.5deg 157.5deg -x)
+step_duration=0.1
 run_seconds=20
 
 start=$SECONDS
@@ -58,16 +63,23 @@ while read -r v _; do
       echo "$rc" > "$dir/limit_${d}_${T}.rc"
     done
   done
+  for d in "${step_directions[@]}"; do
+    rc=0; "$poise" push-limit -r "$dir/$v.yaml" -p qp-step --dir="$d" -T "$step_duration" \
+      --step "$step" --resolution "$resolution" --json "$dir/step_${d}.json" \
+      > "$dir/step_${d}.txt" 2>&1 || rc=$?
+    echo "$rc" > "$dir/step_${d}.rc"
+  done
 done < "$out/variants.txt"
 elapsed=$((SECONDS - start))
 
 # the Markdown tables, from the files above
 "$python" - "$out" "$elapsed" "$step" "$resolution" "$run_seconds" "${durations[*]}" \
-  "${directions[*]}" <<'EOF'
+  "${directions[*]}" "${step_directions[*]}" "$step_duration" <<'EOF'
 import json, os, sys
 
 out, elapsed, step, resolution, run_seconds = sys.argv[1:6]
 durations, directions = sys.argv[6].split(), sys.argv[7].split()
+step_directions, step_duration = sys.argv[8].split(), sys.argv[9]
 chatter_after = 1.0   # s: past the settle phase and the first transient
 variants = []
 with open(os.path.join(out, "variants.txt")) as f:
@@ -111,8 +123,9 @@ lines = []
 lines.append("# poise on the generated robot variants: baseline")
 lines.append("")
 lines.append("Variants from `scripts/make_variants.py` (Dodo edited, one class of robot each), "
-             "configs from `poise robot init` used unedited, default preset `qp` with the "
-             "model-derived gains. Made by `scripts/variants_baseline.sh` (%s s)." % elapsed)
+             "configs from `poise robot init` used unedited, default preset `qp` (`qp-step` "
+             "in the last table) with the model-derived gains. Made by "
+             "`scripts/variants_baseline.sh` (%s s)." % elapsed)
 lines.append("")
 lines.append("## Check and quiet standing (%s s)" % run_seconds)
 lines.append("")
@@ -179,6 +192,33 @@ for name, _ in variants:
             why = r["limited_by"] or ("none up to the scan's end" if not r["bracketed"] else "")
             cells.append("%.2f of %.3g N; %s" % (r["capacity_over_bound"], r["bound"], why))
         lines.append("| " + " | ".join([name, "%s s" % T] + cells) + " |")
+lines.append("")
+lines.append("## Stepping")
+lines.append("")
+lines.append("`push-limit -p qp-step`, %s s force pushes at the whole-body COM, the same coarse "
+             "search and the stepping criterion: capacity / ankle-strategy bound, then / the "
+             "one-step bound it reports and the steps taken at the capacity (no share where it "
+             "did not step), then what ended the search." % step_duration)
+lines.append("")
+lines.append("| variant | " + " | ".join(step_directions) + " |")
+lines.append("|---|" + "---|" * len(step_directions))
+for name, _ in variants:
+    d = os.path.join(out, name)
+    cells = []
+    for dr in step_directions:
+        base = os.path.join(d, "step_%s" % dr)
+        if rc(base + ".rc") != 0 or not os.path.exists(base + ".json"):
+            last = read(base + ".txt").strip().splitlines()
+            why = last[-1].replace("poise: error: ", "") if last else ""
+            cells.append("error (exit %d): %s" % (rc(base + ".rc"), why))
+            continue
+        r = json.loads(read(base + ".json"))
+        s = r.get("stepping") or {}
+        share = ("%.2f of %.3g N, %d steps" % (s["capacity_over_bound"], s["bound"], s["steps"])
+                 if s.get("steps") else "no step")
+        why = r["limited_by"] or ("none up to the scan's end" if not r["bracketed"] else "")
+        cells.append("%.2f; %s; %s" % (r["capacity_over_bound"], share, why))
+    lines.append("| " + " | ".join([name] + cells) + " |")
 lines.append("")
 with open(os.path.join(out, "baseline.md"), "w") as f:
     f.write("\n".join(lines))
