@@ -94,6 +94,15 @@ def read(path):
 def rc(path):
     return int(read(path).strip())
 
+def limit_result(base):
+    """A push-limit search's JSON and what ended it, or (None, its error) when it failed."""
+    if rc(base + ".rc") != 0 or not os.path.exists(base + ".json"):
+        last = read(base + ".txt").strip().splitlines()
+        why = last[-1].replace("poise: error: ", "") if last else ""
+        return None, "error (exit %d): %s" % (rc(base + ".rc"), why)
+    r = json.loads(read(base + ".json"))
+    return r, r["limited_by"] or ("none up to the scan's end" if not r["bracketed"] else "")
+
 def mm(x):
     return "%.1f" % (1000 * x)
 
@@ -182,15 +191,9 @@ for name, _ in variants:
     for T in durations:
         cells = []
         for dr in directions:
-            base = os.path.join(d, "limit_%s_%s" % (dr, T))
-            if rc(base + ".rc") != 0 or not os.path.exists(base + ".json"):
-                last = read(base + ".txt").strip().splitlines()
-                why = last[-1].replace("poise: error: ", "") if last else ""
-                cells.append("error (exit %d): %s" % (rc(base + ".rc"), why))
-                continue
-            r = json.loads(read(base + ".json"))
-            why = r["limited_by"] or ("none up to the scan's end" if not r["bracketed"] else "")
-            cells.append("%.2f of %.3g N; %s" % (r["capacity_over_bound"], r["bound"], why))
+            r, why = limit_result(os.path.join(d, "limit_%s_%s" % (dr, T)))
+            cells.append(why if r is None else
+                         "%.2f of %.3g N; %s" % (r["capacity_over_bound"], r["bound"], why))
         lines.append("| " + " | ".join([name, "%s s" % T] + cells) + " |")
 lines.append("")
 lines.append("## Stepping")
@@ -206,17 +209,13 @@ for name, _ in variants:
     d = os.path.join(out, name)
     cells = []
     for dr in step_directions:
-        base = os.path.join(d, "step_%s" % dr)
-        if rc(base + ".rc") != 0 or not os.path.exists(base + ".json"):
-            last = read(base + ".txt").strip().splitlines()
-            why = last[-1].replace("poise: error: ", "") if last else ""
-            cells.append("error (exit %d): %s" % (rc(base + ".rc"), why))
+        r, why = limit_result(os.path.join(d, "step_%s" % dr))
+        if r is None:
+            cells.append(why)
             continue
-        r = json.loads(read(base + ".json"))
         s = r.get("stepping") or {}
         share = ("%.2f of %.3g N, %d steps" % (s["capacity_over_bound"], s["bound"], s["steps"])
                  if s.get("steps") else "no step")
-        why = r["limited_by"] or ("none up to the scan's end" if not r["bracketed"] else "")
         cells.append("%.2f; %s; %s" % (r["capacity_over_bound"], share, why))
     lines.append("| " + " | ".join([name] + cells) + " |")
 lines.append("")
