@@ -16,10 +16,11 @@
 //           one trailing behind it (a forward or backward step)
 //   unload  its load limit ramps to zero (unload_time): the capture-point law moves the
 //           centre of pressure onto the stance sole
-//   swing   it rises by step_height and moves to the target in swing_time: a quintic in the
-//           horizontal (no speed or acceleration at either end) and a bump h 16 s^2 (1 - s)^2
-//           in height, aimed again every tick for the first kReplanShare of the swing, as the
-//           capture point moves
+//   swing   it rises by step_height and moves to the target in a time set at lift-off from
+//           how far it travels (SwingTime: swing_time for a step across the whole reach,
+//           shorter steps quicker): a quintic in the horizontal (no speed or acceleration at
+//           either end) and a bump h 16 s^2 (1 - s)^2 in height, aimed again every tick for
+//           the first kReplanShare of the swing, as the capture point moves
 //   land    it is a contact again, held where it landed, its load ramping up (load_time); the
 //           COM target goes where the COM can rest (xi, or the new polygon's point nearest
 //           to it), then on to over the feet's midpoint (kComRelaxSpeedShare, kComRelaxAccelShare)
