@@ -184,8 +184,9 @@ PresetField MaxIterations() {
 // stepping on and say so: a step height alone does not make a preset step.
 PresetField SwingTime() {
   PresetField f = Row("swing_time", "s", "stepping",
-                      "time from lift-off to touchdown; off: never step (a value turns "
-                      "stepping on, the other stepping fields at their defaults)",
+                      "time from lift-off to touchdown of a step across the whole reach "
+                      "(shorter steps quicker, down to 0.75 of it); off: never step (a value "
+                      "turns stepping on, the other stepping fields at their defaults)",
                       FieldType::kNumber, FieldRange::kPositive, GainScaling::kTime);
   f.optional = true;
   f.get = [](const Preset& p) -> Value {

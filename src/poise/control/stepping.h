@@ -27,7 +27,8 @@ inline double StepReach(const LegGeometry& leg, double drop) {
 // (model_gains.h: the times x w_Dodo / w, the height x h / h_Dodo). Ranges: the times and
 // the height > 0, max_steps >= 1, crouch in [0, 1) (preset_fields.h).
 struct SteppingParams {
-  double swing_time = 0.25;   // s from lift-off to touchdown
+  double swing_time = 0.25;   // s from lift-off to touchdown, a step across the whole reach
+                              // (shorter ones quicker: sim::SwingTime)
   double step_height = 0.03;  // m, the swing foot's highest rise
   double unload_time = 0.02;  // s, the swing foot's load limit ramping to zero before it lifts
   double load_time = 0.05;    // s, the landed foot's load limit ramping up to the weight
