@@ -119,10 +119,12 @@ inline constexpr double kAimGainTolerance = 1e-3;
 // nothing from a long step ahead; the stance foot's ankle has to hold it).
 template <class Gap>
 double AimDistance(const Gap& gap, double room) {
-  if (gap(room) > 0) {
+  const double end = gap(room);
+  if (end > 0) {
     double samples[kAimSamples + 1];
-    double least = samples[0] = gap(0.0);
-    for (int k = 1; k <= kAimSamples; ++k) {
+    samples[kAimSamples] = end;
+    double least = end;
+    for (int k = 0; k < kAimSamples; ++k) {
       samples[k] = gap(room * k / kAimSamples);
       least = samples[k] < least ? samples[k] : least;
     }
