@@ -7,9 +7,11 @@
 
 namespace poise::control {
 
-CapturePointLaw::CapturePointLaw(const RobotInfo& info) {
+CapturePointLaw::CapturePointLaw(const RobotInfo& info)
+    : shared_(static_cast<int>(info.contacts.size())) {
   corners_.reserve(4 * info.contacts.size());
-  hull_.reserve(8 * info.contacts.size());
+  shares_.reserve(info.contacts.size());
+  hull_.reserve(64 * info.contacts.size() + 32);
 }
 
 Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info,
@@ -21,20 +23,18 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info,
                                                  Eigen::Vector2d* cop,
                                                  Eigen::Vector2d* hip_moment) {
   if (hip_moment) hip_moment->setZero();
-  // support polygon: corners of the active soles (shrunk by the sole margin) in W; while a
-  // schedule limits some feet's load, only the feet that may carry the whole weight, if any
+  // support polygon: the centres of pressure the active soles (shrunk by the sole margin,
+  // in W) can make with the load limits a schedule sets (math::LoadSharedPolygon)
   const double weight = info.mass * info.gravity;
-  bool any_unlimited = false;
-  for (const ContactState& c : state.contacts) {
-    any_unlimited = any_unlimited || (c.active && c.max_normal_force >= weight);
-  }
   corners_.clear();
+  shares_.clear();
   double ground_z = 0;
   int active = 0;
   for (size_t i = 0; i < state.contacts.size(); ++i) {
     const ContactState& c = state.contacts[i];
-    if (!c.active || (any_unlimited && c.max_normal_force < weight)) continue;
+    if (!c.active) continue;
     math::AppendSoleCorners(info.contacts[i].sole, c.p_WC, c.R_WC, sole_margin, &corners_);
+    shares_.push_back(c.max_normal_force / weight);
     ground_z += c.p_WC.z();
     ++active;
   }
@@ -54,8 +54,10 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info,
   const Eigen::Vector2d p_cmd =
       xi_d + (1.0 + params.gain / w) * (xi - xi_d) + external / (info.mass * w * w);
 
-  // clamp into the polygon along the ray from its vertex centroid (inside a convex polygon)
-  math::ConvexHullInto(&corners_, &hull_);
+  // clamp into the polygon along the ray from its vertex centroid (inside a convex polygon);
+  // limits that cannot carry the weight together are ignored (every active sole)
+  shared_.Compute(corners_, shares_, &hull_);
+  if (hull_.empty()) math::ConvexHullInto(&corners_, &hull_);
   Eigen::Vector2d p = p_cmd;
   if (hull_.size() >= 3) {
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();

@@ -6,10 +6,11 @@
 // xi = x + x'/w diverges from the centre of pressure p as xi' = w (xi - p). Commanding
 //     p_cmd = xi_d + (1 + k / w) (xi - xi_d),     xi_d = the COM target (at rest)
 // makes xi converge to xi_d at rate k; p_cmd is clamped into the support polygon (the
-// active soles' corners, shrunk by the preset's sole margin; while a contact schedule limits
-// a foot's load below the weight, that foot's sole is left out), which is the best the feet can
-// do when it lies outside -- the ankle strategy of docs/push_bounds.md. The horizontal
-// ground force is then f_xy = m w^2 (x - p).
+// active soles, shrunk by the preset's sole margin; while a contact schedule limits a foot's
+// load below the weight, the centres of pressure that limit allows, math::LoadSharedPolygon:
+// a foot landing from a step takes the centre of pressure with it as its load ramps up),
+// which is the best the feet can do when it lies outside -- the ankle strategy of
+// docs/push_bounds.md. The horizontal ground force is then f_xy = m w^2 (x - p).
 
 #include <optional>
 #include <vector>
@@ -18,6 +19,7 @@
 
 #include "poise/control/robot_state.h"
 #include "poise/control/wrench_law.h"
+#include "poise/math/support_polygon.h"
 
 namespace poise::control {
 
@@ -59,7 +61,9 @@ class CapturePointLaw {
   // below this COM height (m) the pendulum model is meaningless; it bounds w
   static constexpr double kMinComHeight = 0.05;
   std::vector<Eigen::Vector2d> corners_;
+  std::vector<double> shares_;  // each active sole's load limit / weight
   std::vector<Eigen::Vector2d> hull_;
+  math::LoadSharedPolygon shared_;
 };
 
 }  // namespace poise::control

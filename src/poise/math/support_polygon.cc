@@ -92,4 +92,92 @@ void AppendSoleCorners(const SoleLimits& sole, const Eigen::Vector3d& p_WS,
   }
 }
 
+LoadSharedPolygon::LoadSharedPolygon(int max_soles) {
+  const size_t m = static_cast<size_t>(std::max(max_soles, 1));
+  polygons_.resize(kMaxLimitedSoles + 1);
+  for (auto& p : polygons_) p.reserve(8 * m);
+  bounds_.reserve(kMaxLimitedSoles + 1);
+  weights_.reserve(kMaxLimitedSoles + 1);
+  // a Minkowski sum of convex polygons has at most as many corners as its terms together
+  // (4 per sole); each hull step works on at most 4 x that many points, its output twice
+  const size_t most = 4 * 4 * m + 16;
+  points_.reserve(2 * most);
+  sum_.reserve(2 * most);
+  merged_.reserve(2 * most);
+}
+
+void LoadSharedPolygon::AddScaled(const std::vector<Eigen::Vector2d>& poly, double share) {
+  points_.clear();
+  if (sum_.empty()) {
+    for (const Eigen::Vector2d& c : poly) points_.push_back(share * c);
+  } else {
+    for (const Eigen::Vector2d& a : sum_) {
+      for (const Eigen::Vector2d& c : poly) points_.push_back(a + share * c);
+    }
+  }
+  ConvexHullInto(&points_, &sum_);
+}
+
+void LoadSharedPolygon::Compute(const std::vector<Eigen::Vector2d>& corners,
+                                const std::vector<double>& shares,
+                                std::vector<Eigen::Vector2d>* hull) {
+  hull->clear();
+  const size_t m = shares.size();
+  // polygon 0: the hull of every sole without a limit; then one per limited sole
+  points_.clear();
+  size_t limited = 0;
+  for (size_t i = 0; i < m; ++i) {
+    if (shares[i] >= 1) {
+      for (int k = 0; k < 4; ++k) points_.push_back(corners[4 * i + k]);
+    } else if (shares[i] > 0) {
+      ++limited;
+    }
+  }
+  const bool any_unlimited = !points_.empty();
+  if (any_unlimited) ConvexHullInto(&points_, &polygons_[0]);
+  if (limited == 0 || (limited > kMaxLimitedSoles && any_unlimited)) {
+    // (beyond kMaxLimitedSoles: the unlimited soles alone, a subset of the set)
+    hull->assign(polygons_[0].begin(), polygons_[0].end());
+    return;
+  }
+  if (limited > kMaxLimitedSoles) return;
+  bounds_.clear();
+  size_t n = 0;
+  if (any_unlimited) {
+    bounds_.push_back(1.0);
+    n = 1;
+  }
+  for (size_t i = 0; i < m; ++i) {
+    if (!(shares[i] > 0 && shares[i] < 1)) continue;
+    std::vector<Eigen::Vector2d>& p = polygons_[n++];
+    p.assign(corners.begin() + 4 * i, corners.begin() + 4 * i + 4);
+    bounds_.push_back(shares[i]);
+  }
+  double total = 0;
+  for (double u : bounds_) total += u;
+  if (total < 1 - 1e-12) return;
+  // the vertices of {sum s = 1, 0 <= s <= u}: every share but one (the free one) at a bound
+  constexpr double kTolerance = 1e-12;
+  for (size_t free = 0; free < n; ++free) {
+    for (unsigned mask = 0; mask < (1u << (n - 1)); ++mask) {
+      weights_.assign(n, 0.0);
+      double rest = 1;
+      for (size_t k = 0, bit = 0; k < n; ++k) {
+        if (k == free) continue;
+        if (mask & (1u << bit++)) weights_[k] = bounds_[k];
+        rest -= weights_[k];
+      }
+      if (rest < -kTolerance || rest > bounds_[free] + kTolerance) continue;
+      weights_[free] = std::clamp(rest, 0.0, bounds_[free]);
+      sum_.clear();
+      for (size_t k = 0; k < n; ++k) {
+        if (weights_[k] > 0) AddScaled(polygons_[k], weights_[k]);
+      }
+      merged_.assign(hull->begin(), hull->end());
+      merged_.insert(merged_.end(), sum_.begin(), sum_.end());
+      ConvexHullInto(&merged_, hull);
+    }
+  }
+}
+
 }  // namespace poise::math
