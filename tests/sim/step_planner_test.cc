@@ -83,6 +83,29 @@ TEST(SwingTime, ShortStepsAreQuickWithTheFullReachsPeakAcceleration) {
   EXPECT_DOUBLE_EQ(SwingTime(0.0, reach, nominal), kMinSwingShare * nominal);
 }
 
+// At rest each leg is kept no more stretched than on a full planned step: the hip as high
+// as that length allows over a foot out to the side, never above the standing height and
+// never below the crouch.
+TEST(RestDrop, TheHipComesDownOnlyAsFarAsTheLegNeeds) {
+  control::LegGeometry leg;
+  leg.length = 0.39;
+  leg.hip_height = 0.36;
+  const double reach = 0.32, crouch = 0.03;
+  const double length = PlannedLegLength(leg, reach, crouch);
+  EXPECT_NEAR(length, std::hypot(0.16, 0.33), 1e-15);
+  // under the hip: no drop (the planned length is longer than the standing hip height)
+  EXPECT_EQ(RestDrop(leg.hip_height, length, 0.0, crouch), 0.0);
+  // out to the side: the hip at the height where the leg has exactly the planned length
+  const double span = 0.14;
+  const double drop = RestDrop(leg.hip_height, length, span, crouch);
+  EXPECT_GT(drop, 0.0);
+  EXPECT_NEAR(std::hypot(span, leg.hip_height - drop), length, 1e-12);
+  // farther out than the crouch can serve, or out of reach: the crouch
+  EXPECT_EQ(RestDrop(leg.hip_height, length, 0.2, crouch), crouch);
+  EXPECT_EQ(RestDrop(leg.hip_height, length, length, crouch), crouch);
+  EXPECT_EQ(RestDrop(leg.hip_height, length, 2 * length, crouch), crouch);
+}
+
 // The closing step's aim along its line: where the gap closes, to the bisection's
 // resolution (room / 2^kAimBisections, never short of it); and when it never closes, the
 // shortest aim that is within kAimGainTolerance of the least gap, not the line's end.

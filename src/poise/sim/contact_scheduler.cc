@@ -111,6 +111,8 @@ void ContactScheduler::EnableStepping(const control::SteppingParams& params,
   step_params_ = params;
   reach_ = reach;
   drop_ = drop;
+  hip_height_ = leg.hip_height;
+  leg_length_ = PlannedLegLength(leg, reach, drop);
   sole_margin_ = sole_margin;
   relax_speed_ = kComRelaxSpeedShare * std::sqrt(gravity_ * com_height);
   relax_accel_ = kComRelaxAccelShare * gravity_;
@@ -252,6 +254,7 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
   if (!feet_captured_) {
     feet_mid0_ = 0.5 * (contacts[0].p_WC.head<2>() + contacts[1].p_WC.head<2>());
     min_separation_ = (contacts[0].p_WC.head<2>() - contacts[1].p_WC.head<2>()).norm();
+    for (int i = 0; i < 2; ++i) hip_offset_[i] = contacts[i].p_WC.head<2>() - state->p_WCom.head<2>();
     feet_captured_ = true;
   }
   // the pendulum over the loaded feet
@@ -340,7 +343,14 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
   } else {
     for (int k = 0; k < 2; ++k) relax_[k] = SmoothFollower{com_shift_(k), 0, 0};
   }
-  const double want = steps_since_rest_ > 0 ? -drop_ : 0.0;
+  // (at rest: only as high as lets both legs reach their feet from where the COM is, each
+  // hip taken where it stood relative to the COM)
+  double rest_drop = 0;
+  for (int i = 0; i < 2; ++i) {
+    const double span = (contacts[i].p_WC.head<2>() - state->p_WCom.head<2>() - hip_offset_[i]).norm();
+    rest_drop = std::max(rest_drop, RestDrop(hip_height_, leg_length_, span, drop_));
+  }
+  const double want = steps_since_rest_ > 0 ? -drop_ : -rest_drop;
   // down with at most kCrouchAccelShare g, up again slowly (kRiseShare): a quick rise jolts
   // the base, and a tilt it leaves in double support is not corrected
   const double accel = kCrouchAccelShare * gravity_;

@@ -128,6 +128,9 @@ class ContactScheduler {
   control::SteppingParams step_params_;
   double reach_ = 0;
   double drop_ = 0;                     // m, the COM target's drop while stepping
+  double hip_height_ = 0;               // m, the leg's (LegGeometry)
+  double leg_length_ = 0;               // m, PlannedLegLength: the stretch a step accepts
+  Eigen::Vector2d hip_offset_[2];       // m, W: each foot from the COM when balancing began
   SmoothFollower relax_[2];             // m, W: com_shift_ moving on to the feet's midpoint
   double relax_speed_ = 0;              // m/s, its bound (kComRelaxSpeedShare)
   double relax_accel_ = 0;              // m/s^2 (kComRelaxAccelShare)

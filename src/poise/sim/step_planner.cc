@@ -109,6 +109,15 @@ double PlannedStepReach(const control::SteppingParams& params, const control::Le
   return kReachShare * control::StepReach(leg, params.crouch * com_height);
 }
 
+double PlannedLegLength(const control::LegGeometry& leg, double reach, double drop) {
+  return std::hypot(0.5 * reach, leg.hip_height - drop);
+}
+
+double RestDrop(double hip_height, double length, double span, double max_drop) {
+  if (!(span < length)) return max_drop;
+  return std::clamp(hip_height - std::sqrt(length * length - span * span), 0.0, max_drop);
+}
+
 namespace {
 
 // The sole's extent along u from its centre.

@@ -220,6 +220,19 @@ Eigen::Vector2d StepTarget(const Eigen::Vector2d& aim, const Eigen::Vector2d& st
 double PlannedStepReach(const control::SteppingParams& params, const control::LegGeometry& leg,
                         double com_height);
 
+// The length (m) a leg has, hip to sole centre, on a step across the whole planned reach in
+// the crouch: sqrt((reach / 2)^2 + (hip_height - drop)^2), the feet symmetric under the hips.
+// At rest the legs are kept no more stretched than that (RestDrop).
+double PlannedLegLength(const control::LegGeometry& leg, double reach, double drop);
+
+// How far below its standing height (m) the COM stays once at rest so that a leg reaches a
+// foot `span` (m) out horizontally from its hip without stretching past `length` (m):
+// hip_height - sqrt(length^2 - span^2), within [0, max_drop] (max_drop when the foot is out of
+// reach altogether). After a wide step the COM comes to rest over one foot, the other leg
+// out to its side: risen to the standing height there, that leg goes straight (a singular
+// knee, the joint torques chatter and the base rolls over it).
+double RestDrop(double hip_height, double length, double span, double max_drop);
+
 // How far one step can move the support polygon's edge out along the unit horizontal
 // direction u (m), for feet standing on these soles: either foot stays, the other lands with
 // its sole centre within `reach` of the stance sole's centre and at least their standing
