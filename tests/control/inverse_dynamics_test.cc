@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
 #include <random>
@@ -151,6 +152,56 @@ TEST_F(InverseDynamicsTest, SwingFootFollowsItsReferenceWithoutLoad) {
   id.Compute(preset_.torques.inverse_dynamics, preset_.torques.joint_damping, state_, wrenches_, &tau);
   const Vector6d a_free = state_.contacts[1].J_WC * id.accelerations();
   EXPECT_GT((a_free - expected).norm(), 0.1 * expected.norm());
+}
+
+// The moment a swinging leg takes from the robot's angular momentum: for a foot whose
+// reference accelerates, at rest, it is the centroidal angular momentum rate of the leg's
+// joint accelerations that give the foot that acceleration with the base still,
+// (M_w - M_wv M_vv^-1 M_v) vdot in W. Legs here: dofs 6-11 move the left foot only, 12-17
+// the right one (the biped's Jacobians are otherwise random).
+TEST_F(InverseDynamicsTest, SwingMomentumRateIsTheLegsShareWithTheBaseStill) {
+  state_.v.setZero();
+  state_.v_joint.setZero();
+  state_.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int c = 0; c < 2; ++c) {
+    auto leg = state_.contacts[c].J_WC.middleCols<6>(6 + 6 * c);
+    auto other = state_.contacts[c].J_WC.middleCols<6>(12 - 6 * c);
+    // a well-conditioned leg (singular values within about 0.3-0.7): the solver's
+    // regularisation (kSwingLegRegularisation) then bends the solution by < 1e-5
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) leg(i, j) = (i == j ? 0.5 : 0.0) + 0.03 * u(rng_);
+    }
+    other.setZero();
+  }
+  InverseDynamics id(info_);
+  id.Capture(state_);
+  id.Prepare(preset_.torques.inverse_dynamics, 0.0, state_);
+  EXPECT_EQ(id.swing_momentum_rate(), Eigen::Vector3d::Zero());  // no swing
+  state_.contacts[1].active = false;
+  FootReference swing;
+  swing.swing = true;
+  swing.acceleration = Eigen::Vector3d(2.0, -1.0, 3.0);  // m/s^2, the foot at its reference
+  id.SetFootReference(1, swing);
+  id.Prepare(preset_.torques.inverse_dynamics, 0.0, state_);
+  // independently: the right leg's accelerations by an exact solve, the base and the other
+  // leg still, and the momentum rate from M vdot's base rows
+  Vector6d a;
+  a << swing.acceleration, Eigen::Vector3d::Zero();
+  Eigen::VectorXd vdot = Eigen::VectorXd::Zero(info_.nv);
+  vdot.segment<6>(12) = state_.contacts[1].J_WC.middleCols<6>(12).fullPivLu().solve(a);
+  const Eigen::VectorXd h = state_.M * vdot;
+  const Eigen::Vector3d body =
+      h.segment<3>(3) - state_.M.block<3, 3>(3, 0) * state_.M.block<3, 3>(0, 0).inverse() * h.head<3>();
+  const Eigen::Vector3d expected = state_.q_WB.toRotationMatrix() * body;
+  ASSERT_GT(expected.norm(), 0.1);  // not vacuous
+  EXPECT_LT((id.swing_momentum_rate() - expected).norm(), 1e-5 * expected.norm())
+      << id.swing_momentum_rate().transpose() << " vs " << expected.transpose();
+  // a lifted foot that only hangs there (no reference acceleration, at rest): none
+  id.SetFootReference(1, FootReference{true, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                       Eigen::Vector3d::Zero()});
+  id.Prepare(preset_.torques.inverse_dynamics, 0.0, state_);
+  EXPECT_LT(id.swing_momentum_rate().norm(), 1e-12);
 }
 
 // tau is affine in the wrenches: t0 + T F equals a fresh computation for any F, and the

@@ -169,8 +169,16 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
     targets.p_WCom = com_target();
     targets.v_WCom = com_offset_velocity_;
     targets.a_WCom = com_offset_acceleration_;
-    // step 1: desired COM wrench
+    // this tick's inverse dynamics first: a swinging leg's momentum enters step 1
+    const bool inverse_dynamics = preset_.torques.method == TorqueMapping::kInverseDynamics;
+    if (inverse_dynamics) {
+      inverse_dynamics_.Prepare(preset_.torques.inverse_dynamics, preset_.torques.joint_damping,
+                                state);
+    }
+    // step 1: desired COM wrench (with the moment a swinging leg's motion takes from the
+    // robot's momentum, so the base is not turned by the swing's reaction)
     cmd->wrench_desired = DesiredComWrench(info_, preset_.wrench, targets, state);
+    if (inverse_dynamics) cmd->wrench_desired.tail<3>() += inverse_dynamics_.swing_momentum_rate();
     cmd->push_estimate =
         push_observer_.Update(info_, preset_.push_observer_gain.value_or(0.0), state,
                               state.has_measured_ground_force ? state.measured_ground_force
@@ -188,11 +196,8 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
       levers_.col(static_cast<Eigen::Index>(i)) = state.contacts[i].p_WC - state.p_WCom;
     }
     math::FillContactMap(levers_, &G_);
-    const bool inverse_dynamics = preset_.torques.method == TorqueMapping::kInverseDynamics;
     TorqueMap map;
     if (inverse_dynamics) {
-      inverse_dynamics_.Prepare(preset_.torques.inverse_dynamics, preset_.torques.joint_damping,
-                                state);
       map.T = &inverse_dynamics_.T();
       map.t0 = &inverse_dynamics_.t0();
       map.K = &inverse_dynamics_.K();

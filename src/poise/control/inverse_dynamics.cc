@@ -57,6 +57,7 @@ InverseDynamics::InverseDynamics(const RobotInfo& info)
   K_.setZero(6 * m, 6 * m);
   k_.setZero(6 * m);
   lambdaU_.setZero(nU);
+  leg_dofs_.reserve(nv_);
 }
 
 void InverseDynamics::Capture(const RobotState& state) {
@@ -103,6 +104,7 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
     }
   }
   // foot rows: J_i vdot = a_i - Jdot_i v, a_i from the pose hold (or the swing reference)
+  swing_momentum_rate_.setZero();
   int row = nU;
   for (int c = 0; c < m; ++c) {
     const ContactState& cs = state.contacts[c];
@@ -126,6 +128,7 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
       }
       w.A.middleRows<6>(row) = cs.J_WC;
       w.b.segment<6>(row) = a_ - jdot_v_;
+      if (!cs.active) AddSwingMomentumRate(c, state, a_ - jdot_v_);
       // the accelerations' cost reads a loaded foot as held by the ground (J_i vdot =
       // -Jdot_i v), not as the hold asks: a hold correction that the joints cannot make (a
       // foot rolled on a leg without ankle roll) is no reason for any wrench
@@ -233,6 +236,41 @@ void InverseDynamics::Prepare(const InverseDynamicsGains& gains, double joint_da
   XJ_.noalias() = XU_ * JU_;
   K_.noalias() = JU_.transpose() * XJ_;
   k_.noalias() = JU_.transpose() * lambdaU_;
+}
+
+void InverseDynamics::AddSwingMomentumRate(int contact, const RobotState& state,
+                                           const Vector6d& foot_acceleration) {
+  const int m = static_cast<int>(state.contacts.size());
+  const ContactState& cs = state.contacts[contact];
+  // the swing leg's dofs: those that move this foot and no loaded one
+  Eigen::Matrix<double, 6, 6> JJt = Eigen::Matrix<double, 6, 6>::Zero();
+  leg_dofs_.clear();
+  for (int i = 6; i < nv_; ++i) {
+    if (cs.J_WC.col(i).squaredNorm() == 0) continue;
+    bool loaded = false;
+    for (int o = 0; o < m && !loaded; ++o) {
+      loaded = state.contacts[o].active && state.contacts[o].J_WC.col(i).squaredNorm() > 0;
+    }
+    if (loaded) continue;
+    leg_dofs_.push_back(i);
+    JJt.noalias() += cs.J_WC.col(i) * cs.J_WC.col(i).transpose();
+  }
+  if (leg_dofs_.empty()) return;
+  // the leg's accelerations that give the foot its acceleration with the base at rest, in
+  // least squares: vdot_leg = J_leg^T (J_leg J_leg^T + eps)^-1 a (a leg with fewer than six
+  // joints: the nearest it can do)
+  JJt.diagonal().array() += kSwingLegRegularisation * JJt.diagonal().maxCoeff();
+  const Vector6d y = JJt.ldlt().solve(foot_acceleration);
+  // the angular momentum about the COM each dof's acceleration carries: its column of the
+  // Schur complement of M's linear base block, M_w,i - M_wv M_vv^-1 M_v,i (base frame)
+  const Eigen::Matrix3d Mvv_inv = state.M.block<3, 3>(0, 0).inverse();
+  Eigen::Vector3d rate = Eigen::Vector3d::Zero();
+  for (int i : leg_dofs_) {
+    rate += (state.M.block<3, 1>(3, i) -
+             state.M.block<3, 3>(3, 0) * (Mvv_inv * state.M.block<3, 1>(0, i))) *
+            cs.J_WC.col(i).dot(y);
+  }
+  swing_momentum_rate_ += state.q_WB.normalized().toRotationMatrix() * rate;
 }
 
 void InverseDynamics::Torques(const Eigen::VectorXd& wrenches, Eigen::VectorXd* tau) {

@@ -63,6 +63,13 @@ namespace poise::control {
 // and the QP's Hessian stays well conditioned.
 inline constexpr double kInverseDynamicsRegularisation = 1e-5;
 
+// Regularisation of a swing leg's J J^T, relative to its largest diagonal entry, when its
+// accelerations for the swing's momentum are solved: keeps a leg near a singular pose (a
+// straight knee) from asking for large joint accelerations along the direction it cannot
+// move. 1e-6: the solution bends by about 1e-6 / (sigma_min / sigma_max)^2, nothing on a
+// bent leg.
+inline constexpr double kSwingLegRegularisation = 1e-6;
+
 // The inverse dynamics' gains: the hold on each active foot's pose (1/s^2, 1/s), the joint
 // posture reference in the null space of the contacts (1/s^2, 1/s), and the share of each
 // joint's dry friction fed forward (RobotInfo::joint_friction; 0: none).
@@ -134,6 +141,13 @@ class InverseDynamics {
   // The accelerations of the last Torques(), (nv).
   const Eigen::VectorXd& accelerations() const { return vdot_; }
 
+  // The rate of the centroidal angular momentum (W, N m) that the swinging feet's legs take
+  // to follow their references with the base at rest (Prepare()'s; zero without a swing).
+  // The ground's moment about the COM sets the whole robot's angular momentum: a leg swung
+  // forward takes its share from the trunk, which turns the other way unless the moment
+  // the ground is asked for includes it (Dodo's trunk pitched 25 deg in a 0.2 s step).
+  const Eigen::Vector3d& swing_momentum_rate() const { return swing_momentum_rate_; }
+
  private:
   // The equations of k tracked feet (active, or swinging): nU + 6k rows.
   struct Workspace {
@@ -197,6 +211,10 @@ class InverseDynamics {
   Eigen::VectorXd k_, lambdaU_;        // (6m), (nU)
   Eigen::VectorXd t0_;                 // (nv)
   Vector6d a_, jdot_v_;
+  // adds foot `contact`'s leg's share to swing_momentum_rate_ for that foot acceleration
+  void AddSwingMomentumRate(int contact, const RobotState& state, const Vector6d& foot_acceleration);
+  Eigen::Vector3d swing_momentum_rate_ = Eigen::Vector3d::Zero();
+  std::vector<int> leg_dofs_;
 };
 
 }  // namespace poise::control
