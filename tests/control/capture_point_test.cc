@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "control/fictitious_biped.h"
@@ -160,26 +161,35 @@ TEST_F(CapturePointTest, ExternalForceIsCancelledInsideThePolygon) {
   EXPECT_LT(math::DistanceToEdge(Polygon(), cop2, push.normalized()), 1e-9);
 }
 
-// A foot whose load a schedule limits (landing from a step, its load ramping up) takes the
-// centre of pressure with it by its share: with the right foot allowed a quarter of the
-// weight, the clamped centre goes past the left sole towards it, but no farther than the
-// weighted sole positions allow.
-TEST_F(CapturePointTest, ALoadLimitedFootTakesTheCentreOfPressureItsShareOfTheWay) {
+// A foot whose load a schedule limits while it rises (landing from a step, its load ramping
+// up) takes the centre of pressure with it by its share: with the right foot allowed a
+// quarter of the weight, the clamped centre goes past the left sole towards it, but no
+// farther than the weighted sole positions allow. A falling limit (a foot unloading to
+// lift off) leaves the centre of pressure on the other sole at once.
+TEST_F(CapturePointTest, ALoadingFootTakesTheCentreOfPressureItsShareOfTheWay) {
   const double weight = info_.mass * info_.gravity, share = 0.25;
-  state_.contacts[1].max_normal_force = share * weight;
   state_.v_WCom = Eigen::Vector3d(0.0, -3.0, 0.0);  // far towards the right foot
-  Eigen::Vector2d cop;
-  law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop);
   const double y_left = state_.contacts[0].p_WC.y(), y_right = state_.contacts[1].p_WC.y();
   const double b_left = sole_margin_ * info_.contacts[0].sole.half_width;
   const double b_right = sole_margin_ * info_.contacts[1].sole.half_width;
-  // beyond the left sole's inner edge (the stance sole alone)
+  Eigen::Vector2d cop;
+  // landing: from no load to a quarter of the weight
+  state_.contacts[1].max_normal_force = 0;
+  law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop);
+  EXPECT_GE(cop.y(), y_left - b_left - kBoundaryTol);  // the left sole alone
+  state_.contacts[1].max_normal_force = share * weight;
+  law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop);
+  // beyond the left sole's inner edge, within what 75% on the left sole and 25% on the
+  // right one can reach
   EXPECT_LT(cop.y(), y_left - b_left - 1e-3);
-  // within what 75% on the left sole and 25% on the right one can reach
   const double lowest = (1 - share) * (y_left - b_left) + share * (y_right - b_right);
   EXPECT_GE(cop.y(), lowest - kBoundaryTol);
-  // with no share at all, the left sole alone
-  state_.contacts[1].max_normal_force = 0;
+  // unloading: from the whole weight down to the same quarter, the left sole alone
+  law_.Reset();
+  state_.contacts[1].max_normal_force = std::numeric_limits<double>::infinity();
+  law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop);
+  EXPECT_LT(cop.y(), y_left - b_left - 1e-3);  // both soles
+  state_.contacts[1].max_normal_force = share * weight;
   law_.HorizontalForce(info_, params_, sole_margin_, targets_, state_, kNoPush, &cop);
   EXPECT_GE(cop.y(), y_left - b_left - kBoundaryTol);
 }

@@ -113,7 +113,10 @@ Command BalanceController::MakeCommand() const {
   return cmd;
 }
 
-void BalanceController::Reset() { balancing_ = false; }
+void BalanceController::Reset() {
+  balancing_ = false;
+  capture_point_.Reset();
+}
 
 void BalanceController::SetPreset(const Preset& preset) {
   ValidatePreset(preset);

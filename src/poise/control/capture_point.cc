@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "poise/math/support_polygon.h"
 
@@ -11,7 +12,12 @@ CapturePointLaw::CapturePointLaw(const RobotInfo& info)
     : shared_(static_cast<int>(info.contacts.size())) {
   corners_.reserve(4 * info.contacts.size());
   shares_.reserve(info.contacts.size());
+  previous_share_.assign(info.contacts.size(), std::numeric_limits<double>::infinity());
   hull_.reserve(64 * info.contacts.size() + 32);
+}
+
+void CapturePointLaw::Reset() {
+  std::fill(previous_share_.begin(), previous_share_.end(), std::numeric_limits<double>::infinity());
 }
 
 Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info,
@@ -34,7 +40,12 @@ Eigen::Vector2d CapturePointLaw::HorizontalForce(const RobotInfo& info,
     const ContactState& c = state.contacts[i];
     if (!c.active) continue;
     math::AppendSoleCorners(info.contacts[i].sole, c.p_WC, c.R_WC, sole_margin, &corners_);
-    shares_.push_back(c.max_normal_force / weight);
+    // a foot whose limit has fallen since the last tick is unloading (lifting off): the
+    // centre of pressure leaves it at once, so the COM starts over the stance sole before the
+    // lift; a rising or steady limit (a landed foot loading) shares the centre of pressure
+    const double share = c.max_normal_force / weight;
+    shares_.push_back(share < 1 && share < previous_share_[i] ? 0.0 : share);
+    previous_share_[i] = share;
     ground_z += c.p_WC.z();
     ++active;
   }

@@ -7,8 +7,9 @@
 //     p_cmd = xi_d + (1 + k / w) (xi - xi_d),     xi_d = the COM target (at rest)
 // makes xi converge to xi_d at rate k; p_cmd is clamped into the support polygon (the
 // active soles, shrunk by the preset's sole margin; while a contact schedule limits a foot's
-// load below the weight, the centres of pressure that limit allows, math::LoadSharedPolygon:
-// a foot landing from a step takes the centre of pressure with it as its load ramps up),
+// load below the weight and that limit is not falling, the centres of pressure it allows,
+// math::LoadSharedPolygon: a foot landing from a step takes the centre of pressure with it
+// as its load ramps up; a foot being unloaded is left out at once),
 // which is the best the feet can do when it lies outside -- the ankle strategy of
 // docs/push_bounds.md. The horizontal ground force is then f_xy = m w^2 (x - p).
 
@@ -52,6 +53,9 @@ class CapturePointLaw {
   // (when given) receives the moment about the COM this needs from the ground reaction at p,
   //     m_xy = m g e_z x (cmp - p)  (the x, y parts of (p - cmp) x (f_xy, m g));
   // zero otherwise.
+  // Forgets the load limits seen so far (a new run).
+  void Reset();
+
   Eigen::Vector2d HorizontalForce(const RobotInfo& info, const CapturePointParams& params,
                                   double sole_margin, const BalanceTargets& targets, const RobotState& state,
                                   const Eigen::Vector2d& external, Eigen::Vector2d* cop,
@@ -62,6 +66,7 @@ class CapturePointLaw {
   static constexpr double kMinComHeight = 0.05;
   std::vector<Eigen::Vector2d> corners_;
   std::vector<double> shares_;  // each active sole's load limit / weight
+  std::vector<double> previous_share_;  // each contact's share at the last call (inf: none)
   std::vector<Eigen::Vector2d> hull_;
   math::LoadSharedPolygon shared_;
 };
