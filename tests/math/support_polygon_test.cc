@@ -28,6 +28,14 @@ void AppendBox(double x, double y, double a, double b, std::vector<Eigen::Vector
   AppendSoleCorners(sole, Eigen::Vector3d(x, y, 0), Eigen::Matrix3d::Identity(), 1.0, corners);
 }
 
+// Two square soles in a row, at x = 0 and x = 1, of half sizes a and b.
+std::vector<Eigen::Vector2d> SolesInARow(double a, double b) {
+  std::vector<Eigen::Vector2d> corners;
+  AppendBox(0, 0, a, a, &corners);
+  AppendBox(1, 0, b, b, &corners);
+  return corners;
+}
+
 double Area(const std::vector<Eigen::Vector2d>& p) {
   double a = 0;
   for (size_t i = 0; i < p.size(); ++i) {
@@ -47,9 +55,8 @@ double Extreme(const std::vector<Eigen::Vector2d>& p, const Eigen::Vector2d& dir
 TEST(LoadSharedPolygon, ALimitedFootTakesTheCentreOfPressureItsShareOfTheWay) {
   // soles of half size 0.1 at x = 0 and x = 1; the second may carry 30%: the centre of
   // pressure reaches 0.7 x 0 + 0.3 x 1 (+ the half size) towards it, no farther
-  std::vector<Eigen::Vector2d> corners, hull;
-  AppendBox(0, 0, 0.1, 0.1, &corners);
-  AppendBox(1, 0, 0.1, 0.1, &corners);
+  const std::vector<Eigen::Vector2d> corners = SolesInARow(0.1, 0.1);
+  std::vector<Eigen::Vector2d> hull;
   LoadSharedPolygon shared(2);
   shared.Compute(corners, {kInf, 0.3}, &hull);
   EXPECT_NEAR(Extreme(hull, Eigen::Vector2d::UnitX()), 0.4, kTol);
@@ -65,9 +72,8 @@ TEST(LoadSharedPolygon, ALimitedFootTakesTheCentreOfPressureItsShareOfTheWay) {
 }
 
 TEST(LoadSharedPolygon, HalfAndHalfIsTheMidwaySoleAndTooLittleIsNothing) {
-  std::vector<Eigen::Vector2d> corners, hull;
-  AppendBox(0, 0, 0.1, 0.1, &corners);
-  AppendBox(1, 0, 0.1, 0.1, &corners);
+  const std::vector<Eigen::Vector2d> corners = SolesInARow(0.1, 0.1);
+  std::vector<Eigen::Vector2d> hull;
   LoadSharedPolygon shared(2);
   // both limited to half the weight: each carries exactly half
   shared.Compute(corners, {0.5, 0.5}, &hull);
@@ -82,9 +88,8 @@ TEST(LoadSharedPolygon, HalfAndHalfIsTheMidwaySoleAndTooLittleIsNothing) {
 TEST(LoadSharedPolygon, SolesOfDifferentSizesMixTheirSizes) {
   // half sizes 0.1 and 0.2, the larger limited to half: at that limit the set is the square
   // of half size 0.15 centred at x = 0.5, joined to the first sole by the hull
-  std::vector<Eigen::Vector2d> corners, hull;
-  AppendBox(0, 0, 0.1, 0.1, &corners);
-  AppendBox(1, 0, 0.2, 0.2, &corners);
+  const std::vector<Eigen::Vector2d> corners = SolesInARow(0.1, 0.2);
+  std::vector<Eigen::Vector2d> hull;
   LoadSharedPolygon shared(2);
   shared.Compute(corners, {kInf, 0.5}, &hull);
   EXPECT_NEAR(Extreme(hull, Eigen::Vector2d::UnitX()), 0.65, kTol);
