@@ -40,7 +40,8 @@ Eigen::Vector2d NearestPointInPolygon(const std::vector<Eigen::Vector2d>& polygo
 // That set is convex; the soles without a limit (u_i >= 1) act as the hull of theirs, and
 // its corners are those of the Minkowski sums sum_i s_i P_i at the vertices s of the shares'
 // polytope (at most one share strictly between its bounds). Exact up to kMaxLimitedSoles
-// limited soles; beyond that the limited ones are left out, the set the others make alone.
+// limited soles; beyond that the limited ones are left out, the set the unlimited ones make
+// alone (none if there are none).
 // Holds its scratch buffers: after construction for at most max_soles soles it allocates
 // nothing.
 class LoadSharedPolygon {
