@@ -83,6 +83,11 @@ TEST(LoadSharedPolygon, HalfAndHalfIsTheMidwaySoleAndTooLittleIsNothing) {
   // limits that cannot carry the weight together: no centre of pressure
   shared.Compute(corners, {0.2, 0.3}, &hull);
   EXPECT_TRUE(hull.empty());
+  // nor with no sole allowed any load, after a call that had an unlimited sole
+  shared.Compute(corners, {kInf, 0.5}, &hull);
+  ASSERT_FALSE(hull.empty());
+  shared.Compute(corners, {0.0, 0.0}, &hull);
+  EXPECT_TRUE(hull.empty());
 }
 
 TEST(LoadSharedPolygon, SolesOfDifferentSizesMixTheirSizes) {

@@ -134,13 +134,13 @@ void LoadSharedPolygon::Compute(const std::vector<Eigen::Vector2d>& corners,
     }
   }
   const bool any_unlimited = !points_.empty();
+  if (!any_unlimited && (limited == 0 || limited > kMaxLimitedSoles)) return;  // no set
   if (any_unlimited) ConvexHullInto(&points_, &polygons_[0]);
-  if (limited == 0 || (limited > kMaxLimitedSoles && any_unlimited)) {
+  if (limited == 0 || limited > kMaxLimitedSoles) {
     // (beyond kMaxLimitedSoles: the unlimited soles alone, a subset of the set)
     hull->assign(polygons_[0].begin(), polygons_[0].end());
     return;
   }
-  if (limited > kMaxLimitedSoles) return;
   bounds_.clear();
   size_t n = 0;
   if (any_unlimited) {
