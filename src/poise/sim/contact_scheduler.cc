@@ -345,12 +345,15 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
   }
   // (at rest: only as high as lets both legs reach their feet from where the COM is, each
   // hip taken where it stood relative to the COM)
-  double rest_drop = 0;
-  for (int i = 0; i < 2; ++i) {
-    const double span = (contacts[i].p_WC.head<2>() - state->p_WCom.head<2>() - hip_offset_[i]).norm();
-    rest_drop = std::max(rest_drop, RestDrop(hip_height_, leg_length_, span, drop_));
+  double drop = drop_;
+  if (steps_since_rest_ == 0) {
+    drop = 0;
+    for (int i = 0; i < 2; ++i) {
+      const double span = (contacts[i].p_WC.head<2>() - state->p_WCom.head<2>() - hip_offset_[i]).norm();
+      drop = std::max(drop, RestDrop(hip_height_, leg_length_, span, drop_));
+    }
   }
-  const double want = steps_since_rest_ > 0 ? -drop_ : -rest_drop;
+  const double want = -drop;
   // down with at most kCrouchAccelShare g, up again slowly (kRiseShare): a quick rise jolts
   // the base, and a tilt it leaves in double support is not corrected
   const double accel = kCrouchAccelShare * gravity_;
