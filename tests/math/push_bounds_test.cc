@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -259,6 +260,80 @@ TEST(StepStrategyForceBound, SeparatesCaughtFromFallingInTheIntegratedPendulum) 
       return std::make_pair(xi, Integrate(y, w, 0.0, kCoast, kRk4Step));
     };
     EXPECT_NEAR(end_state(f_max).first, 0.0, kXiAtBoundTol) << c.T << " " << c.t_td;
+    const auto [xi_below, caught] = end_state(0.99 * f_max);
+    EXPECT_LT(xi_below, 0.0) << c.T << " " << c.t_td;
+    EXPECT_LT(caught.x, 0.0);
+    const auto [xi_above, fallen] = end_state(1.01 * f_max);
+    EXPECT_GT(xi_above, 0.0) << c.T << " " << c.t_td;
+    EXPECT_GT(fallen.x, 0.0);
+    EXPECT_GT(fallen.v, 0.0);
+  }
+}
+
+// --- one step off the edge: the stance sole alone holds the centre of pressure in the swing -
+
+// The hand case with the step's gain L = 0.1 m and t_td = 0.3 s as above, but the stance
+// sole's edge 0.03 m short of the double-support edge from the lift-off at t_lo = 0.1 s:
+// e^(-w t_lo) = 0.642143, d_1 = 0.05 + 0.1 * 0.264786 - 0.03 (0.642143 - 0.264786)
+// = 0.0651579 m, F_max = 39.24 * 0.0651579 / 0.735214 = 3.47762 N.
+constexpr double kHandLoss = 0.03;     // m
+constexpr double kHandLiftOff = 0.1;   // s
+constexpr double kHandOffEdgeForce = 3.47762;
+
+TEST(StepStrategyLever, MatchesTheHandComputedCaseAndTheBoundWithoutLoss) {
+  const StanceGeometry s = HandStance();
+  const OneStep off{kHandReach, kHandLoss, kHandLiftOff, kHandTouchdown};
+  EXPECT_NEAR(StepStrategyForceBound(s, kHandD, off, kHandT), kHandOffEdgeForce, kHandTol);
+  // no loss: the lift-off time does not matter, and it is the bound of the reach alone
+  for (double t_lo : {0.0, 0.1, 0.3}) {
+    const OneStep side_by_side{kHandReach, 0.0, t_lo, kHandTouchdown};
+    EXPECT_NEAR(StepStrategyForceBound(s, kHandD, side_by_side, kHandT), kHandStepForce, kHandTol);
+  }
+  // lifting off at the touchdown (no swing) loses nothing; lifting off earlier loses more
+  const OneStep no_swing{kHandReach, kHandLoss, kHandTouchdown, kHandTouchdown};
+  EXPECT_NEAR(StepStrategyForceBound(s, kHandD, no_swing, kHandT), kHandStepForce, kHandTol);
+  const OneStep earlier{kHandReach, kHandLoss, 0.0, kHandTouchdown};
+  EXPECT_LT(StepStrategyForceBound(s, kHandD, earlier, kHandT), kHandOffEdgeForce);
+}
+
+// The pendulum with its centre of pressure at the double-support edge until the lift-off,
+// `loss` behind it until the touchdown, `gain` beyond it after, the push on for T (ending
+// before, during or after the swing): caught at 1% below the bound, fallen at 1% above.
+TEST(StepStrategyLever, SeparatesCaughtFromFallingInTheIntegratedPendulum) {
+  const StanceGeometry s = HandStance();
+  const double w = PendulumFrequency(s);
+  struct Case {
+    double T, t_lo, t_td, gain, loss;
+  };
+  for (const Case c : {Case{0.05, 0.1, 0.3, 0.1, 0.03}, Case{0.15, 0.1, 0.3, 0.1, 0.04},
+                       Case{0.5, 0.05, 0.25, 0.08, 0.02}, Case{0.1, 0.0, 0.2, 0.15, 0.05}}) {
+    const OneStep step{c.gain, c.loss, c.t_lo, c.t_td};
+    const double f_max = StepStrategyForceBound(s, kHandD, step, c.T);
+    // the COM measured from the centre of pressure, which moves at the lift-off and the
+    // touchdown; the push's end is one more event
+    auto end_state = [&](double force) {
+      const double a = force / s.mass;
+      PendulumState y{-kHandD, 0.0};
+      std::array<double, 3> events = {c.t_lo, c.t_td, c.T};
+      std::sort(events.begin(), events.end());
+      double t = 0;
+      bool lifted = false, landed = false;
+      for (const double e : events) {
+        // the push is on until T, itself an event, so no stretch straddles it
+        y = Integrate(y, w, t < c.T ? a : 0.0, e - t, kRk4Step);
+        t = e;
+        if (!lifted && t >= c.t_lo) {
+          lifted = true;
+          y.x += c.loss;  // the centre of pressure back to the stance sole's edge
+        }
+        if (!landed && t >= c.t_td) {
+          landed = true;
+          y.x -= c.loss + c.gain;  // on to the new polygon's edge
+        }
+      }
+      const double xi = y.x + y.v / w;
+      return std::make_pair(xi, Integrate(y, w, 0.0, kCoast, kRk4Step));
+    };
     const auto [xi_below, caught] = end_state(0.99 * f_max);
     EXPECT_LT(xi_below, 0.0) << c.T << " " << c.t_td;
     EXPECT_LT(caught.x, 0.0);

@@ -248,6 +248,39 @@ TEST(StepEdgeGain, TheReachLeftBesideTheStandingSeparation) {
   EXPECT_NEAR(StepEdgeGain(left, right, 0.05, {1, 0}), 0.0, 1e-12);
 }
 
+// The same soles: which foot's step gains how much, and what the staying sole alone lacks.
+TEST(SwingEdgeGain, EachFootsStepAndTheLeverItsStanceLoses) {
+  SoleRect left, right;
+  left.centre = {0.0, 0.055};
+  right.centre = {0.0, -0.055};
+  for (SoleRect* s : {&left, &right}) {
+    s->half_length = 0.075;
+    s->half_width = 0.0375;
+  }
+  // forward either foot gains as much, and either sole reaches the front edge alone
+  const double ahead = std::sqrt(0.25 * 0.25 - 0.11 * 0.11);
+  EXPECT_NEAR(SwingEdgeGain(right, left, 0.25, {1, 0}), ahead, 1e-12);
+  EXPECT_NEAR(SwingEdgeGain(left, right, 0.25, {1, 0}), ahead, 1e-12);
+  EXPECT_NEAR(StanceEdgeLoss(right, left, {1, 0}), 0.0, 1e-12);
+  EXPECT_NEAR(StanceEdgeLoss(left, right, {1, 0}), 0.0, 1e-12);
+  // to the left: the left foot steps out (the right one may not cross), and the right sole
+  // alone lacks the 0.11 m the left one stood out; the left sole alone lacks nothing
+  EXPECT_NEAR(SwingEdgeGain(right, left, 0.25, {0, 1}), 0.25 - 0.11, 1e-12);
+  EXPECT_NEAR(SwingEdgeGain(left, right, 0.25, {0, 1}), 0.0, 1e-12);
+  EXPECT_NEAR(StanceEdgeLoss(right, left, {0, 1}), 0.11, 1e-12);
+  EXPECT_NEAR(StanceEdgeLoss(left, right, {0, 1}), 0.0, 1e-12);
+  // back and to the left (135 deg): the left foot steps along it at the whole reach, less
+  // the 0.11 m sin 45 it stood ahead along it; the right one back beside the left
+  const Eigen::Vector2d u = Eigen::Vector2d(-1, 1).normalized();
+  const double k = std::sqrt(0.5);
+  EXPECT_NEAR(SwingEdgeGain(right, left, 0.25, u), 0.25 - 0.11 * k, 1e-12);
+  EXPECT_NEAR(SwingEdgeGain(left, right, 0.25, u), (ahead - 0.11) * k, 1e-12);
+  EXPECT_NEAR(StanceEdgeLoss(right, left, u), 0.11 * k, 1e-12);
+  EXPECT_NEAR(StanceEdgeLoss(left, right, u), 0.0, 1e-12);
+  // StepEdgeGain is the larger of the two feet's
+  EXPECT_NEAR(StepEdgeGain(left, right, 0.25, u), 0.25 - 0.11 * k, 1e-12);
+}
+
 TEST(Polygon, DistanceOutsideASquare) {
   const std::vector<Eigen::Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // ccw
   EXPECT_NEAR(DistanceOutside(square, {0.5, 0.5}), -0.5, 1e-12);

@@ -1,5 +1,6 @@
 #include "poise/math/push_bounds.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace poise::math {
@@ -36,6 +37,17 @@ double StepStrategyForceBound(const StanceGeometry& s, double d, double reach, d
 
 double StepStrategyImpulseBound(const StanceGeometry& s, double d, double reach, double t_td) {
   return AnkleStrategyImpulseBound(s, StepLever(s, d, reach, t_td));
+}
+
+double StepStrategyLever(const StanceGeometry& s, double d, const OneStep& step) {
+  const double w = PendulumFrequency(s);
+  const double at_lift_off = std::exp(-w * std::max(step.lift_off, 0.0));
+  const double at_touchdown = std::exp(-w * std::max(step.touchdown, step.lift_off));
+  return d + step.gain * at_touchdown - step.stance_loss * (at_lift_off - at_touchdown);
+}
+
+double StepStrategyForceBound(const StanceGeometry& s, double d, const OneStep& step, double T) {
+  return AnkleStrategyForceBound(s, StepStrategyLever(s, d, step), T);
 }
 
 double FrictionForceBound(const StanceGeometry& s, double mu) { return mu * s.mass * s.gravity; }

@@ -42,6 +42,31 @@ double StepStrategyForceBound(const StanceGeometry& s, double d, double reach, d
 // Its short-push limit: the largest impulse, m w (d + reach e^(-w t_td)) (N s).
 double StepStrategyImpulseBound(const StanceGeometry& s, double d, double reach, double t_td);
 
+// One step as the one-step bound sees it, along the push: lengths in m, times in s after
+// the push's onset.
+struct OneStep {
+  // How far the new polygon's edge lies beyond the double-support polygon's (the step's
+  // gain, L).
+  double gain = 0;
+  // How far the double-support polygon's edge lies beyond the stance sole's alone (0 when
+  // the stance sole makes that edge, as forward and backward with the feet side by side):
+  // the lever lost while the swing foot is off the ground.
+  double stance_loss = 0;
+  double lift_off = 0;   // t_lo
+  double touchdown = 0;  // t_td >= t_lo
+};
+
+// The lever of the ankle bound that a step gives, with the centre of pressure at the
+// double-support edge (d) until the lift-off, at the stance sole's edge (d - stance_loss)
+// until the touchdown and at the new polygon's edge (d + gain) after it:
+//     d_1 = d + gain e^(-w t_td) - stance_loss (e^(-w t_lo) - e^(-w t_td))
+// (the centre of pressure's positions weighted by w e^(-w t) over the times they hold; the
+// push is caught while that weighted lever covers its own, a (1 - e^(-w T))).
+double StepStrategyLever(const StanceGeometry& s, double d, const OneStep& step);
+
+// The one-step bound with that lever: m w^2 d_1 / (1 - exp(-w T)) (N).
+double StepStrategyForceBound(const StanceGeometry& s, double d, const OneStep& step, double T);
+
 // Friction caps the ground's horizontal reaction at mu m g (N). In the pendulum model that
 // reaction is m g (x - p) / z, so friction limits the COM-to-CoP lever to mu z; a sustained
 // push is then bounded by min(m g d / z, mu m g).

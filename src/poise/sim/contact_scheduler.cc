@@ -239,8 +239,18 @@ int ContactScheduler::FootToStep(const control::RobotState& state, const Eigen::
   const Eigen::Vector3d y = state.contacts[0].R_WC.col(1) + state.contacts[1].R_WC.col(1);
   Eigen::Vector2d lateral(y.x(), y.y());
   lateral = lateral.norm() > 1e-9 ? Eigen::Vector2d(lateral.normalized()) : Eigen::Vector2d::UnitY();
-  const int foot = ChooseSwingFoot(state.contacts[0].p_WC.head<2>(),
-                                   state.contacts[1].p_WC.head<2>(), lateral, half_width, xi);
+  int foot = ChooseSwingFoot(state.contacts[0].p_WC.head<2>(),
+                             state.contacts[1].p_WC.head<2>(), lateral, half_width, xi);
+  // a diagonal push: the foot whose step moves the polygon's edge much farther towards xi
+  const Eigen::Vector2d ahead =
+      xi - 0.5 * (state.contacts[0].p_WC.head<2>() + state.contacts[1].p_WC.head<2>());
+  if (ahead.norm() > 1e-9) {
+    const Eigen::Vector2d u = ahead.normalized();
+    const SoleRect sole[2] = {SoleOf(state, 0), SoleOf(state, 1)};
+    const double chosen = SwingEdgeGain(sole[1 - foot], sole[foot], reach_, u);
+    const double other = SwingEdgeGain(sole[foot], sole[1 - foot], reach_, u);
+    if (other > kSwingFootGainRatio * chosen) foot = 1 - foot;
+  }
   if (outside > kStepTriggerMargin) return foot;
   // still inside: only a step that can catch the capture point (the ankle strategy may still)
   return StepCanCatch(state, foot, xi, w, push_offset) ? foot : -1;

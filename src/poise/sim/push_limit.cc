@@ -176,24 +176,40 @@ void StepBound(const mujoco::Robot& robot, const control::SteppingParams& params
   for (int i = 0; i < 2; ++i) {
     feet[i] = SoleRectOf(stance.statics->state.contacts[i], stance.statics->info.contacts[i].sole);
   }
-  const Eigen::Vector2d u = trial.direction.head<2>().normalized();
-  r->step_edge_gain = StepEdgeGain(feet[0], feet[1], r->step_reach, u);
+  // what a step of either foot gives, the other holding the centre of pressure in the swing
+  const Eigen::Vector2d h = trial.direction.head<2>();
+  const Eigen::Vector2d u = h.normalized();
+  math::OneStep step[2];
+  for (int k = 0; k < 2; ++k) {
+    step[k].gain = SwingEdgeGain(feet[k], feet[1 - k], r->step_reach, u);
+    step[k].stance_loss = StanceEdgeLoss(feet[k], feet[1 - k], u);
+  }
+  r->step_edge_gain = std::max(step[0].gain, step[1].gain);
   // the first step after the push's onset, and how many followed
   for (const StepRecord& s : o.steps) {
     if (s.trigger < o.push_start) continue;
     if (r->steps++ == 0 && s.touchdown >= 0) {
+      r->lift_off = s.lift_off - o.push_start;
       r->touchdown = s.touchdown - o.push_start;
       r->step_length = (s.landed - s.start).norm();
     }
   }
   if (r->touchdown < 0) return;
-  // the ankle bound's lever, friction- and actuation-capped as there, grown by the step
-  const Eigen::Vector2d h = trial.direction.head<2>();
+  // the ankle bound's lever, friction- and actuation-capped as there, grown by the better of
+  // the two steps at the controller's own timing; no step at all gives the ankle bound
   const double lever = std::min(stance.EdgeDistance(h), stance.mu * stance.geometry.com_height) *
                        stance.ActuationShare(h);
-  r->step_bound = math::StepStrategyForceBound(stance.geometry, lever, r->step_edge_gain,
-                                               r->touchdown, trial.duration) /
-                  h.norm();
+  double d1[2];
+  for (int k = 0; k < 2; ++k) {
+    step[k].lift_off = r->lift_off;
+    step[k].touchdown = r->touchdown;
+    d1[k] = math::StepStrategyLever(stance.geometry, lever, step[k]);
+  }
+  const int k = d1[1] > d1[0] ? 1 : 0;
+  r->step_edge_gain = step[k].gain;
+  r->stance_edge_loss = step[k].stance_loss;
+  const double best = std::max(lever, d1[k]);
+  r->step_bound = math::AnkleStrategyForceBound(stance.geometry, best, trial.duration) / h.norm();
   r->step_share = r->step_bound > 0 ? r->capacity / r->step_bound : 0.0;
 }
 
@@ -286,7 +302,9 @@ std::string ToJson(const PushLimitResult& r) {
   if (r.stepping) {
     j["stepping"] = {
         {"bound", r.step_bound > 0 ? nlohmann::ordered_json(r.step_bound) : nlohmann::ordered_json()},
-        {"bound_kind", "one step (N-step capturability, N = 1): ankle lever d + l e^(-w t_td)"},
+        {"bound_kind",
+         "one step (N-step capturability, N = 1): ankle lever d + l e^(-w t_td) - "
+         "s (e^(-w t_lo) - e^(-w t_td))"},
         {"capacity_over_bound",
          r.step_bound > 0 ? nlohmann::ordered_json(r.step_share) : nlohmann::ordered_json()},
         {"steps", r.steps},
@@ -294,7 +312,10 @@ std::string ToJson(const PushLimitResult& r) {
          r.touchdown >= 0 ? nlohmann::ordered_json(r.touchdown) : nlohmann::ordered_json()},
         {"first_step_length_m", r.step_length},
         {"step_reach_m", r.step_reach},
-        {"edge_gain_m", r.step_edge_gain}};
+        {"lift_off_after_onset_s",
+         r.touchdown >= 0 ? nlohmann::ordered_json(r.lift_off) : nlohmann::ordered_json()},
+        {"edge_gain_m", r.step_edge_gain},
+        {"stance_edge_loss_m", r.stance_edge_loss}};
   }
   j["limited_by"] = r.limited_by;
   j["simulations"] = r.simulations;
@@ -337,9 +358,14 @@ std::string ToText(const PushLimitResult& r) {
   if (r.stepping && r.step_bound > 0) {
     out += fmt::format(
         "; {:.0f}% of the one-step bound {:.2f} {} ({} step{}, the first touching down {:.3f} s "
-        "after the onset, {:.3f} m long; the step moves the polygon's edge {:.3f} m)",
+        "after the onset, {:.3f} m long; the step moves the polygon's edge {:.3f} m",
         100 * r.step_share, r.step_bound, unit, r.steps, r.steps == 1 ? "" : "s", r.touchdown,
         r.step_length, r.step_edge_gain);
+    if (r.stance_edge_loss >= 5e-4) {
+      out += fmt::format(", the stance sole's edge {:.3f} m short of it from the lift-off at {:.3f} s",
+                         r.stance_edge_loss, r.lift_off);
+    }
+    out += ")";
   } else if (r.stepping) {
     out += "; no step in the largest push recovered";
   }

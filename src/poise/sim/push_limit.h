@@ -117,14 +117,18 @@ struct PushLimitResult {
   // (its faults, its stance), and the capacity means nothing
   bool stands = true;
   // A stepping preset's force push with a duration: the one-step bound
-  // (math::StepStrategyForceBound) with the step's edge gain l (StepEdgeGain at the reach
-  // the preset plans within, PlannedStepReach: measured from the legs, at the height the
-  // robot steps at) and the touchdown time t_td the controller itself took, after the push's
-  // onset, in the largest push it recovered from. step_bound 0: no step was taken there.
+  // (math::StepStrategyLever) of the better of the two feet's steps, each with its edge gain
+  // l (SwingEdgeGain at the reach the preset plans within, PlannedStepReach: measured from
+  // the legs, at the height the robot steps at) and the lever s the other sole alone lacks
+  // (StanceEdgeLoss), at the lift-off and touchdown times t_lo and t_td the controller itself
+  // took, after the push's onset, in the largest push it recovered from; never below the
+  // ankle bound. step_bound 0: no step was taken there.
   bool stepping = false;
   double step_reach = 0;      // m, between the sole centres
-  double step_edge_gain = 0;  // m, l
-  double touchdown = -1;      // s after the push's onset, t_td (-1: no step)
+  double step_edge_gain = 0;    // m, l (math::OneStep::gain) of the step the bound takes
+  double stance_edge_loss = 0;  // m, s (math::OneStep::stance_loss) of that step
+  double lift_off = -1;         // s after the push's onset, t_lo (-1: no step)
+  double touchdown = -1;        // s after the push's onset, t_td (-1: no step)
   int steps = 0;              // taken in that push
   double step_length = 0;     // m, the first step's
   double step_bound = 0;      // N

@@ -128,33 +128,37 @@ double Extent(const SoleRect& sole, const Eigen::Vector2d& u) {
 
 }  // namespace
 
+double SwingEdgeGain(const SoleRect& stance, const SoleRect& swing, double reach,
+                     const Eigen::Vector2d& u) {
+  const double before = std::max(stance.centre.dot(u) + Extent(stance, u),
+                                 swing.centre.dot(u) + Extent(swing, u));
+  // the stance sole's side axis, towards the swing foot; their distance along it
+  Eigen::Vector2d out(-stance.axis.y(), stance.axis.x());
+  if ((swing.centre - stance.centre).dot(out) < 0) out = -out;
+  const double separation = std::min(std::max(0.0, (swing.centre - stance.centre).dot(out)), reach);
+  // the farthest the swing sole's centre goes along u: the whole reach along u, or, where
+  // that is not out far enough, on the separation's line at the reach
+  Eigen::Vector2d r = reach * u;
+  if (r.dot(out) < separation) {
+    Eigen::Vector2d along = u - u.dot(out) * out;
+    along = along.norm() > 1e-12 ? Eigen::Vector2d(along.normalized()) : Eigen::Vector2d::Zero();
+    r = separation * out + std::sqrt(reach * reach - separation * separation) * along;
+  }
+  SoleRect landed = swing;
+  landed.centre = stance.centre + r;
+  const double after = std::max(stance.centre.dot(u) + Extent(stance, u),
+                                landed.centre.dot(u) + Extent(landed, u));
+  return std::max(0.0, after - before);
+}
+
+double StanceEdgeLoss(const SoleRect& stance, const SoleRect& swing, const Eigen::Vector2d& u) {
+  return std::max(0.0, swing.centre.dot(u) + Extent(swing, u) -
+                           (stance.centre.dot(u) + Extent(stance, u)));
+}
+
 double StepEdgeGain(const SoleRect& foot0, const SoleRect& foot1, double reach,
                     const Eigen::Vector2d& u) {
-  const double before = std::max(foot0.centre.dot(u) + Extent(foot0, u),
-                                 foot1.centre.dot(u) + Extent(foot1, u));
-  double gain = 0;
-  for (int k = 0; k < 2; ++k) {
-    const SoleRect& stance = k == 0 ? foot0 : foot1;
-    const SoleRect& swing = k == 0 ? foot1 : foot0;
-    // the stance sole's side axis, towards the swing foot; their distance along it
-    Eigen::Vector2d out(-stance.axis.y(), stance.axis.x());
-    if ((swing.centre - stance.centre).dot(out) < 0) out = -out;
-    const double separation = std::min(std::max(0.0, (swing.centre - stance.centre).dot(out)), reach);
-    // the farthest the swing sole's centre goes along u: the whole reach along u, or, where
-    // that is not out far enough, on the separation's line at the reach
-    Eigen::Vector2d r = reach * u;
-    if (r.dot(out) < separation) {
-      Eigen::Vector2d along = u - u.dot(out) * out;
-      along = along.norm() > 1e-12 ? Eigen::Vector2d(along.normalized()) : Eigen::Vector2d::Zero();
-      r = separation * out + std::sqrt(reach * reach - separation * separation) * along;
-    }
-    SoleRect landed = swing;
-    landed.centre = stance.centre + r;
-    const double after = std::max(stance.centre.dot(u) + Extent(stance, u),
-                                  landed.centre.dot(u) + Extent(landed, u));
-    gain = std::max(gain, after - before);
-  }
-  return gain;
+  return std::max(SwingEdgeGain(foot0, foot1, reach, u), SwingEdgeGain(foot1, foot0, reach, u));
 }
 
 double DistanceOutside(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {

@@ -65,6 +65,13 @@ inline constexpr double kStepTriggerShare = 0.15;
 // Beyond the polygon by more than this (m), a step starts even if it cannot catch the capture
 // point (the ankle strategy surely cannot): a margin above sensor noise.
 inline constexpr double kStepTriggerMargin = 0.002;
+// ChooseSwingFoot's foot gives way to the other one when the other's step moves the
+// polygon's edge towards the capture point (SwingEdgeGain) more than this many times as far:
+// a diagonal push, where the foot on the capture point's side steps out along it, not the
+// trailing one straight back or ahead. Forward and backward the two differ by the feet's
+// separation only (22.5 deg off the axis on Dodo: 1.2 times), and there the trailing foot
+// keeps the pendulum's centre of pressure on the push's side during the swing.
+inline constexpr double kSwingFootGainRatio = 1.3;
 // The share of the swing during which the target follows the capture point.
 inline constexpr double kReplanShare = 0.7;
 // How far below the stance sole (m) the swing aims at touchdown: it lands pressing, not
@@ -232,6 +239,16 @@ double PlannedLegLength(const control::LegGeometry& leg, double reach, double dr
 // out to its side: risen to the standing height there, that leg goes straight (a singular
 // knee, the joint torques chatter and the base rolls over it).
 double RestDrop(double hip_height, double length, double span, double max_drop);
+
+// How far a step of the swing foot, the stance foot staying, can move the support polygon's
+// edge out along the unit horizontal direction u (m): StepEdgeGain's for one of its feet.
+double SwingEdgeGain(const SoleRect& stance, const SoleRect& swing, double reach,
+                     const Eigen::Vector2d& u);
+
+// How far the two soles' polygon reaches beyond the stance sole's alone along the unit
+// horizontal direction u (m, >= 0): the lever the centre of pressure loses while the swing
+// foot is off the ground (math::OneStep::stance_loss).
+double StanceEdgeLoss(const SoleRect& stance, const SoleRect& swing, const Eigen::Vector2d& u);
 
 // How far one step can move the support polygon's edge out along the unit horizontal
 // direction u (m), for feet standing on these soles: either foot stays, the other lands with
