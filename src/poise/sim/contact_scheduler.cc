@@ -353,13 +353,16 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
   } else {
     for (int k = 0; k < 2; ++k) relax_[k] = SmoothFollower{com_shift_(k), 0, 0};
   }
-  // (at rest: only as high as lets both legs reach their feet from where the COM is, each
-  // hip taken where it stood relative to the COM)
+  // (at rest: only as high as lets both legs reach their feet from where the COM comes to
+  // rest, its target, each hip taken where it stood relative to the COM; not from where the
+  // COM is: a push the ankles take moves it for a while, and the legs' stretch then would
+  // lower the COM while the capture point sits at the polygon's edge)
   double drop = drop_;
   if (steps_since_rest_ == 0) {
     drop = 0;
+    const Eigen::Vector2d rest = controller->targets().p_WCom.head<2>() + com_shift_;
     for (int i = 0; i < 2; ++i) {
-      const double span = (contacts[i].p_WC.head<2>() - state->p_WCom.head<2>() - hip_offset_[i]).norm();
+      const double span = (contacts[i].p_WC.head<2>() - rest - hip_offset_[i]).norm();
       drop = std::max(drop, RestDrop(hip_height_, leg_length_, span, drop_));
     }
   }
