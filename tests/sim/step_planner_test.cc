@@ -310,6 +310,29 @@ TEST(QpStep, AStepStopsAPushTheAnkleStrategyCannot) {
   EXPECT_LT(step.max_foot_slip, 0.01);
 }
 
+// A push the ankles take (back and to the left, 0.02 s at 100 N: qp's capacity there is
+// 105 N) moves the COM for half a second with no step; the COM target's height stays the
+// standing one (the rest height's leg spans are taken from where the COM comes to rest, not
+// from where the push has moved it: from there the far leg stretched, the target came down
+// 3.6 mm at 100 N and 7 mm at 104 N while the capture point sat at the polygon's edge, and
+// it fell at 104 N, which qp survives).
+TEST(QpStep, APushTheAnklesTakeLeavesTheComTargetsHeight) {
+  RunOptions options;
+  options.duration = 4.0;
+  options.pushes = {ParsePush("force,dir=112.5deg,mag=100,start=2,dur=0.02")};
+  const mujoco::Robot& robot = testing::Dodo();
+  Runner runner(robot, FindPreset(robot, "qp-step"), options);
+  double lowest = 0;
+  const RunSummary s = runner.Run([&](const Runner& r) {
+    if (!r.controller().balancing()) return;
+    lowest = std::min(lowest, r.controller().com_target().z() - r.controller().targets().p_WCom.z());
+  });
+  EXPECT_FALSE(s.fell);
+  EXPECT_TRUE(s.recovered);
+  EXPECT_TRUE(s.steps.empty());
+  EXPECT_GT(lowest, -1e-9);
+}
+
 // Once the steps have landed the COM target moves on from where the COM could come to rest
 // to over the feet's midpoint: its horizontal offset's speed and acceleration, fed forward,
 // stay within kComRelaxSpeedShare sqrt(g h) and kComRelaxAccelShare g (a tick's rounding
