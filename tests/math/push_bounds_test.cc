@@ -232,6 +232,22 @@ TEST(StepStrategyForceBound, IsTheAnkleBoundWithoutReachOrForALateStep) {
   }
 }
 
+// end_state(force): the capture point measured from the last polygon's edge once the push
+// and the step are over, and the pendulum a coast later. At f_max the capture point ends on
+// the edge (to the integration's error); 1% below it the pendulum is caught, 1% above it
+// falls past the edge.
+template <class EndState>
+void ExpectTheBoundSeparates(const EndState& end_state, double f_max, double T, double t_td) {
+  EXPECT_NEAR(end_state(f_max).first, 0.0, kXiAtBoundTol) << T << " " << t_td;
+  const auto [xi_below, caught] = end_state(0.99 * f_max);
+  EXPECT_LT(xi_below, 0.0) << T << " " << t_td;
+  EXPECT_LT(caught.x, 0.0);
+  const auto [xi_above, fallen] = end_state(1.01 * f_max);
+  EXPECT_GT(xi_above, 0.0) << T << " " << t_td;
+  EXPECT_GT(fallen.x, 0.0);
+  EXPECT_GT(fallen.v, 0.0);
+}
+
 // The pendulum again, its centre of pressure at the stance edge until the touchdown, then
 // at the new polygon's edge `reach` further; the push on for T (shorter or longer than the
 // step). At 1% below the bound it is caught (the divergent component never passes the new
@@ -259,14 +275,7 @@ TEST(StepStrategyForceBound, SeparatesCaughtFromFallingInTheIntegratedPendulum) 
       const double xi = y.x + y.v / w;
       return std::make_pair(xi, Integrate(y, w, 0.0, kCoast, kRk4Step));
     };
-    EXPECT_NEAR(end_state(f_max).first, 0.0, kXiAtBoundTol) << c.T << " " << c.t_td;
-    const auto [xi_below, caught] = end_state(0.99 * f_max);
-    EXPECT_LT(xi_below, 0.0) << c.T << " " << c.t_td;
-    EXPECT_LT(caught.x, 0.0);
-    const auto [xi_above, fallen] = end_state(1.01 * f_max);
-    EXPECT_GT(xi_above, 0.0) << c.T << " " << c.t_td;
-    EXPECT_GT(fallen.x, 0.0);
-    EXPECT_GT(fallen.v, 0.0);
+    ExpectTheBoundSeparates(end_state, f_max, c.T, c.t_td);
   }
 }
 
@@ -334,13 +343,7 @@ TEST(StepStrategyLever, SeparatesCaughtFromFallingInTheIntegratedPendulum) {
       const double xi = y.x + y.v / w;
       return std::make_pair(xi, Integrate(y, w, 0.0, kCoast, kRk4Step));
     };
-    const auto [xi_below, caught] = end_state(0.99 * f_max);
-    EXPECT_LT(xi_below, 0.0) << c.T << " " << c.t_td;
-    EXPECT_LT(caught.x, 0.0);
-    const auto [xi_above, fallen] = end_state(1.01 * f_max);
-    EXPECT_GT(xi_above, 0.0) << c.T << " " << c.t_td;
-    EXPECT_GT(fallen.x, 0.0);
-    EXPECT_GT(fallen.v, 0.0);
+    ExpectTheBoundSeparates(end_state, f_max, c.T, c.t_td);
   }
 }
 

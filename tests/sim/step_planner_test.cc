@@ -230,15 +230,20 @@ TEST(Polygon, NearestPointOfASquare) {
   EXPECT_TRUE(math::NearestPointInPolygon({}, {3, 4}).isApprox(Eigen::Vector2d(3, 4)));
 }
 
-// Two 0.15 x 0.075 m soles 0.11 m apart side by side, a reach of 0.25 m between their centres.
-TEST(StepEdgeGain, TheReachLeftBesideTheStandingSeparation) {
-  SoleRect left, right;
-  left.centre = {0.0, 0.055};
-  right.centre = {0.0, -0.055};
-  for (SoleRect* s : {&left, &right}) {
+// Two 0.15 x 0.075 m soles 0.11 m apart side by side.
+void SideBySide(SoleRect* left, SoleRect* right) {
+  left->centre = {0.0, 0.055};
+  right->centre = {0.0, -0.055};
+  for (SoleRect* s : {left, right}) {
     s->half_length = 0.075;
     s->half_width = 0.0375;
   }
+}
+
+// Side by side, a reach of 0.25 m between the sole centres.
+TEST(StepEdgeGain, TheReachLeftBesideTheStandingSeparation) {
+  SoleRect left, right;
+  SideBySide(&left, &right);
   // forward: a foot stays 0.11 m beside the other, so it lands sqrt(0.25^2 - 0.11^2) ahead
   EXPECT_NEAR(StepEdgeGain(left, right, 0.25, {1, 0}), std::sqrt(0.25 * 0.25 - 0.11 * 0.11), 1e-12);
   EXPECT_NEAR(StepEdgeGain(left, right, 0.25, {-1, 0}), std::sqrt(0.25 * 0.25 - 0.11 * 0.11), 1e-12);
@@ -251,12 +256,7 @@ TEST(StepEdgeGain, TheReachLeftBesideTheStandingSeparation) {
 // The same soles: which foot's step gains how much, and what the staying sole alone lacks.
 TEST(SwingEdgeGain, EachFootsStepAndTheLeverItsStanceLoses) {
   SoleRect left, right;
-  left.centre = {0.0, 0.055};
-  right.centre = {0.0, -0.055};
-  for (SoleRect* s : {&left, &right}) {
-    s->half_length = 0.075;
-    s->half_width = 0.0375;
-  }
+  SideBySide(&left, &right);
   // forward either foot gains as much, and either sole reaches the front edge alone
   const double ahead = std::sqrt(0.25 * 0.25 - 0.11 * 0.11);
   EXPECT_NEAR(SwingEdgeGain(right, left, 0.25, {1, 0}), ahead, 1e-12);
