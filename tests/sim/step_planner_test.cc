@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "poise/control/stepping.h"
+#include "poise/math/push_bounds.h"
 #include "poise/math/support_polygon.h"
 #include "poise/sim/push.h"
 #include "poise/sim/push_limit.h"
@@ -426,6 +427,45 @@ TEST(QpStep, TheOneStepBoundIsReachedAndNotBeatenByHalf) {
   EXPECT_NEAR(r.step_reach, PlannedStepReach(*step.stepping, robot.leg(), robot.scale().com_height), 1e-12);
   // Dodo: 80% of 0.404 m (its hips 3 cm low), more than the 0.256 m straight at standing height
   EXPECT_NEAR(r.step_reach, 0.8 * 0.404, 0.002);
+  // forward the feet stand side by side: either sole alone reaches the front edge
+  EXPECT_LT(r.stance_edge_loss, 1e-3);
+  EXPECT_GT(r.lift_off, 0.0);
+  EXPECT_LT(r.lift_off, r.touchdown);
+  EXPECT_FALSE(r.bound_swing_foot.empty());
+  EXPECT_GE(r.capacity, 0.8 * r.step_bound);
+  EXPECT_FALSE(RunPushTrial(robot, step, trial, 1.5 * r.step_bound, TrialCriteria{}).recovered);
+}
+
+// Back and to the left (135 deg) the left foot's step would move the polygon's edge farther
+// (0.245 m against 0.137 m for the right foot's), but leaves the right sole, 0.078 m short of
+// the edge along the push, to hold the centre of pressure in the swing: the bound is the
+// right foot's step, below what the left one's gain would give with the double-support
+// lever held throughout, and above the ankle bound. Dodo recovers from at least 80% of it
+// (86% measured) and not from 1.5 times it.
+TEST(QpStep, TheOneStepBoundOnADiagonalHoldsTheStanceSoleAlone) {
+  const mujoco::Robot& robot = testing::Dodo();
+  const control::Preset step = FindPreset(robot, "qp-step");
+  PushTrial trial;
+  trial.duration = 0.1;
+  trial.direction = Eigen::Vector3d(-1, 1, 0).normalized();
+  const PushLimitResult r = MeasurePushLimit(robot, step, trial, PushLimitOptions{});
+  ASSERT_GT(r.touchdown, 0.0);
+  EXPECT_EQ(r.bound_swing_foot, "right");
+  EXPECT_NEAR(r.stance_edge_loss, 0.0, 1e-3);
+  EXPECT_NEAR(r.step_edge_gain, 0.137, 0.005);
+  // the left foot's gain with the lever of both soles held through the swing
+  const Eigen::Vector2d u = trial.direction.head<2>();
+  const auto& c = r.stance.statics->state.contacts;
+  const auto& info = r.stance.statics->info.contacts;
+  const double left_gain = SwingEdgeGain(SoleRectOf(c[1], info[1].sole), SoleRectOf(c[0], info[0].sole),
+                                         r.step_reach, u);
+  EXPECT_NEAR(left_gain, 0.245, 0.005);
+  const double lever = r.bound * (1 - std::exp(-math::PendulumFrequency(r.stance.geometry) * 0.1)) /
+                       (r.stance.geometry.mass * std::pow(math::PendulumFrequency(r.stance.geometry), 2));
+  const double optimistic =
+      math::StepStrategyForceBound(r.stance.geometry, lever, left_gain, r.touchdown, trial.duration);
+  EXPECT_LT(r.step_bound, 0.9 * optimistic);
+  EXPECT_GT(r.step_bound, r.bound);
   EXPECT_GE(r.capacity, 0.8 * r.step_bound);
   EXPECT_FALSE(RunPushTrial(robot, step, trial, 1.5 * r.step_bound, TrialCriteria{}).recovered);
 }

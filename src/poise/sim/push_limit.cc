@@ -208,6 +208,7 @@ void StepBound(const mujoco::Robot& robot, const control::SteppingParams& params
   const int k = d1[1] > d1[0] ? 1 : 0;
   r->step_edge_gain = step[k].gain;
   r->stance_edge_loss = step[k].stance_loss;
+  r->bound_swing_foot = stance.statics->info.contacts[1 - k].name;
   const double best = std::max(lever, d1[k]);
   r->step_bound = math::AnkleStrategyForceBound(stance.geometry, best, trial.duration) / h.norm();
   r->step_share = r->step_bound > 0 ? r->capacity / r->step_bound : 0.0;
@@ -314,6 +315,8 @@ std::string ToJson(const PushLimitResult& r) {
         {"step_reach_m", r.step_reach},
         {"lift_off_after_onset_s",
          r.touchdown >= 0 ? nlohmann::ordered_json(r.lift_off) : nlohmann::ordered_json()},
+        {"bound_swing_foot", r.bound_swing_foot.empty() ? nlohmann::ordered_json()
+                                                        : nlohmann::ordered_json(r.bound_swing_foot)},
         {"edge_gain_m", r.step_edge_gain},
         {"stance_edge_loss_m", r.stance_edge_loss}};
   }
@@ -358,9 +361,9 @@ std::string ToText(const PushLimitResult& r) {
   if (r.stepping && r.step_bound > 0) {
     out += fmt::format(
         "; {:.0f}% of the one-step bound {:.2f} {} ({} step{}, the first touching down {:.3f} s "
-        "after the onset, {:.3f} m long; the step moves the polygon's edge {:.3f} m",
+        "after the onset, {:.3f} m long; a step of the {} foot moves the polygon's edge {:.3f} m",
         100 * r.step_share, r.step_bound, unit, r.steps, r.steps == 1 ? "" : "s", r.touchdown,
-        r.step_length, r.step_edge_gain);
+        r.step_length, r.bound_swing_foot, r.step_edge_gain);
     if (r.stance_edge_loss >= 5e-4) {
       out += fmt::format(", the stance sole's edge {:.3f} m short of it from the lift-off at {:.3f} s",
                          r.stance_edge_loss, r.lift_off);

@@ -127,6 +127,7 @@ struct PushLimitResult {
   double step_reach = 0;      // m, between the sole centres
   double step_edge_gain = 0;    // m, l (math::OneStep::gain) of the step the bound takes
   double stance_edge_loss = 0;  // m, s (math::OneStep::stance_loss) of that step
+  std::string bound_swing_foot;  // the contact that step swings (empty: no step taken)
   double lift_off = -1;         // s after the push's onset, t_lo (-1: no step)
   double touchdown = -1;        // s after the push's onset, t_td (-1: no step)
   int steps = 0;              // taken in that push
