@@ -308,7 +308,21 @@ TEST(QpStep, AStepStopsAPushTheAnkleStrategyCannot) {
   EXPECT_GT(step.steps[0].touchdown, step.steps[0].lift_off);
   EXPECT_GT(step.steps[0].landed.x() - step.steps[0].start.x(), 0.05);  // forward
   EXPECT_EQ(step.leg_contact_ticks, 0);
+  EXPECT_EQ(step.swing_scuff_ticks, 0);
   EXPECT_LT(step.max_foot_slip, 0.01);
+}
+
+// The scuff count sees a swing that does not clear the ground: the same push with the swing's
+// rise cut from 3 cm to 0.2 mm (the sole drags through the middle of the swing).
+TEST(QpStep, ASwingThatHardlyRisesScuffs) {
+  RunOptions options;
+  options.duration = 3.0;
+  options.pushes = {ParsePush("force,dir=x,mag=25,start=2,dur=0.1")};
+  control::Preset low = FindPreset(testing::Dodo(), "qp-step");
+  low.stepping->step_height = 0.0002;
+  const RunSummary s = Runner(testing::Dodo(), low, options).Run();
+  ASSERT_GE(s.steps.size(), 1u);
+  EXPECT_GT(s.swing_scuff_ticks, 0);  // 16 measured
 }
 
 // A push the ankles take (back and to the left, 0.02 s at 100 N: qp's capacity there is

@@ -328,7 +328,8 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
                                            contacts[st].p_WC.z() - kLandingDepth);
       steps_.back().target = target;
     }
-    const bool down = s >= 1 || (s >= 0.8 && contacts[sw].p_WC.z() - contacts[st].p_WC.z() < 1e-3);
+    const bool down = s >= 1 || (s >= kEarliestTouchdownShare &&
+                                 contacts[sw].p_WC.z() - contacts[st].p_WC.z() < 1e-3);
     if (down) Land(state, controller, xi);
   }
   if (phase_ == StepPhase::kLoad && t - phase_start_ >= step_params_.load_time) {

@@ -140,6 +140,7 @@ std::string ToJson(const RunSummary& s) {
   j["max_control_us"] = s.max_compute_us;
   j["mujoco_warnings"] = s.mujoco_warnings;
   j["leg_contact_ticks"] = s.leg_contact_ticks;
+  j["swing_scuff_ticks"] = s.swing_scuff_ticks;
   j["simulation_reset_s"] = s.simulation_reset_time >= 0 ? nlohmann::json(s.simulation_reset_time)
                                                          : nlohmann::json(nullptr);
   j["pushes"] = nlohmann::ordered_json::array();

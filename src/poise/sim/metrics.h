@@ -61,6 +61,9 @@ struct RunSummary {
   // back to 0) or the state stopped being finite; the run stopped there. -1: never
   double simulation_reset_time = -1;
   int leg_contact_ticks = 0;      // ticks with a contact between two legs (Robot::LegContacts)
+  // ticks with a swinging foot on the ground (kTouchShare) while its reference is more than
+  // kScuffRiseShare of the step height up: the swing scuffs
+  int swing_scuff_ticks = 0;
   std::vector<Push> pushes;
   std::string faults;         // the simulated world's faults (sim::ToString), "" for none
   OneFootStance one_foot;     // the one-foot stance, its start resolved; foot "": none
@@ -74,6 +77,12 @@ struct RunSummary {
 // tracking behind) moves on through the air, and that is no slip. 1%: a few contact points'
 // first touch, above the force noise of a foot in the air (0).
 inline constexpr double kTouchShare = 0.01;
+
+// A swinging foot on the ground while its reference rises more than this share of the step
+// height above the line from lift-off to landing scuffs (RunSummary::swing_scuff_ticks): the
+// swing's middle, away from the lift-off and the landing, where a sole a little turned may
+// meet the ground a few millimetres early.
+inline constexpr double kScuffRiseShare = 0.5;
 
 // Accumulates a RunSummary tick by tick.
 class MetricsTracker {

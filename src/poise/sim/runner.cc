@@ -118,6 +118,7 @@ void Runner::SetPerturbation(int body, const Eigen::Vector3d& force_W,
 void Runner::Reset() {
   reset_time_ = -1;
   leg_contact_ticks_ = 0;
+  swing_scuff_ticks_ = 0;
   // the scenario's pushes only, no perturbation
   disturbances_.Reset();
   options_.pushes.resize(disturbances_.pushes().size());
@@ -214,6 +215,18 @@ void Runner::Step() {
   if (!finite && reset_time_ < 0) reset_time_ = before;
   if (robot_.LegContacts(d) > 0) ++leg_contact_ticks_;
   robot_.MeasureContactWrenches(d, &measured_, &contact_points_);
+  if (scheduler_.swinging()) {
+    // the swinging foot on the ground while its reference rises more than kScuffRiseShare of
+    // the step height (the rise is h 16 s^2 (1 - s)^2): a scuff
+    const SwingPlan& plan = scheduler_.swing();
+    const double s = (before - plan.lift_off) / plan.duration;
+    const double rise = 16 * s * s * (1 - s) * (1 - s);
+    const auto c = static_cast<Eigen::Index>(scheduler_.swing_contact());
+    const double touch = kTouchShare * robot_.info().mass * robot_.info().gravity;
+    if (rise > kScuffRiseShare && measured_.segment<3>(6 * c).norm() > touch) {
+      ++swing_scuff_ticks_;
+    }
+  }
 
   t.solver_failed = command_.status == control::ControlStatus::kSolverFailed;
   t.invalid_state = command_.status == control::ControlStatus::kInvalidState;
@@ -239,6 +252,7 @@ RunSummary Runner::Summary() const {
   s.sim_time = reset_time_ >= 0 ? reset_time_ : data_->time;  // the start of the last tick
   s.simulation_reset_time = reset_time_;
   s.leg_contact_ticks = leg_contact_ticks_;
+  s.swing_scuff_ticks = swing_scuff_ticks_;
   s.faults = options_.faults.Any() ? ToString(options_.faults) : "";
   s.one_foot = options_.one_foot;
   s.steps = scheduler_.steps();

@@ -126,6 +126,7 @@ class Runner {
   std::vector<bool> touching_;                      // (m) for the metrics (kTouchShare)
   double reset_time_ = -1;  // RunSummary::simulation_reset_time
   int leg_contact_ticks_ = 0;  // RunSummary::leg_contact_ticks
+  int swing_scuff_ticks_ = 0;  // RunSummary::swing_scuff_ticks
   MetricsTracker metrics_;
 };
 

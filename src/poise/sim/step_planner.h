@@ -72,6 +72,9 @@ inline constexpr double kStepTriggerMargin = 0.002;
 // separation only (22.5 deg off the axis on Dodo: 1.2 times), and there the trailing foot
 // keeps the pendulum's centre of pressure on the push's side during the swing.
 inline constexpr double kSwingFootGainRatio = 1.3;
+// The share of a swing after which the foot may touch down (the ground found before the
+// swing's end: it lands there); before it a swinging foot on the ground scuffs.
+inline constexpr double kEarliestTouchdownShare = 0.8;
 // The share of the swing during which the target follows the capture point.
 inline constexpr double kReplanShare = 0.7;
 // How far below the stance sole (m) the swing aims at touchdown: it lands pressing, not
