@@ -23,9 +23,10 @@ namespace {
 
 // The lever a step adds to d: the reach, shrunk by the capture point's growth e^(w t_td)
 // while the foot is in the air (the divergent component the new polygon must stop grows
-// by that factor from the push's start to the touchdown).
+// by that factor from the push's start to the touchdown). StepStrategyLever with no lever
+// lost in the swing.
 double StepLever(const StanceGeometry& s, double d, double reach, double t_td) {
-  return d + reach * std::exp(-PendulumFrequency(s) * t_td);
+  return StepStrategyLever(s, d, OneStep{reach, 0.0, t_td, t_td});
 }
 
 }  // namespace

@@ -217,10 +217,9 @@ void Runner::Step() {
   robot_.MeasureContactWrenches(d, &measured_, &contact_points_);
   if (scheduler_.swinging()) {
     // the swinging foot on the ground while its reference rises more than kScuffRiseShare of
-    // the step height (the rise is h 16 s^2 (1 - s)^2): a scuff
+    // the step height: a scuff
     const SwingPlan& plan = scheduler_.swing();
-    const double s = (before - plan.lift_off) / plan.duration;
-    const double rise = 16 * s * s * (1 - s) * (1 - s);
+    const double rise = SwingRiseShare((before - plan.lift_off) / plan.duration);
     const auto c = static_cast<Eigen::Index>(scheduler_.swing_contact());
     const double touch = kTouchShare * robot_.info().mass * robot_.info().gravity;
     if (rise > kScuffRiseShare && measured_.segment<3>(6 * c).norm() > touch) {

@@ -14,7 +14,7 @@ SwingPoint EvaluateSwing(const SwingPlan& plan, double t) {
   const double dq = 30 * s * s * (1 - s) * (1 - s) / T;
   const double ddq = 60 * s * (1 - s) * (1 - 2 * s) / (T * T);
   // the rise: h 16 s^2 (1 - s)^2
-  const double b = 16 * s * s * (1 - s) * (1 - s);
+  const double b = SwingRiseShare(s);
   const double db = 32 * s * (1 - s) * (1 - 2 * s) / T;
   const double ddb = 32 * (1 - 6 * s + 6 * s * s) / (T * T);
   const Eigen::Vector3d d = plan.target - plan.start;

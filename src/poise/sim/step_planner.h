@@ -181,6 +181,10 @@ struct SwingPoint {
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  // m/s^2
 };
 
+// How high a swing's reference rises above its start-to-target line at progress s in [0, 1],
+// as a share of its height: 16 s^2 (1 - s)^2 (1 at s = 1/2, 0 with zero slope at both ends).
+inline double SwingRiseShare(double s) { return 16 * s * s * (1 - s) * (1 - s); }
+
 // The swing's reference at time t (held at the ends outside [lift_off, lift_off + duration]).
 SwingPoint EvaluateSwing(const SwingPlan& plan, double t);
 
