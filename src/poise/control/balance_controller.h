@@ -99,6 +99,14 @@ class BalanceController {
   const Eigen::Vector3d& foot_hold_position(int contact) const {
     return inverse_dynamics_.hold_position(contact);
   }
+  // Its held orientation (captured when balancing began), W.
+  const Eigen::Matrix3d& foot_hold_orientation(int contact) const {
+    return inverse_dynamics_.hold_orientation(contact);
+  }
+  // Where the contact schedule sends it, relative to the held position.
+  const FootReference& foot_reference(int contact) const {
+    return inverse_dynamics_.foot_reference(contact);
+  }
   const Eigen::Vector3d& com_offset() const { return com_offset_; }
   const Eigen::Vector3d& com_offset_velocity() const { return com_offset_velocity_; }
   const Eigen::Vector3d& com_offset_acceleration() const { return com_offset_acceleration_; }

@@ -111,6 +111,8 @@ class InverseDynamics {
   void CaptureFoot(int contact, const RobotState& state);
   // The position foot `contact` holds, W (its reference's offset not included).
   const Eigen::Vector3d& hold_position(int contact) const { return p_hold_[contact]; }
+  // The orientation foot `contact` holds (captured), W.
+  const Eigen::Matrix3d& hold_orientation(int contact) const { return R_hold_[contact]; }
 
   // Where foot `contact` goes (kept until changed; Capture() does not reset it).
   void SetFootReference(int contact, const FootReference& reference);

@@ -35,6 +35,12 @@ CsvLog::CsvLog(const std::string& path, const Runner& runner, int every_n, bool 
     for (const char* a : {"x", "y", "z"}) h += fmt::format(",foot_{}_{}", c.name, a);
   }
   h += ",base_err_x,base_err_y,base_err_z";
+  for (const control::ContactInfo& c : info.contacts) {
+    for (const char* a : {"x", "y", "z"}) h += fmt::format(",foot_{}_ref_{}", c.name, a);
+  }
+  for (const control::ContactInfo& c : info.contacts) {
+    for (const char* a : {"x", "y", "z"}) h += fmt::format(",foot_{}_rot_{}", c.name, a);
+  }
   h += '\n';
   out_.Write(h);
 }
@@ -83,6 +89,27 @@ void CsvLog::Write(const Runner& r) {
     base_err = e.angle() * e.axis();
   }
   for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", base_err(k));
+  // where each foot is sent (its held position plus the schedule's offset, W, m) and its
+  // frame's rotation from the held orientation (W, angle x axis, rad): a swing's tracking.
+  // Empty before balancing, when nothing is held yet.
+  const control::BalanceController& controller = r.controller();
+  if (c.phase != control::Phase::kBalance) {
+    for (size_t i = 0; i < 6 * s.contacts.size(); ++i) b.push_back(',');
+    b.push_back('\n');
+    out_.Write(std::string_view(b.data(), b.size()));
+    return;
+  }
+  for (size_t i = 0; i < s.contacts.size(); ++i) {
+    const int ci = static_cast<int>(i);
+    const Eigen::Vector3d ref =
+        controller.foot_hold_position(ci) + controller.foot_reference(ci).offset;
+    for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", ref(k));
+  }
+  for (size_t i = 0; i < s.contacts.size(); ++i) {
+    const Eigen::AngleAxisd e(s.contacts[i].R_WC *
+                              controller.foot_hold_orientation(static_cast<int>(i)).transpose());
+    for (int k = 0; k < 3; ++k) fmt::format_to(out, ",{:.6g}", e.angle() * e.axis()(k));
+  }
   b.push_back('\n');
   out_.Write(std::string_view(b.data(), b.size()));
 }

@@ -1,8 +1,8 @@
 #pragma once
 // A per-tick CSV log of a run: COM, its error, desired wrench, the capture-point law's
 // centre of pressure, planned wrenches, the contact wrenches MuJoCo measured, joint torques,
-// solver status and time, the applied push, where each foot is and the base's orientation
-// error.
+// solver status and time, the applied push, where each foot is, the base's orientation
+// error, and where each foot is sent and how far it is turned from its held orientation.
 
 #include <string>
 
