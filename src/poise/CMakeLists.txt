@@ -8,7 +8,7 @@ function(poise_layer name)
   add_library(poise::${name} ALIAS poise_${name})
 endfunction()
 
-foreach(layer io math qp control config mujoco sim viewer)
+foreach(layer io math qp control config mujoco sim api viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

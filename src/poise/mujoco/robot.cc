@@ -410,9 +410,11 @@ void Robot::ExtractState(mjData* d, control::RobotState* s) const {
     s->J_WCom.row(r) = s->M.row(r) / mass;
     s->J_WCom(r, r) -= m->dof_armature[r] / mass;
   }
-  const Eigen::Map<const Eigen::VectorXd> qvel(d->qvel, nv);
-  s->v = qvel;
-  s->v_WCom.noalias() = s->J_WCom * qvel;
+  s->v = Eigen::Map<const Eigen::VectorXd>(d->qvel, nv);
+  // with the copy, not with mjData's array: Eigen's vectorized product sums in an order that
+  // depends on its operands' alignment, and the same state must give the same numbers
+  // wherever an mjData put it (poise::Controller reads the state into its own)
+  s->v_WCom.noalias() = s->J_WCom * s->v;
   // base orientation and world angular velocity
   const mjtNum* q = d->xquat + 4 * base_body_;
   s->q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);

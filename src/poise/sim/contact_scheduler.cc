@@ -108,6 +108,8 @@ void ContactScheduler::EnableStepping(const control::SteppingParams& params,
     throw std::invalid_argument("stepping: the leg's step reach must be finite and > 0");
   }
   stepping_ = true;
+  // a step's record on a running controller must not touch the heap
+  steps_.reserve(kRecordedStepsReserved);
   step_params_ = params;
   reach_ = reach;
   drop_ = drop;

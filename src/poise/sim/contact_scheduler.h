@@ -28,6 +28,11 @@
 namespace poise::sim {
 
 
+// The steps a run records (steps()) without allocating: room for this many is reserved when
+// stepping is enabled (a contact's name is copied into its record: names of up to 15
+// characters, the small-string size, take no heap either).
+inline constexpr size_t kRecordedStepsReserved = 256;
+
 class ContactScheduler {
  public:
   // For a robot with these contacts; its controller's settle phase lasts settle_duration

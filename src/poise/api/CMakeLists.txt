@@ -1,0 +1,3 @@
+poise_layer(api
+  SOURCES controller.cc
+  DEPS poise::sim)

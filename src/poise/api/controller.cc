@@ -1,0 +1,227 @@
+#include "poise/api/controller.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include <mujoco/mujoco.h>
+
+#include "poise/config/presets.h"
+#include "poise/config/robot_config.h"
+#include "poise/control/balance_controller.h"
+#include "poise/math/finite.h"
+#include "poise/mujoco/model.h"
+#include "poise/mujoco/robot.h"
+#include "poise/sim/contact_scheduler.h"
+#include "poise/sim/robot_presets.h"
+#include "poise/sim/stance_schedule.h"
+
+namespace poise {
+
+namespace detail {
+
+// The loaded robot, shared by the Robot handles and the controllers built on it.
+struct RobotModel {
+  explicit RobotModel(const std::string& path)
+      : robot(config::LoadRobotConfig(path)), presets(sim::ResolvePresets(robot)) {
+    const mjModel* m = robot.model();
+    for (int j = 0; j < m->njnt; ++j) {
+      const char* n = mj_id2name(m, mjOBJ_JOINT, j);
+      const std::string name = n != nullptr ? n : "joint" + std::to_string(j);
+      switch (m->jnt_type[j]) {
+        case mjJNT_FREE:
+          for (const char* a : {"x", "y", "z", "qw", "qx", "qy", "qz"}) position_names.push_back(name + ":" + a);
+          for (const char* a : {"vx", "vy", "vz", "wx", "wy", "wz"}) velocity_names.push_back(name + ":" + a);
+          break;
+        case mjJNT_BALL:
+          for (const char* a : {"qw", "qx", "qy", "qz"}) position_names.push_back(name + ":" + a);
+          for (const char* a : {"wx", "wy", "wz"}) velocity_names.push_back(name + ":" + a);
+          break;
+        default:
+          position_names.push_back(name);
+          velocity_names.push_back(name);
+      }
+    }
+    for (const control::ContactInfo& c : robot.info().contacts) contact_names.push_back(c.name);
+    for (const control::Preset& p : presets.presets) preset_names.push_back(p.name);
+  }
+  mujoco::Robot robot;
+  config::RobotPresets presets;
+  std::vector<std::string> position_names, velocity_names, contact_names, preset_names;
+};
+
+// A controller with its own mjData for the model's kinematics and dynamics.
+struct ControllerState {
+  ControllerState(std::shared_ptr<const RobotModel> m, const ControllerOptions& options)
+      : model(std::move(m)),
+        controller(model->robot.info(), model->presets.Find(options.preset),
+                   model->robot.config().settle),
+        scheduler(model->robot.info(), model->robot.config().settle.duration,
+                  options.one_foot.empty() ? sim::OneFootStance{}
+                                           : sim::ParseOneFootStance(options.one_foot)),
+        data(mujoco::MakeData(model->robot.model())) {
+    const mujoco::Robot& r = model->robot;
+    if (const auto& stepping = controller.preset().stepping) {
+      if (!options.one_foot.empty()) {
+        throw std::invalid_argument("preset '" + controller.preset().name +
+                                    "' steps: it cannot stand on one foot (one_foot)");
+      }
+      if (!(r.leg().length > 0)) {
+        throw std::invalid_argument("preset '" + controller.preset().name +
+                                    "' steps, but the robot's legs have no hip pitch joint to step with");
+      }
+      scheduler.EnableStepping(*stepping, r.leg(), r.scale().com_height,
+                               controller.preset().distribution.sole_margin);
+    }
+    state.Resize(r.info());
+    command = controller.MakeCommand();
+    const size_t m6 = 6 * r.info().contacts.size();
+    wrenches.setZero(static_cast<Eigen::Index>(m6));
+    in_contact.assign(r.info().contacts.size(), true);
+    r.ResetToKeyframe(data.get());
+    Reset();
+  }
+
+  void Reset() {
+    controller.Reset();
+    scheduler.Reset(&controller);
+    command = controller.MakeCommand();
+    wrenches.setZero();
+    have_last = false;
+  }
+
+  std::shared_ptr<const RobotModel> model;
+  control::BalanceController controller;
+  sim::ContactScheduler scheduler;
+  mujoco::DataPtr data;
+  control::RobotState state;
+  control::Command command;
+  Eigen::VectorXd wrenches;
+  Eigen::Matrix<double, 6, 1> desired = Eigen::Matrix<double, 6, 1>::Zero();
+  std::vector<bool> in_contact;
+  double last_t = 0;
+  bool have_last = false;
+  double compute_us = 0;
+};
+
+}  // namespace detail
+
+const char* ToString(Status s) {
+  switch (s) {
+    case Status::kOk: return "ok";
+    case Status::kWrongSize: return "wrong size";
+    case Status::kNotFinite: return "not finite";
+    case Status::kTimeNotAdvancing: return "time not advancing";
+    case Status::kSolverFailed: return "solver failed";
+    case Status::kNoContact: return "no contact";
+  }
+  return "unknown";
+}
+
+Robot::Robot(const std::string& config_path)
+    : model_(std::make_shared<const detail::RobotModel>(config_path)) {}
+Robot::~Robot() = default;
+Robot::Robot(const Robot&) = default;
+Robot& Robot::operator=(const Robot&) = default;
+
+const std::string& Robot::name() const { return model_->robot.config().name; }
+int Robot::nq() const { return model_->robot.model()->nq; }
+int Robot::nv() const { return model_->robot.model()->nv; }
+int Robot::nu() const { return model_->robot.info().nu; }
+double Robot::timestep() const { return model_->robot.info().timestep; }
+double Robot::mass() const { return model_->robot.info().mass; }
+const std::vector<std::string>& Robot::position_names() const { return model_->position_names; }
+const std::vector<std::string>& Robot::velocity_names() const { return model_->velocity_names; }
+const std::vector<std::string>& Robot::actuator_names() const {
+  return model_->robot.info().actuator_names;
+}
+const std::vector<std::string>& Robot::contact_names() const { return model_->contact_names; }
+const Eigen::VectorXd& Robot::standing_q() const { return model_->robot.standing_qpos(); }
+std::vector<std::string> Robot::preset_names() const { return model_->preset_names; }
+const std::string& Robot::default_preset() const { return model_->presets.default_preset; }
+
+Controller::Controller(const Robot& robot, const ControllerOptions& options)
+    : state_(std::make_unique<detail::ControllerState>(robot.model_, options)) {}
+
+Controller::~Controller() = default;
+Controller::Controller(Controller&&) noexcept = default;
+Controller& Controller::operator=(Controller&&) noexcept = default;
+
+void Controller::Reset() { state_->Reset(); }
+
+Status Controller::Compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                           const Eigen::Ref<const Eigen::VectorXd>& v,
+                           Eigen::Ref<Eigen::VectorXd> tau, const Eigen::Vector3d* ground_force) {
+  const auto start = std::chrono::steady_clock::now();
+  detail::ControllerState& s = *state_;
+  const mujoco::Robot& robot = s.model->robot;
+  const mjModel* m = robot.model();
+  const control::RobotInfo& info = robot.info();
+  const auto done = [&](Status status) {
+    s.compute_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    return status;
+  };
+  const auto refuse = [&](Status status) {
+    if (tau.size() == info.nu) tau.setZero();
+    s.command.ctrl.setZero();
+    return done(status);
+  };
+  if (q.size() != m->nq || v.size() != m->nv || tau.size() != info.nu) {
+    return refuse(Status::kWrongSize);
+  }
+  if (!std::isfinite(t) || !math::AllFinite(q) || !math::AllFinite(v)) {
+    return refuse(Status::kNotFinite);
+  }
+  if (s.have_last && !(t > s.last_t)) return refuse(Status::kTimeNotAdvancing);
+  s.last_t = t;
+  s.have_last = true;
+
+  mjData* d = s.data.get();
+  d->time = t;
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = q(i);
+  for (int i = 0; i < m->nv; ++i) d->qvel[i] = v(i);
+  mj_fwdPosition(m, d);
+  mj_fwdVelocity(m, d);
+  robot.ExtractState(d, &s.state);
+  s.state.has_measured_ground_force = ground_force != nullptr;
+  if (ground_force != nullptr) s.state.measured_ground_force = *ground_force;
+  s.scheduler.Apply(&s.state, &s.controller, s.command.push_estimate);
+  s.controller.Compute(s.state, &s.command);
+  for (int k = 0; k < info.nu; ++k) tau(k) = s.command.ctrl(k) * info.gear(k);
+  for (size_t i = 0; i < s.in_contact.size(); ++i) s.in_contact[i] = s.state.contacts[i].active;
+  switch (s.command.status) {
+    case control::ControlStatus::kOk: return done(Status::kOk);
+    case control::ControlStatus::kInvalidState: return done(Status::kNotFinite);
+    case control::ControlStatus::kSolverFailed: return done(Status::kSolverFailed);
+    case control::ControlStatus::kNoContact: return done(Status::kNoContact);
+  }
+  return done(Status::kOk);
+}
+
+const Eigen::VectorXd& Controller::ctrl() const { return state_->command.ctrl; }
+const Eigen::VectorXd& Controller::planned_wrenches() const {
+  return state_->command.distribution.wrenches;
+}
+const Eigen::Matrix<double, 6, 1>& Controller::desired_wrench() const {
+  return state_->command.wrench_desired;
+}
+bool Controller::balancing() const { return state_->controller.balancing(); }
+const Eigen::Vector3d& Controller::com() const { return state_->state.p_WCom; }
+Eigen::Vector3d Controller::com_target() const { return state_->controller.com_target(); }
+Eigen::Vector2d Controller::capture_point() const {
+  const control::RobotState& s = state_->state;
+  double ground = 0;
+  for (const control::ContactState& c : s.contacts) ground += c.p_WC.z();
+  if (!s.contacts.empty()) ground /= static_cast<double>(s.contacts.size());
+  const double h = s.p_WCom.z() - ground;
+  const double w = std::sqrt(state_->model->robot.info().gravity / std::max(h, 1e-6));
+  return s.p_WCom.head<2>() + s.v_WCom.head<2>() / w;
+}
+const std::vector<bool>& Controller::feet_in_contact() const { return state_->in_contact; }
+double Controller::compute_us() const { return state_->compute_us; }
+const std::string& Controller::preset() const { return state_->controller.preset().name; }
+
+}  // namespace poise
