@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# position-independent code everywhere: the static libraries also go into the Python module
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -14,6 +16,8 @@ option(POISE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(POISE_BUILD_TESTS "Build the tests" ON)
 option(POISE_BUILD_BENCH "Build the benchmarks" ON)
 option(POISE_BUILD_FUZZ "Build the parsers' libFuzzer target (needs clang)" OFF)
+option(POISE_BUILD_PYTHON "Build the Python module (pybind11)" ON)
+set(POISE_PYTHON "/usr/bin/python3" CACHE FILEPATH "The Python interpreter the module is built and tested for")
 
 set(POISE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 if(POISE_WERROR)
@@ -42,6 +46,9 @@ set(POISE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared robots a
 
 add_subdirectory(src/poise)
 add_subdirectory(apps/poise)
+if(POISE_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(POISE_BUILD_TESTS)
   enable_testing()

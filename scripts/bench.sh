@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Builds poise (Release) and runs its benchmarks in one go: the QP solver on the shared
 # instance families next to the Cholesky floor, then the control step and one mj_step of
-# Dodo. Medians are what to read; compare ratios within one run (the machine is shared).
+# Dodo (the library facade's tick next to it), and what the Python binding adds per call.
+# Medians are what to read; compare ratios within one run (the machine is shared).
 # Extra arguments go to both benchmark binaries (e.g. --benchmark_repetitions=5).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${POISE_BUILD_DIR:-$here/build}"
-"$here/scripts/setup.sh" poise_qp_bench poise_control_bench
+"$here/scripts/setup.sh" poise_qp_bench poise_control_bench poise_python
 echo "== QP solver on ../shared/bench/qp (per solve; ratio = median / Cholesky floor)"
 "$build_dir/bench/qp/poise_qp_bench" "$@"
 echo "== control step and physics step of Dodo"
 "$build_dir/bench/control/poise_control_bench" "$@"
+echo "== the Python binding's cost per compute call"
+PYTHONPATH="$build_dir/python" /usr/bin/python3 "$here/bench/python/compute_bench.py"

@@ -29,6 +29,9 @@ packages=(
   ffmpeg                          # poise record's MP4 (and ffprobe, used by the tests)
   xvfb xauth                      # a virtual X server: the viewer's tests (xvfb-run)
   python3                         # scripts/make_variants.py (standard library only), the variants test
+  python3-dev pybind11-dev        # the Python module (import poise)
+  python3-numpy python3-pytest    # its arrays and its tests
+  python3-matplotlib              # the Python examples' plots
 )
 
 missing=()

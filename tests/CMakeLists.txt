@@ -23,3 +23,12 @@ foreach(layer io math qp control config mujoco sim api viewer)
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+# The Python module's tests (pytest on POISE_PYTHON; not under the sanitizers, whose runtime
+# the interpreter does not load)
+if(POISE_BUILD_PYTHON AND NOT POISE_SANITIZE)
+  add_test(NAME Python.pytest
+           COMMAND ${POISE_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.pytest PROPERTIES LABELS sim TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;POISE_SOURCE_DIR=${PROJECT_SOURCE_DIR};POISE_BINARY=$<TARGET_FILE:poise>;POISE_PYTHON=${POISE_PYTHON};MPLCONFIGDIR=${PROJECT_BINARY_DIR}/mpl")
+endif()

@@ -90,18 +90,6 @@ Scenario LoadScenario(const ScenarioArgs& a) {
   return s;
 }
 
-double ParseDuration(const std::string& text) {
-  if (text == "sustained" || text == "inf") return math::kSustained;
-  const std::string what = "duration '" + text + "'";
-  const double v = sim::ParseNumber(text, what);
-  if (!std::isfinite(v) || v <= 0 || v > kMaxSearchPushDuration) {
-    throw std::invalid_argument(fmt::format(
-        "duration '{}': expected seconds > 0 and at most {:g} (longer is 'sustained')", text,
-        kMaxSearchPushDuration));
-  }
-  return v;
-}
-
 std::vector<std::string> SplitListOption(const std::string& option,
                                          const std::vector<std::string>& values) {
   // split here, not by CLI11's delimiter, which drops an empty item without a word

@@ -60,9 +60,6 @@ void ValidateLimitOptions(const sim::PushLimitOptions& options);
 inline constexpr double kMaxSearchFactor = 20.0;
 inline constexpr int kMaxScanSteps = 10000;
 inline constexpr double kMinSearchResolution = 1e-4;
-// The longest push a search takes, s: past the sustained trial's 4 s hold a push is
-// sustained, and every trial simulates it whole.
-inline constexpr double kMaxSearchPushDuration = 60.0;
 // The trial fields of those commands (faults, one foot); throws std::invalid_argument
 // naming a bad spec.
 void FillTrialScenario(const LimitArgs& args, sim::PushTrial* trial);
@@ -103,8 +100,7 @@ std::vector<NamedFile> RobotInputs(const config::RobotConfig& config);
 void RequireFileName(const std::string& option, const std::string& path);
 // Parses --fault specs; throws std::invalid_argument naming the bad one.
 sim::Faults ParseFaults(const std::vector<std::string>& specs);
-// "0.1" -> 0.1 s, "sustained" -> infinity; throws std::invalid_argument.
-double ParseDuration(const std::string& text);
+using sim::ParseDuration;
 // The items of a comma-separated list option, each of its values split at the commas
 // ("qp,report-qp" -> qp, report-qp); throws std::invalid_argument naming the option and the
 // value when an item is empty ("0.1,", ",qp", "a,,b", "").

@@ -1,1 +1,1 @@
-poise_bench(poise_control_bench SOURCES control_bench.cc DEPS poise::sim)
+poise_bench(poise_control_bench SOURCES control_bench.cc DEPS poise::sim poise::api)

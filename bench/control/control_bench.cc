@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "poise/api/controller.h"
 #include "poise/mujoco/robot.h"
 #include "poise/sim/push.h"
 #include "poise/sim/robot_presets.h"
@@ -118,6 +119,53 @@ void BM_ControlStepSwinging(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_ControlStepSwinging);
+
+// The library facade's tick (poise::Controller::Compute: the state read into its own
+// MuJoCo data, kinematics and dynamics, the contact schedule, the controller) on a state of
+// Dodo settled for a second, the time advancing by a timestep each call: next to
+// BM_ControlStep/dodo, the same controller inside `poise run` (whose kinematics the physics
+// step has done).
+void BM_FacadeCompute(benchmark::State& st) {
+  poise::sim::Runner runner = SettledRunner("qp");
+  const mjModel* m = Dodo().model();
+  const mjData* d = runner.data();
+  const poise::Robot robot(std::string(POISE_SOURCE_DIR) + "/models/dodo/dodo.yaml");
+  poise::Controller c(robot);
+  const Eigen::Map<const Eigen::VectorXd> q(d->qpos, m->nq), v(d->qvel, m->nv);
+  Eigen::VectorXd tau(robot.nu());
+  double t = 0;
+  // through the settle phase into balance, on the settled state
+  while (t < 1.0) {
+    c.Compute(t, q, v, tau);
+    t += robot.timestep();
+  }
+  for (auto _ : st) {
+    c.Compute(t, q, v, tau);
+    t += robot.timestep();
+    benchmark::DoNotOptimize(tau.data());
+  }
+  if (!c.balancing()) st.SkipWithError("the facade's controller is not balancing");
+}
+BENCHMARK(BM_FacadeCompute);
+
+// What of the facade's tick the physics step does for the controller inside `poise run`:
+// the stages the state is read from (kinematics, COM, tendons, mass matrix, the velocity
+// stage), on a copy of the same settled state.
+void BM_FacadeKinematics(benchmark::State& st) {
+  poise::sim::Runner runner = SettledRunner("qp");
+  const mjModel* m = Dodo().model();
+  mjData* d = mj_copyData(nullptr, m, runner.data());
+  for (auto _ : st) {
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_tendon(m, d);
+    mj_crb(m, d);
+    mj_fwdVelocity(m, d);
+    benchmark::DoNotOptimize(d->qfrc_bias);
+  }
+  mj_deleteData(d);
+}
+BENCHMARK(BM_FacadeKinematics);
 
 // One physics step of the robot standing (the controller's last torques held fixed; the
 // state is restored every 100 steps so the robot never drifts far from stance).

@@ -12,8 +12,10 @@
 #include <string>
 #include <utility>
 
-#include "poise/sim/disturbances.h"
-#include "poise/sim/faults.h"
+#include <nlohmann/json.hpp>
+
+#include "poise/api/simulation.h"
+#include "poise/api/studies.h"
 #include "poise/sim/runner.h"
 #include "support/dodo.h"
 #include "support/paths.h"
@@ -107,9 +109,9 @@ TEST(ApiController, BadStatesAreStatusesWithZeroTorques) {
   EXPECT_EQ(c.Compute(0.0, q, v, tau), Status::kOk);
 }
 
-// Dodo driven through the facade, step by step, in a MuJoCo simulation of its own model set
-// up as `poise run` sets up its own (keyframe, floor, the push at the base's COM), gives the
-// same controls at every tick as the Runner and the same final state: the facade is the
+// Dodo driven through the facade, step by step, in poise::Simulation (its own MuJoCo data,
+// set up as `poise run` sets up its own: keyframe, floor, the push at the base's COM), gives
+// the same controls at every tick as the Runner and the same final state: the facade is the
 // controller inside `poise run`, not a look-alike. Exact equality: the same arithmetic in the
 // same order.
 TEST(ApiController, ClosingTheLoopReproducesPoiseRunTickForTick) {
@@ -124,44 +126,76 @@ TEST(ApiController, ClosingTheLoopReproducesPoiseRunTickForTick) {
     sim::Runner runner(robot, sim::FindPreset(robot, preset), options);
 
     Controller c(DodoRobot(), Options(preset));
-    const mjModel* m = robot.model();
-    mujoco::DataPtr data = mujoco::MakeData(m);
-    mjData* d = data.get();
-    robot.ResetToKeyframe(d, m);
-    sim::PlaceOnFloor(robot, sim::Faults{}, m, d);
-    sim::Disturbances push(m, robot.base_body(), options.pushes);
-    Eigen::VectorXd tau(robot.info().nu), wrenches(6 * robot.info().contacts.size());
-    Eigen::Vector3d ground = Eigen::Vector3d::Zero();
+    Simulation sim(DodoRobot(), {push_spec});
+    Eigen::VectorXd tau(DodoRobot().nu());
     int ticks = 0, differing = 0;
     while (!runner.Finished()) {
       runner.Step();
-      // the state as the last step left it, as another simulator would hand it over (mj_step1
-      // normalizes the base quaternion in place: normalizing it twice may move it by an ulp)
-      const Status s = c.Compute(d->time, Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq),
-                                 Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv), tau, &ground);
-      ASSERT_EQ(s, Status::kOk) << preset << " at t = " << d->time;
-      mj_step1(m, d);
-      robot.ApplyControls(c.ctrl(), d);
-      push.Apply(d);
-      mj_step2(m, d);
-      robot.MeasureContactWrenches(d, &wrenches);
-      ground.setZero();
-      for (size_t i = 0; i < robot.info().contacts.size(); ++i) {
-        ground += wrenches.segment<3>(6 * static_cast<Eigen::Index>(i));
-      }
+      const Status s = c.Compute(sim.time(), sim.q(), sim.v(), tau, &sim.ground_force());
+      ASSERT_EQ(s, Status::kOk) << preset << " at t = " << sim.time();
+      sim.Step(tau);  // Dodo's gears are 1: tau and the controls are the same numbers
       differing += c.ctrl() == runner.command().ctrl ? 0 : 1;
       ++ticks;
     }
     EXPECT_GT(ticks, 1000);
     EXPECT_EQ(differing, 0) << preset;
     const mjData* rd = runner.data();
-    for (int i = 0; i < m->nq; ++i) EXPECT_EQ(d->qpos[i], rd->qpos[i]) << preset << " qpos " << i;
+    for (int i = 0; i < sim.q().size(); ++i) EXPECT_EQ(sim.q()(i), rd->qpos[i]) << preset << " qpos " << i;
+    EXPECT_EQ(sim.time(), rd->time);
     EXPECT_FALSE(runner.Summary().fell) << preset;
     EXPECT_TRUE(c.balancing());
     if (preset == "qp-step") {
       EXPECT_FALSE(runner.scheduler().steps().empty());
     }
   }
+}
+
+TEST(ApiSimulation, RefusesTorquesOfTheWrongSizeOrNotFinite) {
+  Simulation sim(DodoRobot());
+  EXPECT_THROW(sim.Step(Eigen::VectorXd::Zero(3)), std::invalid_argument);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(DodoRobot().nu());
+  tau(2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(sim.Step(tau), std::invalid_argument);
+  EXPECT_EQ(sim.time(), 0.0);  // nothing stepped
+  EXPECT_THROW(Simulation(DodoRobot(), {"force,dir=x,mag=-3"}), std::invalid_argument);
+}
+
+// The run summary as a library call is the one `poise run --summary` writes.
+TEST(ApiStudies, RunSummaryJsonIsTheCommandLinesSummary) {
+  RunRequest request;
+  request.preset = "qp";
+  request.duration = 2.0;
+  request.pushes = {"force,dir=y,mag=10,start=1,dur=0.1"};
+  sim::RunOptions options;
+  options.duration = 2.0;
+  options.pushes = {sim::ParsePush(request.pushes[0])};
+  sim::Runner runner(testing::Dodo(), testing::Qp(), options);
+  // the wall-time figures differ between any two runs; everything else is the same
+  const auto without_timing = [](const std::string& text) {
+    nlohmann::json j = nlohmann::json::parse(text);
+    j.erase("mean_control_us");
+    j.erase("max_control_us");
+    return j;
+  };
+  const nlohmann::json expected = without_timing(sim::ToJson(runner.Run()));
+  EXPECT_EQ(without_timing(RunSummaryJson(DodoRobot(), request)), expected);
+  EXPECT_TRUE(expected.at("recovered").get<bool>());
+  request.faults = {"no-such-fault=1"};
+  EXPECT_THROW(RunSummaryJson(DodoRobot(), request), std::invalid_argument);
+}
+
+TEST(ApiStudies, APushLimitRequestNamesItsBadField) {
+  PushLimitRequest request;
+  request.direction = "sideways";
+  try {
+    PushLimitJson(DodoRobot(), request);
+    FAIL() << "searched a direction that is none";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sideways"), std::string::npos) << e.what();
+  }
+  request.direction = "x";
+  request.duration = "-1";
+  EXPECT_THROW(PushLimitJson(DodoRobot(), request), std::invalid_argument);
 }
 
 }  // namespace

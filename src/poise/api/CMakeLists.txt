@@ -1,3 +1,3 @@
 poise_layer(api
-  SOURCES controller.cc
+  SOURCES controller.cc simulation.cc studies.cc
   DEPS poise::sim)

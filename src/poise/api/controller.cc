@@ -8,6 +8,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "poise/api/robot_model.h"
 #include "poise/config/presets.h"
 #include "poise/config/robot_config.h"
 #include "poise/control/balance_controller.h"
@@ -21,36 +22,6 @@
 namespace poise {
 
 namespace detail {
-
-// The loaded robot, shared by the Robot handles and the controllers built on it.
-struct RobotModel {
-  explicit RobotModel(const std::string& path)
-      : robot(config::LoadRobotConfig(path)), presets(sim::ResolvePresets(robot)) {
-    const mjModel* m = robot.model();
-    for (int j = 0; j < m->njnt; ++j) {
-      const char* n = mj_id2name(m, mjOBJ_JOINT, j);
-      const std::string name = n != nullptr ? n : "joint" + std::to_string(j);
-      switch (m->jnt_type[j]) {
-        case mjJNT_FREE:
-          for (const char* a : {"x", "y", "z", "qw", "qx", "qy", "qz"}) position_names.push_back(name + ":" + a);
-          for (const char* a : {"vx", "vy", "vz", "wx", "wy", "wz"}) velocity_names.push_back(name + ":" + a);
-          break;
-        case mjJNT_BALL:
-          for (const char* a : {"qw", "qx", "qy", "qz"}) position_names.push_back(name + ":" + a);
-          for (const char* a : {"wx", "wy", "wz"}) velocity_names.push_back(name + ":" + a);
-          break;
-        default:
-          position_names.push_back(name);
-          velocity_names.push_back(name);
-      }
-    }
-    for (const control::ContactInfo& c : robot.info().contacts) contact_names.push_back(c.name);
-    for (const control::Preset& p : presets.presets) preset_names.push_back(p.name);
-  }
-  mujoco::Robot robot;
-  config::RobotPresets presets;
-  std::vector<std::string> position_names, velocity_names, contact_names, preset_names;
-};
 
 // A controller with its own mjData for the model's kinematics and dynamics.
 struct ControllerState {
@@ -120,6 +91,10 @@ const char* ToString(Status s) {
   return "unknown";
 }
 
+namespace detail {
+std::shared_ptr<const RobotModel> ModelOf(const Robot& robot) { return robot.model_; }
+}  // namespace detail
+
 Robot::Robot(const std::string& config_path)
     : model_(std::make_shared<const detail::RobotModel>(config_path)) {}
 Robot::~Robot() = default;
@@ -143,7 +118,7 @@ std::vector<std::string> Robot::preset_names() const { return model_->preset_nam
 const std::string& Robot::default_preset() const { return model_->presets.default_preset; }
 
 Controller::Controller(const Robot& robot, const ControllerOptions& options)
-    : state_(std::make_unique<detail::ControllerState>(robot.model_, options)) {}
+    : state_(std::make_unique<detail::ControllerState>(detail::ModelOf(robot), options)) {}
 
 Controller::~Controller() = default;
 Controller::Controller(Controller&&) noexcept = default;
@@ -183,7 +158,14 @@ Status Controller::Compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
   d->time = t;
   for (int i = 0; i < m->nq; ++i) d->qpos[i] = q(i);
   for (int i = 0; i < m->nv; ++i) d->qvel[i] = v(i);
-  mj_fwdPosition(m, d);
+  // the stages the state is read from, without the collision detection and the constraints
+  // a simulation step also makes (mj_fwdPosition): kinematics (the base quaternion normalized
+  // in place, as a step does), the COM, tendons, the mass matrix; then the velocity stage
+  // (passive and bias forces)
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_tendon(m, d);
+  mj_crb(m, d);
   mj_fwdVelocity(m, d);
   robot.ExtractState(d, &s.state);
   s.state.has_measured_ground_force = ground_force != nullptr;

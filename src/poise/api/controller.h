@@ -39,9 +39,12 @@
 
 namespace poise {
 
+class Robot;
 namespace detail {
 struct RobotModel;
 struct ControllerState;
+// the loaded robot a Robot handle shares (internal: poise/api/robot_model.h)
+std::shared_ptr<const RobotModel> ModelOf(const Robot& robot);
 }  // namespace detail
 
 // What Compute() made of a tick.
@@ -85,7 +88,7 @@ class Robot {
 
 
  private:
-  friend class Controller;
+  friend std::shared_ptr<const detail::RobotModel> detail::ModelOf(const Robot& robot);
   std::shared_ptr<const detail::RobotModel> model_;
 };
 

@@ -11,6 +11,18 @@
 
 namespace poise::sim {
 
+double ParseDuration(const std::string& text) {
+  if (text == "sustained" || text == "inf") return math::kSustained;
+  const std::string what = "duration '" + text + "'";
+  const double v = ParseNumber(text, what);
+  if (!std::isfinite(v) || v <= 0 || v > kMaxSearchPushDuration) {
+    throw std::invalid_argument(fmt::format(
+        "duration '{}': expected seconds > 0 and at most {:g} (longer is 'sustained')", text,
+        kMaxSearchPushDuration));
+  }
+  return v;
+}
+
 CapacitySearchResult FindCapacity(const std::function<bool(double)>& recovers,
                                   const CapacitySearchOptions& o) {
   if (!(o.step > 0) || !(o.resolution > 0) || o.resolution > o.step || !(o.max_magnitude > 0) ||

@@ -61,6 +61,14 @@ struct TrialCriteria {
   int max_steps = 2;
 };
 
+// The longest push a search takes, s: past the sustained trial's 4 s hold a push is
+// sustained, and every trial simulates it whole.
+inline constexpr double kMaxSearchPushDuration = 60.0;
+// A push duration as the commands take it: "0.1" -> 0.1 s, "sustained" (or "inf") ->
+// math::kSustained; throws std::invalid_argument naming the text otherwise (not a number,
+// <= 0 or above kMaxSearchPushDuration).
+double ParseDuration(const std::string& text);
+
 struct PushTrial {
   PushKind kind = PushKind::kForce;
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit, in W

@@ -1,0 +1,121 @@
+#include "poise/api/simulation.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <mujoco/mujoco.h>
+
+#include "poise/api/robot_model.h"
+#include "poise/math/finite.h"
+#include "poise/mujoco/model.h"
+#include "poise/sim/disturbances.h"
+#include "poise/sim/faults.h"
+#include "poise/sim/push.h"
+
+namespace poise {
+
+namespace detail {
+
+namespace {
+
+std::vector<sim::Push> ParsePushes(const std::vector<std::string>& specs) {
+  std::vector<sim::Push> pushes;
+  for (const std::string& s : specs) pushes.push_back(sim::ParsePush(s));
+  return pushes;
+}
+
+}  // namespace
+
+struct SimulationState {
+  SimulationState(std::shared_ptr<const RobotModel> m, const std::vector<std::string>& specs)
+      : model(std::move(m)),
+        data(mujoco::MakeData(model->robot.model())),
+        pushes(model->robot.model(), model->robot.base_body(), ParsePushes(specs)) {
+    const size_t feet = model->robot.info().contacts.size();
+    wrenches.setZero(6 * static_cast<Eigen::Index>(feet));
+    ctrl.setZero(model->robot.info().nu);
+    Reset();
+  }
+
+  void Reset() {
+    const mujoco::Robot& r = model->robot;
+    r.ResetToKeyframe(data.get(), r.model());
+    sim::PlaceOnFloor(r, sim::Faults{}, r.model(), data.get());
+    pushes.Reset();
+    ground.setZero();
+    diverged = false;
+  }
+
+  // the order of sim::Runner::Step: positions and velocities, the controls, the push, then
+  // accelerations, contacts and integration, and the feet's ground forces
+  void Step() {
+    const mujoco::Robot& r = model->robot;
+    const mjModel* m = r.model();
+    mjData* d = data.get();
+    const double before = d->time;
+    mj_step1(m, d);
+    r.ApplyControls(ctrl, d);
+    pushes.Apply(d);
+    mj_step2(m, d);
+    if (!(d->time > before)) diverged = true;
+    r.MeasureContactWrenches(d, &wrenches);
+    ground.setZero();
+    for (Eigen::Index i = 0; i < wrenches.size() / 6; ++i) ground += wrenches.segment<3>(6 * i);
+  }
+
+  std::shared_ptr<const RobotModel> model;
+  mujoco::DataPtr data;
+  sim::Disturbances pushes;
+  Eigen::VectorXd wrenches, ctrl;
+  Eigen::Vector3d ground = Eigen::Vector3d::Zero();
+  bool diverged = false;
+};
+
+}  // namespace detail
+
+Simulation::Simulation(const Robot& robot, const std::vector<std::string>& pushes)
+    : state_(std::make_unique<detail::SimulationState>(detail::ModelOf(robot), pushes)) {}
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+void Simulation::Reset() { state_->Reset(); }
+
+void Simulation::Step(const Eigen::Ref<const Eigen::VectorXd>& tau) {
+  const control::RobotInfo& info = state_->model->robot.info();
+  if (tau.size() != info.nu) {
+    throw std::invalid_argument("Simulation::Step: tau has " + std::to_string(tau.size()) +
+                                " entries, the robot has " + std::to_string(info.nu) + " actuators");
+  }
+  if (!math::AllFinite(tau)) throw std::invalid_argument("Simulation::Step: tau is not finite");
+  for (int k = 0; k < info.nu; ++k) state_->ctrl(k) = tau(k) / info.gear(k);
+  state_->Step();
+}
+
+void Simulation::StepControls(const Eigen::Ref<const Eigen::VectorXd>& ctrl) {
+  const control::RobotInfo& info = state_->model->robot.info();
+  if (ctrl.size() != info.nu) {
+    throw std::invalid_argument("Simulation::StepControls: ctrl has " + std::to_string(ctrl.size()) +
+                                " entries, the robot has " + std::to_string(info.nu) + " actuators");
+  }
+  if (!math::AllFinite(ctrl)) {
+    throw std::invalid_argument("Simulation::StepControls: ctrl is not finite");
+  }
+  state_->ctrl = ctrl;
+  state_->Step();
+}
+
+double Simulation::time() const { return state_->data->time; }
+Eigen::Map<const Eigen::VectorXd> Simulation::q() const {
+  return {state_->data->qpos, state_->model->robot.model()->nq};
+}
+Eigen::Map<const Eigen::VectorXd> Simulation::v() const {
+  return {state_->data->qvel, state_->model->robot.model()->nv};
+}
+const Eigen::Vector3d& Simulation::ground_force() const { return state_->ground; }
+const Eigen::Vector3d& Simulation::push_force() const { return state_->pushes.force_W(); }
+bool Simulation::diverged() const { return state_->diverged; }
+
+}  // namespace poise

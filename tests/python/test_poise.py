@@ -1,0 +1,126 @@
+"""The Python module `poise`: the facade on numpy arrays, poise's simulation stepped from
+Python, and the experiments as dicts, checked against the command line (POISE_BINARY) on the
+bundled Dodo (POISE_SOURCE_DIR)."""
+
+import csv
+import json
+import math
+import os
+import subprocess
+import tempfile
+
+import numpy as np
+import pytest
+
+import poise
+
+SOURCE = os.environ["POISE_SOURCE_DIR"]
+BINARY = os.environ["POISE_BINARY"]
+DODO = os.path.join(SOURCE, "models", "dodo", "dodo.yaml")
+
+
+@pytest.fixture(scope="module")
+def dodo():
+    return poise.Robot(DODO)
+
+
+def test_robot_describes_its_state(dodo):
+    assert dodo.name == "dodo"
+    assert (dodo.nq, dodo.nv, dodo.nu) == (19, 18, 12)
+    assert len(dodo.position_names) == dodo.nq and dodo.position_names[3].endswith(":qw")
+    assert len(dodo.velocity_names) == dodo.nv
+    assert dodo.contact_names == ["left", "right"]
+    q = dodo.standing_q
+    assert q.shape == (19,) and abs(np.linalg.norm(q[3:7]) - 1) < 1e-9
+    assert "qp-step" in dodo.preset_names
+
+
+def test_a_missing_config_raises_naming_it():
+    with pytest.raises(Exception, match="no/such/robot.yaml"):
+        poise.Robot("/no/such/robot.yaml")
+
+
+def test_bad_states_are_statuses_with_zero_torques(dodo):
+    c = poise.Controller(dodo, preset="qp")
+    q, v = dodo.standing_q, np.zeros(dodo.nv)
+    tau = c.compute(0.0, q[:-1], v)
+    assert c.status == poise.Status.WRONG_SIZE and not tau.any()
+    bad = v.copy()
+    bad[8] = math.nan
+    tau = c.compute(0.0, q, bad)
+    assert c.status == poise.Status.NOT_FINITE and not tau.any()
+    tau = c.compute(0.0, q, v)
+    assert c.status == poise.Status.OK and tau.shape == (12,) and np.isfinite(tau).all()
+    c.compute(0.0, q, v)
+    assert c.status == poise.Status.TIME_NOT_ADVANCING
+    with pytest.raises(RuntimeError, match="no-such"):
+        poise.Controller(dodo, preset="no-such")
+    # integer arrays are converted, not misread
+    out = np.zeros(12)
+    assert c.compute_into(dodo.timestep, q, np.zeros(dodo.nv, dtype=int), out) == poise.Status.OK
+
+
+def read_log(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_a_loop_closed_in_python_logs_what_poise_run_logs(dodo, tmp_path):
+    """Dodo under a push, the controller driving the simulation tick by tick from Python,
+    against `poise run` with the same push: the log's time, COM and torque columns agree
+    to every printed digit at every tick."""
+    push = "force,dir=y,mag=10,start=1,dur=0.1"
+    log = tmp_path / "run.csv"
+    subprocess.run([BINARY, "run", "-r", DODO, "-p", "qp", "-t", "2", "--push", push, "--log",
+                    str(log), "--log-no-timing", "--quiet"], check=True)
+    rows = read_log(log)
+    c = poise.Controller(dodo, preset="qp")
+    sim = poise.Simulation(dodo, pushes=[push])
+    tau = np.zeros(dodo.nu)
+    names = dodo.actuator_names
+    mismatches = []
+    for k, row in enumerate(rows):
+        t = sim.t
+        assert c.compute_into(t, sim.q, sim.v, tau, sim.ground_force) == poise.Status.OK
+        mine = {"t": f"{t:.4f}"}
+        for i, axis in enumerate("xyz"):
+            mine[f"com_{axis}"] = f"{c.com[i]:.6g}"
+        for i, n in enumerate(names):
+            mine[f"tau_{n}"] = f"{tau[i]:.6g}"
+        for key, value in mine.items():
+            if row[key] != value:
+                mismatches.append((k, key, row[key], value))
+        sim.step(tau)
+    assert len(rows) == 2000
+    assert not mismatches, mismatches[:5]
+
+
+def test_run_returns_the_summary_the_command_line_writes(dodo, tmp_path):
+    push = "force,dir=x,mag=12,start=1,dur=0.1"
+    summary = tmp_path / "s.json"
+    subprocess.run([BINARY, "run", "-r", DODO, "-p", "qp", "-t", "3", "--push", push,
+                    "--summary", str(summary), "--quiet"], check=True)
+    expected = json.loads(summary.read_text())
+    got = poise.run(dodo, preset="qp", duration=3.0, pushes=[push])
+    # the wall-time figures differ between any two runs; everything else is the same
+    for d in (expected, got):
+        d.pop("mean_control_us")
+        d.pop("max_control_us")
+    assert got == expected
+    assert got["recovered"] and not got["fell"]
+
+
+def test_push_limit_names_a_bad_field(dodo):
+    with pytest.raises(ValueError, match="sideways"):
+        poise.push_limit(dodo, direction="sideways")
+
+
+def test_the_python_example_closes_the_loop_and_plots(tmp_path):
+    out = tmp_path / "loop.png"
+    example = os.path.join(SOURCE, "examples", "python", "balance_loop.py")
+    r = subprocess.run([os.environ.get("POISE_PYTHON", "/usr/bin/python3"), example, "--out", str(out),
+                        "--duration", "2"], capture_output=True, text=True,
+                       env=dict(os.environ))
+    assert r.returncode == 0, r.stderr
+    assert "torques within 0 N m" in r.stdout
+    assert out.stat().st_size > 10000
