@@ -9,7 +9,7 @@ function(poise_bench name)
   target_link_libraries(${name} PRIVATE ${B_DEPS} benchmark::benchmark)
 endfunction()
 
-foreach(layer qp control)
+foreach(layer qp control serve)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

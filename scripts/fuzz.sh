@@ -8,7 +8,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 POISE_BUILD_DIR="${POISE_FUZZ_BUILD_DIR:-$here/build-fuzz}" \
   POISE_BUILD_TYPE=RelWithDebInfo \
-  POISE_CMAKE_ARGS="-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPOISE_BUILD_FUZZ=ON -DPOISE_BUILD_TESTS=OFF -DPOISE_BUILD_BENCH=OFF" \
+  POISE_CMAKE_ARGS="-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPOISE_BUILD_FUZZ=ON -DPOISE_BUILD_TESTS=OFF -DPOISE_BUILD_BENCH=OFF -DPOISE_BUILD_PYTHON=OFF" \
   "$here/scripts/setup.sh" poise_parsers_fuzz
 corpus="$(mktemp -d)"
 trap 'rm -rf "$corpus"' EXIT

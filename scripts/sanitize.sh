@@ -7,7 +7,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${POISE_ASAN_BUILD_DIR:-$here/build-asan}"
 POISE_BUILD_DIR="$build_dir" \
   POISE_BUILD_TYPE=None \
-  POISE_CMAKE_ARGS="-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPOISE_SANITIZE=ON -DPOISE_BUILD_BENCH=OFF ${POISE_CMAKE_ARGS:-}" \
+  POISE_CMAKE_ARGS="-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPOISE_SANITIZE=ON -DPOISE_BUILD_BENCH=OFF -DPOISE_BUILD_PYTHON=OFF ${POISE_CMAKE_ARGS:-}" \
   "$here/scripts/setup.sh"
 # halt on the first report of either sanitizer; MuJoCo's own library is not instrumented
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"

@@ -32,6 +32,8 @@ packages=(
   python3-dev pybind11-dev        # the Python module (import poise)
   python3-numpy python3-pytest    # its arrays and its tests
   python3-matplotlib              # the Python examples' plots
+  libzmq3-dev cppzmq-dev          # poise serve (ZeroMQ)
+  python3-zmq                     # its Python client example and test
 )
 
 missing=()

@@ -19,5 +19,7 @@ void AddViewCommand(CLI::App& app, std::function<int()>* action);
 void AddRecordCommand(CLI::App& app, std::function<int()>* action);
 // `poise robot check` and `poise robot init`.
 void AddRobotCommand(CLI::App& app, std::function<int()>* action);
+// `poise serve`.
+void AddServeCommand(CLI::App& app, std::function<int()>* action);
 
 }  // namespace poise::app

@@ -124,3 +124,40 @@ def test_the_python_example_closes_the_loop_and_plots(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "torques within 0 N m" in r.stdout
     assert out.stat().st_size > 10000
+
+
+def test_poise_serve_answers_a_python_client_as_the_controller_would(dodo):
+    """`poise serve` in its own process, the example's client over loopback: every state's
+    torques equal an in-process controller's, garbage and stale states are answered with
+    their status, and a shutdown request ends the server with exit code 0."""
+    import importlib.util
+    import re
+
+    spec = importlib.util.spec_from_file_location(
+        "serve_client", os.path.join(SOURCE, "examples", "python", "serve_client.py"))
+    client_module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(client_module)
+    server = subprocess.Popen([BINARY, "serve", "-e", "tcp://127.0.0.1:*"], stdout=subprocess.PIPE,
+                              text=True)
+    try:
+        endpoint = re.search(r"on (tcp://\S+)", server.stdout.readline()).group(1)
+        client = client_module.Client(endpoint)
+        assert client.describe()["nu"] == 12
+        local = poise.Controller(dodo)
+        sim = poise.Simulation(dodo, pushes=["force,dir=x,mag=10,start=0.5,dur=0.1"])
+        for _ in range(1000):
+            status, tau, _ = client.compute(sim.t, sim.q, sim.v, sim.ground_force)
+            assert status == 0
+            assert np.array_equal(tau, local.compute(sim.t, sim.q, sim.v, sim.ground_force))
+            sim.step(tau)
+        status, _, tau, _, text = client.ask(b"not a request", True)
+        assert status == 100 and tau is None and "PSRQ" in text
+        # a state sent again under an old sequence number: stale
+        stale = client_module.compute_request(1, sim.t, sim.q, sim.v)
+        status, _, _, _, text = client.ask(stale, True)
+        assert status == 102 and "not after" in text
+        assert client.shutdown() == 0
+        assert server.wait(timeout=10) == 0
+    finally:
+        if server.poll() is None:
+            server.kill()
