@@ -14,7 +14,8 @@ add_executable(poise_parsers_fuzz
   ${PROJECT_SOURCE_DIR}/src/poise/control/preset_fields.cc
   ${PROJECT_SOURCE_DIR}/src/poise/io/files.cc
   ${PROJECT_SOURCE_DIR}/src/poise/sim/push.cc
-  ${PROJECT_SOURCE_DIR}/src/poise/sim/faults.cc)
+  ${PROJECT_SOURCE_DIR}/src/poise/sim/faults.cc
+  ${PROJECT_SOURCE_DIR}/src/poise/serve/protocol.cc)
 target_include_directories(poise_parsers_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(poise_parsers_fuzz PRIVATE ${fuzz_flags} -g -O1)
 target_link_options(poise_parsers_fuzz PRIVATE ${fuzz_flags})

@@ -250,6 +250,12 @@ const std::vector<Case>& Cases() {
       {"push-limit -r {R} -T -1", 2, "duration"},
       {"push-sweep -r {R} --directions 100000", 2, "--directions must be in [1, 360]"},
       {"push-sweep -r {R} --directions 0", 2, "--directions"},
+      // poise serve refuses its inputs before it binds (and never serves a bad config)
+      {"serve -q -r /no/such/robot.yaml", 2, "/no/such/robot.yaml"},
+      {"serve -q -r {R} -p no-such-preset", 2, "no-such-preset"},
+      {"serve -q -r {R} -e tcp://no-such-host.invalid:1", 2, "no-such-host.invalid"},
+      {"serve -q -r {R} -e carrier-pigeon", 2, "carrier-pigeon"},
+      {"serve -q -r {R} -p qp-step --one-foot left", 2, "cannot stand on one foot"},
       // impossible pushes (an unstable simulation: NeverNaN.AnUnstableSimulationEndsTheRun...)
       {"run -q -r {R} -t 3 --push force,dir=x,mag=1e9,start=0.5,dur=0.1", 2,
        "more than 100 times the robot's weight"},
