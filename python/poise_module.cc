@@ -135,6 +135,21 @@ PYBIND11_MODULE(poise, m) {
           "t"_a, "q"_a, "v"_a, "tau"_a, "ground_force"_a = py::none(),
           "compute() writing into tau (a float64 array of nu); returns the status.")
       .def("reset", [](PyController& c) { c.controller.Reset(); })
+      .def(
+          "set_push_estimate",
+          [](PyController& c, const Vector& force) {
+            const auto f = View(force, "force");
+            if (f.size() != 2) throw py::value_error("the push estimate is horizontal: 2 entries (W, N)");
+            if (!c.controller.SetPushEstimate(Eigen::Vector2d(f(0), f(1)))) {
+              throw py::value_error("the push estimate is not finite");
+            }
+          },
+          "force"_a,
+          "A push the loop knows of (horizontal force, W, N), used instead of the push "
+          "observer's estimate until clear_push_estimate().")
+      .def("clear_push_estimate", [](PyController& c) { c.controller.ClearPushEstimate(); })
+      .def_property_readonly("push_estimate",
+                             [](const PyController& c) { return ToArray(c.controller.push_estimate()); })
       .def_property_readonly("status", [](const PyController& c) { return c.status; })
       .def_property_readonly("ctrl", [](const PyController& c) { return ToArray(c.controller.ctrl()); })
       .def_property_readonly("planned_wrenches",

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -148,6 +150,39 @@ TEST(ApiController, ClosingTheLoopReproducesPoiseRunTickForTick) {
       EXPECT_FALSE(runner.scheduler().steps().empty());
     }
   }
+}
+
+// A push the loop knows of goes straight into the capture-point law: on Dodo standing still,
+// told of a 6 N push along +y, the controller plans the ground to push back with 6 N along
+// -y at once (the law's feed-forward, f_ground = -f_push at rest); the push observer, with
+// no motion to infer a push from, had planned none. Cleared, it is the observer's again.
+TEST(ApiController, AKnownPushIsMetAtOnce) {
+  const Robot& r = DodoRobot();
+  const Eigen::VectorXd q = r.standing_q(), v = Eigen::VectorXd::Zero(r.nv());
+  Eigen::VectorXd tau(r.nu());
+  const auto ground_fy = [&](const Controller& c) {
+    double fy = 0;
+    for (size_t i = 0; i < r.contact_names().size(); ++i) {
+      fy += c.planned_wrenches()(6 * static_cast<Eigen::Index>(i) + 1);
+    }
+    return fy;
+  };
+  Controller c(r);
+  int k = 0;
+  for (; k < 500; ++k) c.Compute(k * r.timestep(), q, v, tau);  // settled and balancing
+  ASSERT_TRUE(c.balancing());
+  EXPECT_NEAR(ground_fy(c), 0.0, 0.05);
+  ASSERT_TRUE(c.SetPushEstimate(Eigen::Vector2d(0, 6)));
+  ASSERT_EQ(c.Compute(k++ * r.timestep(), q, v, tau), Status::kOk);
+  EXPECT_EQ(c.push_estimate(), Eigen::Vector2d(0, 6));
+  EXPECT_NEAR(ground_fy(c), -6.0, 0.3);  // the QP's force tracking, to 5%
+  // cleared, the estimate is the observer's again: it read the planned -6 N that moved
+  // nothing as a push of +6 N, one tick of its low-pass in, K dt = 100 1/s x 1 ms of it
+  c.ClearPushEstimate();
+  ASSERT_EQ(c.Compute(k++ * r.timestep(), q, v, tau), Status::kOk);
+  EXPECT_NEAR(c.push_estimate().y(), 0.1 * 6.0, 0.05);
+  EXPECT_NEAR(ground_fy(c), -c.push_estimate().y(), 0.05);
+  EXPECT_FALSE(c.SetPushEstimate(Eigen::Vector2d(std::numeric_limits<double>::quiet_NaN(), 0)));
 }
 
 TEST(ApiSimulation, RefusesTorquesOfTheWrongSizeOrNotFinite) {

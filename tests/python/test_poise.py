@@ -161,3 +161,20 @@ def test_poise_serve_answers_a_python_client_as_the_controller_would(dodo):
     finally:
         if server.poll() is None:
             server.kill()
+
+
+def test_a_known_push_is_used_and_checked(dodo):
+    c = poise.Controller(dodo)
+    q, v = dodo.standing_q, np.zeros(dodo.nv)
+    for k in range(500):
+        c.compute(k * dodo.timestep, q, v)
+    c.set_push_estimate([0.0, 6.0])
+    c.compute(500 * dodo.timestep, q, v)
+    assert np.array_equal(c.push_estimate, [0.0, 6.0])
+    fy = sum(c.planned_wrenches[6 * i + 1] for i in range(len(dodo.contact_names)))
+    assert abs(fy + 6.0) < 0.3  # the ground pushes back at once
+    with pytest.raises(ValueError, match="2 entries"):
+        c.set_push_estimate([1.0, 2.0, 3.0])
+    with pytest.raises(ValueError, match="not finite"):
+        c.set_push_estimate([math.inf, 0.0])
+    c.clear_push_estimate()

@@ -126,6 +126,14 @@ Controller& Controller::operator=(Controller&&) noexcept = default;
 
 void Controller::Reset() { state_->Reset(); }
 
+bool Controller::SetPushEstimate(const Eigen::Vector2d& force) {
+  if (!force.allFinite()) return false;
+  state_->controller.SetKnownPush(&force);
+  return true;
+}
+void Controller::ClearPushEstimate() { state_->controller.SetKnownPush(nullptr); }
+const Eigen::Vector2d& Controller::push_estimate() const { return state_->command.push_estimate; }
+
 Status Controller::Compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                            const Eigen::Ref<const Eigen::VectorXd>& v,
                            Eigen::Ref<Eigen::VectorXd> tau, const Eigen::Vector3d* ground_force) {

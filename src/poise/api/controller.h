@@ -120,6 +120,15 @@ class Controller {
   // Back to the settle phase at the next Compute(); the one-foot schedule starts over.
   void Reset();
 
+  // A push the loop knows of: a horizontal external force on the robot (W, N; a commanded
+  // push, a measured tether force), used from the next Compute() instead of the push
+  // observer's estimate (which the controller otherwise infers from the robot's momentum and
+  // the ground forces), until ClearPushEstimate(). A non-finite force is ignored (false).
+  bool SetPushEstimate(const Eigen::Vector2d& force);
+  void ClearPushEstimate();
+  // the push estimate the last Compute() used (W, N): the known one, or the observer's
+  const Eigen::Vector2d& push_estimate() const;
+
   // Of the last Compute():
   const Eigen::VectorXd& ctrl() const;  // (nu) the torques as MuJoCo controls (tau / gear)
   // (6 x number of feet) each foot's planned ground wrench (force; moment about its contact

@@ -186,6 +186,7 @@ void BalanceController::Compute(const RobotState& state, Command* cmd) {
         push_observer_.Update(info_, preset_.push_observer_gain.value_or(0.0), state,
                               state.has_measured_ground_force ? state.measured_ground_force
                                                               : last_ground_force_);
+    if (has_known_push_) cmd->push_estimate = known_push_;
     if (preset_.capture_point) {
       // horizontal force from capture-point feedback, CoP kept in the polygon
       Eigen::Vector2d hip_moment;

@@ -107,6 +107,13 @@ class BalanceController {
   const FootReference& foot_reference(int contact) const {
     return inverse_dynamics_.foot_reference(contact);
   }
+  // A horizontal external force the loop knows of (W, N: a commanded or measured push, a
+  // tether), used by the capture-point law instead of the push observer's estimate until
+  // cleared (the observer keeps running, so clearing it is smooth). nullptr clears it.
+  void SetKnownPush(const Eigen::Vector2d* force) {
+    has_known_push_ = force != nullptr;
+    if (force != nullptr) known_push_ = *force;
+  }
   const Eigen::Vector3d& com_offset() const { return com_offset_; }
   const Eigen::Vector3d& com_offset_velocity() const { return com_offset_velocity_; }
   const Eigen::Vector3d& com_offset_acceleration() const { return com_offset_acceleration_; }
@@ -130,6 +137,8 @@ class BalanceController {
   InverseDynamics inverse_dynamics_;
   PushObserver push_observer_;
   Eigen::Vector3d last_ground_force_ = Eigen::Vector3d::Zero();  // planned at the last tick
+  bool has_known_push_ = false;
+  Eigen::Vector2d known_push_ = Eigen::Vector2d::Zero();
   BalanceTargets targets_;
   Eigen::Vector3d com_offset_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d com_offset_velocity_ = Eigen::Vector3d::Zero();
