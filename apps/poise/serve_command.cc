@@ -25,6 +25,7 @@ struct ServeArgs {
   std::string one_foot;
   std::string endpoint = "tcp://127.0.0.1:5555";
   bool quiet = false;
+  bool spin = false;
 };
 
 int RunServe(const ServeArgs& a) {
@@ -41,7 +42,7 @@ int RunServe(const ServeArgs& a) {
                 static_cast<unsigned>(serve::kProtocolVersion), server.endpoint().c_str());
     std::fflush(stdout);
   }
-  server.Serve(&g_stop);
+  server.Serve(&g_stop, a.spin ? 0 : 100);
   if (!a.quiet) {
     std::printf("poise serve: answered %ld requests, %ld of them refused\n", server.answered(),
                 server.refused());
@@ -65,6 +66,8 @@ void AddServeCommand(CLI::App& app, std::function<int()>* action) {
   cmd->add_option("--one-foot", a->one_foot, "stand on one foot and back, as `poise run --one-foot` (times in the client's seconds)");
   cmd->add_option("--endpoint,-e", a->endpoint, "ZeroMQ endpoint to bind (tcp://127.0.0.1:PORT; * picks a port)")
       ->default_val("tcp://127.0.0.1:5555");
+  cmd->add_flag("--spin", a->spin,
+                "poll the socket without sleeping: a quicker answer (no wake-up), one core kept busy");
   cmd->add_flag("--quiet,-q", a->quiet, "print nothing");
   cmd->callback([a, action]() { *action = [a]() { return RunServe(*a); }; });
 }

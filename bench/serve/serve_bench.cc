@@ -1,4 +1,5 @@
-// The round trip of `poise serve` on loopback at 1 kHz: a server on its own thread (the
+// The round trip of `poise serve` on loopback at 1 kHz, with the server sleeping on its
+// socket between requests and with it spinning (--spin): a server on its own thread (the
 // default preset on Dodo), a REQ client sending Dodo's standing state once per millisecond
 // (paced by the clock, as a 1 kHz control loop would) for `seconds` s after a second of
 // warm-up, timing each request to its reply. Prints the median, p99 and worst round trip,
@@ -21,17 +22,16 @@
 #include "poise/serve/protocol.h"
 #include "poise/serve/server.h"
 
-int main(int argc, char** argv) {
-  using Clock = std::chrono::steady_clock;
-  const double seconds = argc > 1 ? std::atof(argv[1]) : 5.0;
-  if (!(seconds > 0 && seconds <= 600)) {
-    std::fprintf(stderr, "seconds must be in (0, 600]\n");
-    return 2;
-  }
-  const poise::Robot robot(std::string(POISE_SOURCE_DIR) + "/models/dodo/dodo.yaml");
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// One measurement: the server sleeping on its socket between requests (poll_ms > 0) or
+// spinning on it (poll_ms 0, `poise serve --spin`).
+int Measure(const poise::Robot& robot, double seconds, int poll_ms) {
   poise::serve::Server server(robot, poise::ControllerOptions{}, "tcp://127.0.0.1:*");
   std::atomic<bool> stop{false};
-  std::thread thread([&] { server.Serve(&stop, 20); });
+  std::thread thread([&] { server.Serve(&stop, poll_ms); });
 
   zmq::context_t ctx(1);
   zmq::socket_t client(ctx, zmq::socket_type::req);
@@ -73,9 +73,22 @@ int main(int argc, char** argv) {
     std::sort(x.begin(), x.end());
     return x[std::min(x.size() - 1, static_cast<size_t>(p * static_cast<double>(x.size())))];
   };
-  std::printf("poise serve, dodo, loopback at 1 kHz, %d requests: round trip median %.1f us, "
+  std::printf("poise serve%s, dodo, loopback at 1 kHz, %d requests: round trip median %.1f us, "
               "p99 %.1f us, max %.1f us; the controller inside it median %.1f us\n",
-              n, quantile(rtt_us, 0.5), quantile(rtt_us, 0.99), quantile(rtt_us, 1.0),
-              quantile(compute_us, 0.5));
+              poll_ms == 0 ? " --spin" : "", n, quantile(rtt_us, 0.5), quantile(rtt_us, 0.99),
+              quantile(rtt_us, 1.0), quantile(compute_us, 0.5));
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 5.0;
+  if (!(seconds > 0 && seconds <= 600)) {
+    std::fprintf(stderr, "seconds must be in (0, 600]\n");
+    return 2;
+  }
+  const poise::Robot robot(std::string(POISE_SOURCE_DIR) + "/models/dodo/dodo.yaml");
+  const int sleeping = Measure(robot, seconds, 100);
+  return sleeping != 0 ? sleeping : Measure(robot, seconds, 0);
 }

@@ -107,7 +107,7 @@ long Server::Serve(const std::atomic<bool>* stop, int poll_ms) {
   const long before = answered_;
   while (stop == nullptr || !stop->load()) {
     zmq::pollitem_t item{static_cast<void*>(socket_), 0, ZMQ_POLLIN, 0};
-    if (zmq::poll(&item, 1, std::chrono::milliseconds(poll_ms)) == 0) continue;
+    if (zmq::poll(&item, 1, std::chrono::milliseconds(poll_ms)) == 0) continue;  // 0: spins
     if (!socket_.recv(message, zmq::recv_flags::dontwait)) continue;
     const bool go_on = Answer(message.data(), message.size(), &reply);
     socket_.send(zmq::buffer(reply), zmq::send_flags::none);

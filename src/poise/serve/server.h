@@ -26,7 +26,8 @@ class Server {
   const std::string& endpoint() const { return endpoint_; }
 
   // Answers requests until a shutdown request, or until *stop is set (checked every
-  // poll_ms milliseconds while idle). Returns the number of requests answered.
+  // poll_ms milliseconds while idle; 0: the socket is polled without sleeping, which answers
+  // sooner and keeps one core busy). Returns the number of requests answered.
   long Serve(const std::atomic<bool>* stop = nullptr, int poll_ms = 100);
 
   long answered() const { return answered_; }
