@@ -38,8 +38,15 @@ py::array_t<double> ToArray(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return out;
 }
 
-py::object FromJson(const std::string& text) {
-  return py::module_::import("json").attr("loads")(text);
+// A study's JSON answer (studies.h), computed with the GIL released, as a dict.
+template <typename Study>
+py::object StudyDict(const Study& study) {
+  std::string json;
+  {
+    py::gil_scoped_release release;
+    json = study();
+  }
+  return py::module_::import("json").attr("loads")(json);
 }
 
 // A controller with its last status, as Python sees it.
@@ -207,12 +214,7 @@ PYBIND11_MODULE(poise, m) {
         r.pushes = pushes;
         r.one_foot = one_foot;
         r.faults = faults;
-        std::string json;
-        {
-          py::gil_scoped_release release;
-          json = poise::RunSummaryJson(robot, r);
-        }
-        return FromJson(json);
+        return StudyDict([&] { return poise::RunSummaryJson(robot, r); });
       },
       "robot"_a, "preset"_a = "", "duration"_a = 5.0, "pushes"_a = std::vector<std::string>{},
       "one_foot"_a = "", "faults"_a = std::vector<std::string>{},
@@ -228,12 +230,7 @@ PYBIND11_MODULE(poise, m) {
         r.direction = direction;
         r.duration = duration;
         r.faults = faults;
-        std::string json;
-        {
-          py::gil_scoped_release release;
-          json = poise::PushLimitJson(robot, r);
-        }
-        return FromJson(json);
+        return StudyDict([&] { return poise::PushLimitJson(robot, r); });
       },
       "robot"_a, "preset"_a = "", "kind"_a = "force", "direction"_a = "x", "duration"_a = "0.1",
       "faults"_a = std::vector<std::string>{},

@@ -34,18 +34,7 @@ struct ControllerState {
                                            : sim::ParseOneFootStance(options.one_foot)),
         data(mujoco::MakeData(model->robot.model())) {
     const mujoco::Robot& r = model->robot;
-    if (const auto& stepping = controller.preset().stepping) {
-      if (!options.one_foot.empty()) {
-        throw std::invalid_argument("preset '" + controller.preset().name +
-                                    "' steps: it cannot stand on one foot (one_foot)");
-      }
-      if (!(r.leg().length > 0)) {
-        throw std::invalid_argument("preset '" + controller.preset().name +
-                                    "' steps, but the robot's legs have no hip pitch joint to step with");
-      }
-      scheduler.EnableStepping(*stepping, r.leg(), r.scale().com_height,
-                               controller.preset().distribution.sole_margin);
-    }
+    sim::EnablePresetStepping(controller.preset(), r, !options.one_foot.empty(), &scheduler);
     state.Resize(r.info());
     command = controller.MakeCommand();
     const size_t m6 = 6 * r.info().contacts.size();

@@ -407,4 +407,19 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
   }
 }
 
+void EnablePresetStepping(const control::Preset& preset, const mujoco::Robot& robot,
+                          bool with_one_foot, ContactScheduler* scheduler) {
+  if (!preset.stepping) return;
+  if (with_one_foot) {
+    throw std::invalid_argument("preset '" + preset.name +
+                                "' steps: it cannot stand on one foot (--one-foot)");
+  }
+  if (!(robot.leg().length > 0)) {
+    throw std::invalid_argument("preset '" + preset.name +
+                                "' steps, but the robot's legs have no hip pitch joint to step with");
+  }
+  scheduler->EnableStepping(*preset.stepping, robot.leg(), robot.scale().com_height,
+                            preset.distribution.sole_margin);
+}
+
 }  // namespace poise::sim

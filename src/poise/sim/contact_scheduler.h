@@ -22,6 +22,7 @@
 #include "poise/control/balance_controller.h"
 #include "poise/control/robot_state.h"
 #include "poise/control/stepping.h"
+#include "poise/mujoco/robot.h"
 #include "poise/sim/stance_schedule.h"
 #include "poise/sim/step_planner.h"
 
@@ -157,5 +158,12 @@ class ContactScheduler {
   std::vector<StepRecord> steps_;
   mutable std::vector<Eigen::Vector2d> corners_, hull_;  // scratch, reserved
 };
+
+// Enables stepping on *scheduler when the preset steps (its SteppingParams, the robot's
+// shortest leg and standing COM height, the preset's sole margin); nothing when it does not.
+// Throws std::invalid_argument naming the preset when it steps and a one-foot schedule is
+// set too (with_one_foot), or when the robot's legs have no hip pitch joint to step with.
+void EnablePresetStepping(const control::Preset& preset, const mujoco::Robot& robot,
+                          bool with_one_foot, ContactScheduler* scheduler);
 
 }  // namespace poise::sim

@@ -83,18 +83,7 @@ Runner::Runner(const mujoco::Robot& robot, const control::Preset& preset, RunOpt
         "the one-foot stance starts at {:g} s, at or after the end of the {:g} s run",
         options_.one_foot.start, options_.duration));
   }
-  if (const auto& stepping = controller_.preset().stepping) {
-    if (!options_.one_foot.foot.empty()) {
-      throw std::invalid_argument("preset '" + controller_.preset().name +
-                                  "' steps: it cannot stand on one foot (--one-foot)");
-    }
-    if (!(robot_.leg().length > 0)) {
-      throw std::invalid_argument("preset '" + controller_.preset().name +
-                                  "' steps, but the robot's legs have no hip pitch joint to step with");
-    }
-    scheduler_.EnableStepping(*stepping, robot_.leg(), robot_.scale().com_height,
-                              controller_.preset().distribution.sole_margin);
-  }
+  EnablePresetStepping(controller_.preset(), robot_, !options_.one_foot.foot.empty(), &scheduler_);
   state_.Resize(robot_.info());
   command_ = controller_.MakeCommand();
   const Eigen::Index m6 = 6 * static_cast<Eigen::Index>(robot_.info().contacts.size());
