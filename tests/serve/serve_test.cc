@@ -44,6 +44,13 @@ TEST(ServeProtocol, AComputeRequestReadsBackAsWritten) {
   EXPECT_EQ(r.v, v);
   EXPECT_TRUE(r.has_ground_force);
   EXPECT_EQ(r.ground_force, f);
+  // an empty state reads as one (the controller then answers it as the wrong size); found by
+  // the fuzzer: copying zero doubles into an empty vector's null data
+  Request empty;
+  const std::vector<uint8_t> e = EncodeCompute(8, 0.5, Eigen::VectorXd(), Eigen::VectorXd(), nullptr);
+  ASSERT_TRUE(DecodeRequest(e.data(), e.size(), &empty, &error, &version_ok)) << error;
+  EXPECT_EQ(empty.q.size(), 0);
+  EXPECT_EQ(empty.v.size(), 0);
 }
 
 // Each malformed request is refused with a reason, never read past its end.

@@ -24,6 +24,7 @@ class Reader {
   }
   bool GetDoubles(double* out, size_t n) {
     if (left_ / sizeof(double) < n) return false;
+    if (n == 0) return true;  // out may be null (an empty vector's data())
     std::memcpy(out, p_, n * sizeof(double));
     p_ += n * sizeof(double);
     left_ -= n * sizeof(double);
