@@ -34,11 +34,11 @@ struct ControllerState {
                                            : sim::ParseOneFootStance(options.one_foot)),
         data(mujoco::MakeData(model->robot.model())) {
     const mujoco::Robot& r = model->robot;
+    // the checks poise run makes of a schedule: each phase at least one physics step
+    sim::RequireStepLongPhases(scheduler.schedule(), r.info().timestep);
     sim::EnablePresetStepping(controller.preset(), r, !options.one_foot.empty(), &scheduler);
     state.Resize(r.info());
     command = controller.MakeCommand();
-    const size_t m6 = 6 * r.info().contacts.size();
-    wrenches.setZero(static_cast<Eigen::Index>(m6));
     in_contact.assign(r.info().contacts.size(), true);
     r.ResetToKeyframe(data.get());
     Reset();
@@ -48,7 +48,6 @@ struct ControllerState {
     controller.Reset();
     scheduler.Reset(&controller);
     command = controller.MakeCommand();
-    wrenches.setZero();
     have_last = false;
   }
 
@@ -58,8 +57,6 @@ struct ControllerState {
   mujoco::DataPtr data;
   control::RobotState state;
   control::Command command;
-  Eigen::VectorXd wrenches;
-  Eigen::Matrix<double, 6, 1> desired = Eigen::Matrix<double, 6, 1>::Zero();
   std::vector<bool> in_contact;
   double last_t = 0;
   bool have_last = false;
