@@ -83,26 +83,33 @@ Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 void Simulation::Reset() { state_->Reset(); }
 
+namespace {
+
+// Throws std::invalid_argument naming the call and the vector unless it has one finite
+// entry per actuator.
+void RequireActuatorVector(const char* call, const char* name,
+                           const Eigen::Ref<const Eigen::VectorXd>& x, int nu) {
+  if (x.size() != nu) {
+    throw std::invalid_argument(std::string("Simulation::") + call + ": " + name + " has " +
+                                std::to_string(x.size()) + " entries, the robot has " +
+                                std::to_string(nu) + " actuators");
+  }
+  if (!math::AllFinite(x)) {
+    throw std::invalid_argument(std::string("Simulation::") + call + ": " + name + " is not finite");
+  }
+}
+
+}  // namespace
+
 void Simulation::Step(const Eigen::Ref<const Eigen::VectorXd>& tau) {
   const control::RobotInfo& info = state_->model->robot.info();
-  if (tau.size() != info.nu) {
-    throw std::invalid_argument("Simulation::Step: tau has " + std::to_string(tau.size()) +
-                                " entries, the robot has " + std::to_string(info.nu) + " actuators");
-  }
-  if (!math::AllFinite(tau)) throw std::invalid_argument("Simulation::Step: tau is not finite");
-  for (int k = 0; k < info.nu; ++k) state_->ctrl(k) = tau(k) / info.gear(k);
+  RequireActuatorVector("Step", "tau", tau, info.nu);
+  state_->ctrl = tau.cwiseQuotient(info.gear);
   state_->Step();
 }
 
 void Simulation::StepControls(const Eigen::Ref<const Eigen::VectorXd>& ctrl) {
-  const control::RobotInfo& info = state_->model->robot.info();
-  if (ctrl.size() != info.nu) {
-    throw std::invalid_argument("Simulation::StepControls: ctrl has " + std::to_string(ctrl.size()) +
-                                " entries, the robot has " + std::to_string(info.nu) + " actuators");
-  }
-  if (!math::AllFinite(ctrl)) {
-    throw std::invalid_argument("Simulation::StepControls: ctrl is not finite");
-  }
+  RequireActuatorVector("StepControls", "ctrl", ctrl, state_->model->robot.info().nu);
   state_->ctrl = ctrl;
   state_->Step();
 }
