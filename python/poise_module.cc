@@ -76,6 +76,12 @@ struct PyController {
     status = controller.Compute(t, qm, vm, out, ground_ptr);
     return status;
   }
+  poise::Status Compute(poise::Simulation& sim, double* tau, Eigen::Index n) {
+    Eigen::Map<Eigen::VectorXd> out(tau, n);
+    py::gil_scoped_release release;
+    status = controller.Compute(sim, out);
+    return status;
+  }
   poise::Controller controller;
   int nu;
   poise::Status status = poise::Status::kOk;
@@ -93,6 +99,7 @@ PYBIND11_MODULE(poise, m) {
       .value("TIME_NOT_ADVANCING", poise::Status::kTimeNotAdvancing)
       .value("SOLVER_FAILED", poise::Status::kSolverFailed)
       .value("NO_CONTACT", poise::Status::kNoContact)
+      .value("OTHER_ROBOT", poise::Status::kOtherRobot)
       .def("__str__", [](poise::Status s) { return std::string(poise::ToString(s)); });
 
   py::class_<poise::Robot>(m, "Robot", "A robot config and its MuJoCo model, loaded once.")
@@ -133,6 +140,16 @@ PYBIND11_MODULE(poise, m) {
           "The actuator torques (nu) for the state (q, v) at time t; a bad state gives zeros "
           "and sets status.")
       .def(
+          "compute",
+          [](PyController& c, poise::Simulation& sim) {
+            py::array_t<double> tau(c.nu);
+            c.Compute(sim, tau.mutable_data(), c.nu);
+            return tau;
+          },
+          "sim"_a,
+          "The torques for poise's own Simulation of this robot at its time and ground force, "
+          "read where its step left them (the kinematics that step made are not redone).")
+      .def(
           "compute_into",
           [](PyController& c, double t, const Vector& q, const Vector& v,
              py::array_t<double, py::array::c_style> tau, const std::optional<Vector>& ground_force) {
@@ -141,6 +158,13 @@ PYBIND11_MODULE(poise, m) {
           },
           "t"_a, "q"_a, "v"_a, "tau"_a, "ground_force"_a = py::none(),
           "compute() writing into tau (a float64 array of nu); returns the status.")
+      .def(
+          "compute_into",
+          [](PyController& c, poise::Simulation& sim, py::array_t<double, py::array::c_style> tau) {
+            if (tau.ndim() != 1) throw py::value_error("tau must be a 1-D float64 array");
+            return c.Compute(sim, tau.mutable_data(), tau.shape(0));
+          },
+          "sim"_a, "tau"_a, "compute(sim) writing into tau; returns the status.")
       .def("reset", [](PyController& c) { c.controller.Reset(); })
       .def(
           "set_push_estimate",

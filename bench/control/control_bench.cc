@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "poise/api/controller.h"
+#include "poise/api/simulation.h"
 #include "poise/mujoco/robot.h"
 #include "poise/sim/push.h"
 #include "poise/sim/robot_presets.h"
@@ -147,6 +149,30 @@ void BM_FacadeCompute(benchmark::State& st) {
   if (!c.balancing()) st.SkipWithError("the facade's controller is not balancing");
 }
 BENCHMARK(BM_FacadeCompute);
+
+// The facade's tick on poise's own Simulation (Controller::Compute(sim, tau): the state read
+// where the simulation's step left it, with the kinematics that step made), Dodo balancing
+// after a second of settling and balance; each iteration steps the simulation untimed, then
+// times the Compute alone: next to BM_ControlStep/dodo.
+void BM_FacadeComputeOnSimulation(benchmark::State& st) {
+  const poise::Robot robot(std::string(POISE_SOURCE_DIR) + "/models/dodo/dodo.yaml");
+  poise::Controller c(robot);
+  poise::Simulation sim(robot);
+  Eigen::VectorXd tau(robot.nu());
+  while (sim.time() < 1.0) {
+    c.Compute(sim, tau);
+    sim.Step(tau);
+  }
+  for (auto _ : st) {
+    const auto start = std::chrono::steady_clock::now();
+    c.Compute(sim, tau);
+    const auto stop = std::chrono::steady_clock::now();
+    st.SetIterationTime(std::chrono::duration<double>(stop - start).count());
+    sim.Step(tau);
+  }
+  if (!c.balancing() || sim.diverged()) st.SkipWithError("Dodo is not balancing");
+}
+BENCHMARK(BM_FacadeComputeOnSimulation)->UseManualTime();
 
 // What of the facade's tick the physics step does for the controller inside `poise run`:
 // the stages the state is read from (kinematics, COM, tendons, mass matrix, the velocity

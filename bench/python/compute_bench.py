@@ -40,6 +40,24 @@ def main(calls=20000):
     py_med, cpp_med = statistics.median(python_us), statistics.median(cpp_us)
     print(f"{robot.name}: {calls} calls; compute_into from Python {py_med:.2f} us (median), "
           f"the C++ Compute inside it {cpp_med:.2f} us; the binding adds {py_med - cpp_med:.2f} us")
+
+    # the same on poise's own Simulation, Dodo balancing: compute_into(sim, tau), the
+    # simulation stepped between calls (untimed)
+    c = poise.Controller(robot)
+    sim = poise.Simulation(robot)
+    while sim.t < 1.0:
+        c.compute_into(sim, tau)
+        sim.step(tau)
+    python_us, cpp_us = [], []
+    for _ in range(calls):
+        start = time.perf_counter_ns()
+        c.compute_into(sim, tau)
+        python_us.append((time.perf_counter_ns() - start) / 1e3)
+        cpp_us.append(c.compute_us)
+        sim.step(tau)
+    py_med, cpp_med = statistics.median(python_us), statistics.median(cpp_us)
+    print(f"{robot.name}: {calls} calls; compute_into(sim) from Python {py_med:.2f} us (median), "
+          f"the C++ Compute inside it {cpp_med:.2f} us; the binding adds {py_med - cpp_med:.2f} us")
     return 0
 
 

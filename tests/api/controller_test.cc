@@ -116,7 +116,11 @@ TEST(ApiController, BadStatesAreStatusesWithZeroTorques) {
 // the same controls at every tick as the Runner and the same final state: the facade is the
 // controller inside `poise run`, not a look-alike. Exact equality: the same arithmetic in the
 // same order.
-TEST(ApiController, ClosingTheLoopReproducesPoiseRunTickForTick) {
+// A loop closed through the facade against `poise run`'s own: every tick's controls and the
+// final state bit-identical, pushed within the ankles' reach (qp) and beyond it (qp-step
+// steps). from_simulation: the controller reads poise's Simulation where its step left it
+// (Compute(sim, tau)); else the state as arrays (Compute(t, q, v, tau, &ground_force)).
+void ExpectLoopReproducesPoiseRun(bool from_simulation) {
   const mujoco::Robot& robot = testing::Dodo();
   // 15 N for 0.1 s the ankles take; 25 N they do not (its bound is 22.3 N) and qp-step steps
   for (const auto& [preset, push_spec] :
@@ -133,7 +137,9 @@ TEST(ApiController, ClosingTheLoopReproducesPoiseRunTickForTick) {
     int ticks = 0, differing = 0;
     while (!runner.Finished()) {
       runner.Step();
-      const Status s = c.Compute(sim.time(), sim.q(), sim.v(), tau, &sim.ground_force());
+      const Status s = from_simulation
+                           ? c.Compute(sim, tau)
+                           : c.Compute(sim.time(), sim.q(), sim.v(), tau, &sim.ground_force());
       ASSERT_EQ(s, Status::kOk) << preset << " at t = " << sim.time();
       sim.Step(tau);  // Dodo's gears are 1: tau and the controls are the same numbers
       differing += c.ctrl() == runner.command().ctrl ? 0 : 1;
@@ -142,7 +148,9 @@ TEST(ApiController, ClosingTheLoopReproducesPoiseRunTickForTick) {
     EXPECT_GT(ticks, 1000);
     EXPECT_EQ(differing, 0) << preset;
     const mjData* rd = runner.data();
-    for (int i = 0; i < sim.q().size(); ++i) EXPECT_EQ(sim.q()(i), rd->qpos[i]) << preset << " qpos " << i;
+    for (int i = 0; i < sim.q().size(); ++i) {
+      EXPECT_EQ(sim.q()(i), rd->qpos[i]) << preset << " qpos " << i;
+    }
     EXPECT_EQ(sim.time(), rd->time);
     EXPECT_FALSE(runner.Summary().fell) << preset;
     EXPECT_TRUE(c.balancing());
@@ -150,6 +158,38 @@ TEST(ApiController, ClosingTheLoopReproducesPoiseRunTickForTick) {
       EXPECT_FALSE(runner.scheduler().steps().empty());
     }
   }
+}
+
+TEST(ApiController, ClosingTheLoopReproducesPoiseRunTickForTick) {
+  ExpectLoopReproducesPoiseRun(false);
+}
+
+TEST(ApiController, ClosingTheLoopOnASimulationReproducesPoiseRunTickForTick) {
+  ExpectLoopReproducesPoiseRun(true);
+}
+
+// Compute(sim): a simulation of another Robot handle (even of the same config: another
+// model) is refused with zero torques; the time of a simulation not stepped since the last
+// tick does not advance.
+TEST(ApiController, ASimulationOfAnotherRobotOrNotSteppedIsRefused) {
+  const Robot other(testing::DodoConfig());
+  Simulation foreign(other);
+  Controller c(DodoRobot());
+  Eigen::VectorXd tau = Eigen::VectorXd::Constant(DodoRobot().nu(), 1.0);
+  EXPECT_EQ(c.Compute(foreign, tau), Status::kOtherRobot);
+  EXPECT_EQ(tau, Eigen::VectorXd::Zero(DodoRobot().nu()));
+  Simulation sim(DodoRobot());
+  for (int k = 0; k < 100; ++k) {
+    ASSERT_EQ(c.Compute(sim, tau), Status::kOk);
+    sim.Step(tau);
+  }
+  ASSERT_EQ(c.Compute(sim, tau), Status::kOk);
+  EXPECT_GT(tau.norm(), 1.0);  // holding Dodo up (0.1 s into the settle ramp): N m at the knees
+  EXPECT_EQ(c.Compute(sim, tau), Status::kTimeNotAdvancing);
+  EXPECT_EQ(tau, Eigen::VectorXd::Zero(DodoRobot().nu()));
+  Eigen::VectorXd short_tau(3);
+  sim.Step(Eigen::VectorXd::Zero(DodoRobot().nu()));
+  EXPECT_EQ(c.Compute(sim, short_tau), Status::kWrongSize);
 }
 
 // A push the loop knows of goes straight into the capture-point law: on Dodo standing still,

@@ -65,10 +65,12 @@ def read_log(path):
         return list(csv.DictReader(f))
 
 
-def test_a_loop_closed_in_python_logs_what_poise_run_logs(dodo, tmp_path):
+@pytest.mark.parametrize("from_simulation", [False, True], ids=["arrays", "simulation"])
+def test_a_loop_closed_in_python_logs_what_poise_run_logs(dodo, tmp_path, from_simulation):
     """Dodo under a push, the controller driving the simulation tick by tick from Python,
     against `poise run` with the same push: the log's time, COM and torque columns agree
-    to every printed digit at every tick."""
+    to every printed digit at every tick, whether the controller is handed the state as
+    arrays or reads poise's Simulation (compute_into(sim, tau))."""
     push = "force,dir=y,mag=10,start=1,dur=0.1"
     log = tmp_path / "run.csv"
     subprocess.run([BINARY, "run", "-r", DODO, "-p", "qp", "-t", "2", "--push", push, "--log",
@@ -81,7 +83,10 @@ def test_a_loop_closed_in_python_logs_what_poise_run_logs(dodo, tmp_path):
     mismatches = []
     for k, row in enumerate(rows):
         t = sim.t
-        assert c.compute_into(t, sim.q, sim.v, tau, sim.ground_force) == poise.Status.OK
+        if from_simulation:
+            assert c.compute_into(sim, tau) == poise.Status.OK
+        else:
+            assert c.compute_into(t, sim.q, sim.v, tau, sim.ground_force) == poise.Status.OK
         mine = {"t": f"{t:.4f}"}
         for i, axis in enumerate("xyz"):
             mine[f"com_{axis}"] = f"{c.com[i]:.6g}"
@@ -93,6 +98,15 @@ def test_a_loop_closed_in_python_logs_what_poise_run_logs(dodo, tmp_path):
         sim.step(tau)
     assert len(rows) == 2000
     assert not mismatches, mismatches[:5]
+
+
+def test_a_simulation_of_another_robot_is_refused(dodo):
+    """compute(sim) on a Simulation of another Robot handle: a status and zero torques."""
+    other = poise.Robot(DODO)
+    c = poise.Controller(dodo)
+    tau = c.compute(poise.Simulation(other))
+    assert c.status == poise.Status.OTHER_ROBOT
+    assert np.array_equal(tau, np.zeros(dodo.nu))
 
 
 def test_run_returns_the_summary_the_command_line_writes(dodo, tmp_path):

@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include "poise/api/robot_model.h"
+#include "poise/api/simulation_state.h"
 #include "poise/config/presets.h"
 #include "poise/config/robot_config.h"
 #include "poise/control/balance_controller.h"
@@ -73,6 +74,7 @@ const char* ToString(Status s) {
     case Status::kTimeNotAdvancing: return "time not advancing";
     case Status::kSolverFailed: return "solver failed";
     case Status::kNoContact: return "no contact";
+    case Status::kOtherRobot: return "other robot";
   }
   return "unknown";
 }
@@ -120,34 +122,81 @@ bool Controller::SetPushEstimate(const Eigen::Vector2d& force) {
 void Controller::ClearPushEstimate() { state_->controller.SetKnownPush(nullptr); }
 const Eigen::Vector2d& Controller::push_estimate() const { return state_->command.push_estimate; }
 
+namespace detail {
+
+namespace {
+
+Status FromControlStatus(control::ControlStatus s) {
+  switch (s) {
+    case control::ControlStatus::kOk: return Status::kOk;
+    case control::ControlStatus::kInvalidState: return Status::kNotFinite;
+    case control::ControlStatus::kSolverFailed: return Status::kSolverFailed;
+    case control::ControlStatus::kNoContact: return Status::kNoContact;
+  }
+  return Status::kOk;
+}
+
+}  // namespace
+
+// One tick's bookkeeping: the wall time, and zero torques for a refused state.
+class Tick {
+ public:
+  Tick(ControllerState* s, Eigen::Ref<Eigen::VectorXd>* tau)
+      : s_(*s), tau_(*tau), start_(std::chrono::steady_clock::now()) {}
+  Status Done(Status status) {
+    s_.compute_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() -
+                                                              start_).count();
+    return status;
+  }
+  Status Refuse(Status status) {
+    if (tau_.size() == s_.model->robot.info().nu) tau_.setZero();
+    s_.command.ctrl.setZero();
+    return Done(status);
+  }
+  // Refuses a time that does not advance; else takes it as the last tick's.
+  bool Advances(double t) {
+    if (s_.have_last && !(t > s_.last_t)) return false;
+    s_.last_t = t;
+    s_.have_last = true;
+    return true;
+  }
+  // The controller on a state whose kinematics and dynamics d holds.
+  Status Control(mjData* d, const Eigen::Vector3d* ground_force) {
+    const mujoco::Robot& robot = s_.model->robot;
+    const control::RobotInfo& info = robot.info();
+    robot.ExtractState(d, &s_.state);
+    s_.state.has_measured_ground_force = ground_force != nullptr;
+    if (ground_force != nullptr) s_.state.measured_ground_force = *ground_force;
+    s_.scheduler.Apply(&s_.state, &s_.controller, s_.command.push_estimate);
+    s_.controller.Compute(s_.state, &s_.command);
+    for (int k = 0; k < info.nu; ++k) tau_(k) = s_.command.ctrl(k) * info.gear(k);
+    for (size_t i = 0; i < s_.in_contact.size(); ++i) {
+      s_.in_contact[i] = s_.state.contacts[i].active;
+    }
+    return Done(FromControlStatus(s_.command.status));
+  }
+
+ private:
+  ControllerState& s_;
+  Eigen::Ref<Eigen::VectorXd>& tau_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace detail
+
 Status Controller::Compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                            const Eigen::Ref<const Eigen::VectorXd>& v,
                            Eigen::Ref<Eigen::VectorXd> tau, const Eigen::Vector3d* ground_force) {
-  const auto start = std::chrono::steady_clock::now();
   detail::ControllerState& s = *state_;
-  const mujoco::Robot& robot = s.model->robot;
-  const mjModel* m = robot.model();
-  const control::RobotInfo& info = robot.info();
-  const auto done = [&](Status status) {
-    s.compute_us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-    return status;
-  };
-  const auto refuse = [&](Status status) {
-    if (tau.size() == info.nu) tau.setZero();
-    s.command.ctrl.setZero();
-    return done(status);
-  };
-  if (q.size() != m->nq || v.size() != m->nv || tau.size() != info.nu) {
-    return refuse(Status::kWrongSize);
+  detail::Tick tick(&s, &tau);
+  const mjModel* m = s.model->robot.model();
+  if (q.size() != m->nq || v.size() != m->nv || tau.size() != s.model->robot.info().nu) {
+    return tick.Refuse(Status::kWrongSize);
   }
   if (!std::isfinite(t) || !math::AllFinite(q) || !math::AllFinite(v)) {
-    return refuse(Status::kNotFinite);
+    return tick.Refuse(Status::kNotFinite);
   }
-  if (s.have_last && !(t > s.last_t)) return refuse(Status::kTimeNotAdvancing);
-  s.last_t = t;
-  s.have_last = true;
-
+  if (!tick.Advances(t)) return tick.Refuse(Status::kTimeNotAdvancing);
   mjData* d = s.data.get();
   d->time = t;
   for (int i = 0; i < m->nq; ++i) d->qpos[i] = q(i);
@@ -161,20 +210,18 @@ Status Controller::Compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
   mj_tendon(m, d);
   mj_crb(m, d);
   mj_fwdVelocity(m, d);
-  robot.ExtractState(d, &s.state);
-  s.state.has_measured_ground_force = ground_force != nullptr;
-  if (ground_force != nullptr) s.state.measured_ground_force = *ground_force;
-  s.scheduler.Apply(&s.state, &s.controller, s.command.push_estimate);
-  s.controller.Compute(s.state, &s.command);
-  for (int k = 0; k < info.nu; ++k) tau(k) = s.command.ctrl(k) * info.gear(k);
-  for (size_t i = 0; i < s.in_contact.size(); ++i) s.in_contact[i] = s.state.contacts[i].active;
-  switch (s.command.status) {
-    case control::ControlStatus::kOk: return done(Status::kOk);
-    case control::ControlStatus::kInvalidState: return done(Status::kNotFinite);
-    case control::ControlStatus::kSolverFailed: return done(Status::kSolverFailed);
-    case control::ControlStatus::kNoContact: return done(Status::kNoContact);
-  }
-  return done(Status::kOk);
+  return tick.Control(d, ground_force);
+}
+
+Status Controller::Compute(Simulation& sim, Eigen::Ref<Eigen::VectorXd> tau) {
+  detail::ControllerState& s = *state_;
+  detail::Tick tick(&s, &tau);
+  detail::SimulationState& physics = detail::StateOf(sim);
+  if (physics.model != s.model) return tick.Refuse(Status::kOtherRobot);
+  if (tau.size() != s.model->robot.info().nu) return tick.Refuse(Status::kWrongSize);
+  if (physics.diverged) return tick.Refuse(Status::kNotFinite);
+  if (!tick.Advances(physics.data->time)) return tick.Refuse(Status::kTimeNotAdvancing);
+  return tick.Control(physics.data.get(), &physics.ground);
 }
 
 const Eigen::VectorXd& Controller::ctrl() const { return state_->command.ctrl; }

@@ -40,6 +40,7 @@
 namespace poise {
 
 class Robot;
+class Simulation;
 namespace detail {
 struct RobotModel;
 struct ControllerState;
@@ -55,6 +56,7 @@ enum class Status {
   kTimeNotAdvancing,  // t is not after the last tick's (nor the first tick): zero torques
   kSolverFailed,   // the wrench distribution failed; the last tick's contact wrenches were reused
   kNoContact,      // no foot carries load
+  kOtherRobot,     // Compute(Simulation&): the simulation is of another Robot: zero torques
 };
 const char* ToString(Status s);
 
@@ -116,6 +118,12 @@ class Controller {
   Status Compute(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                  const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> tau,
                  const Eigen::Vector3d* ground_force = nullptr);
+  // The same for poise's own simulation of this robot (poise/api/simulation.h), at its time,
+  // with its ground force: the state is read where the simulation's step left it, with the
+  // kinematics and dynamics that step already made for it, as inside `poise run` (what
+  // Compute(t, q, v) spends on them is spared). A diverged simulation is kNotFinite; one of
+  // another Robot (another handle, even of the same config) kOtherRobot.
+  Status Compute(Simulation& sim, Eigen::Ref<Eigen::VectorXd> tau);
 
   // Back to the settle phase at the next Compute(); the one-foot schedule starts over.
   void Reset();

@@ -8,6 +8,7 @@
 #include <mujoco/mujoco.h>
 
 #include "poise/api/robot_model.h"
+#include "poise/api/simulation_state.h"
 #include "poise/math/finite.h"
 #include "poise/mujoco/model.h"
 #include "poise/sim/disturbances.h"
@@ -28,50 +29,52 @@ std::vector<sim::Push> ParsePushes(const std::vector<std::string>& specs) {
 
 }  // namespace
 
-struct SimulationState {
-  SimulationState(std::shared_ptr<const RobotModel> m, const std::vector<std::string>& specs)
-      : model(std::move(m)),
-        data(mujoco::MakeData(model->robot.model())),
-        pushes(model->robot.model(), model->robot.base_body(), ParsePushes(specs)) {
-    const size_t feet = model->robot.info().contacts.size();
-    wrenches.setZero(6 * static_cast<Eigen::Index>(feet));
-    ctrl.setZero(model->robot.info().nu);
-    Reset();
-  }
+SimulationState::SimulationState(std::shared_ptr<const RobotModel> m,
+                                 const std::vector<std::string>& specs)
+    : model(std::move(m)),
+      data(mujoco::MakeData(model->robot.model())),
+      pushes(model->robot.model(), model->robot.base_body(), ParsePushes(specs)) {
+  const size_t feet = model->robot.info().contacts.size();
+  wrenches.setZero(6 * static_cast<Eigen::Index>(feet));
+  ctrl.setZero(model->robot.info().nu);
+  Reset();
+}
 
-  void Reset() {
-    const mujoco::Robot& r = model->robot;
-    r.ResetToKeyframe(data.get(), r.model());
-    sim::PlaceOnFloor(r, sim::Faults{}, r.model(), data.get());
-    pushes.Reset();
-    ground.setZero();
-    diverged = false;
-  }
+void SimulationState::Reset() {
+  const mujoco::Robot& r = model->robot;
+  r.ResetToKeyframe(data.get(), r.model());
+  sim::PlaceOnFloor(r, sim::Faults{}, r.model(), data.get());
+  pushes.Reset();
+  ground.setZero();
+  diverged = false;
+  Settle();
+}
 
-  // the order of sim::Runner::Step: positions and velocities, the controls, the push, then
-  // accelerations, contacts and integration, and the feet's ground forces
-  void Step() {
-    const mujoco::Robot& r = model->robot;
-    const mjModel* m = r.model();
-    mjData* d = data.get();
-    const double before = d->time;
-    mj_step1(m, d);
-    r.ApplyControls(ctrl, d);
-    pushes.Apply(d);
-    mj_step2(m, d);
-    if (!(d->time > before)) diverged = true;
-    r.MeasureContactWrenches(d, &wrenches);
-    ground.setZero();
-    for (Eigen::Index i = 0; i < wrenches.size() / 6; ++i) ground += wrenches.segment<3>(6 * i);
-  }
+void SimulationState::Step() {
+  const mujoco::Robot& r = model->robot;
+  const mjModel* m = r.model();
+  mjData* d = data.get();
+  // MuJoCo resets its data after an instability (mj_step2: a bad acceleration; mj_step1: a
+  // bad position or velocity), the time back to 0
+  const double before = d->time;
+  r.ApplyControls(ctrl, d);
+  pushes.Apply(d);
+  mj_step2(m, d);
+  r.MeasureContactWrenches(d, &wrenches);
+  ground.setZero();
+  for (Eigen::Index i = 0; i < wrenches.size() / 6; ++i) ground += wrenches.segment<3>(6 * i);
+  Settle();
+  if (!(d->time > before)) diverged = true;
+}
 
-  std::shared_ptr<const RobotModel> model;
-  mujoco::DataPtr data;
-  sim::Disturbances pushes;
-  Eigen::VectorXd wrenches, ctrl;
-  Eigen::Vector3d ground = Eigen::Vector3d::Zero();
-  bool diverged = false;
-};
+void SimulationState::Settle() {
+  const mjModel* m = model->robot.model();
+  mjData* d = data.get();
+  q = Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq);
+  mj_step1(m, d);
+}
+
+SimulationState& StateOf(Simulation& sim) { return *sim.state_; }
 
 }  // namespace detail
 
@@ -116,7 +119,7 @@ void Simulation::StepControls(const Eigen::Ref<const Eigen::VectorXd>& ctrl) {
 
 double Simulation::time() const { return state_->data->time; }
 Eigen::Map<const Eigen::VectorXd> Simulation::q() const {
-  return {state_->data->qpos, state_->model->robot.model()->nq};
+  return {state_->q.data(), state_->q.size()};
 }
 Eigen::Map<const Eigen::VectorXd> Simulation::v() const {
   return {state_->data->qvel, state_->model->robot.model()->nv};

@@ -21,8 +21,10 @@
 
 namespace poise {
 
+class Simulation;
 namespace detail {
 struct SimulationState;
+SimulationState& StateOf(Simulation& sim);  // (internal: poise/api/simulation_state.h)
 }  // namespace detail
 
 class Simulation {
@@ -56,6 +58,7 @@ class Simulation {
   bool diverged() const;
 
  private:
+  friend detail::SimulationState& detail::StateOf(Simulation& sim);
   std::unique_ptr<detail::SimulationState> state_;
 };
 

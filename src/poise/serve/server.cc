@@ -18,6 +18,7 @@ ReplyStatus FromStatus(Status s) {
     case Status::kTimeNotAdvancing: return ReplyStatus::kTimeNotAdvancing;
     case Status::kSolverFailed: return ReplyStatus::kSolverFailed;
     case Status::kNoContact: return ReplyStatus::kNoContact;
+    case Status::kOtherRobot: break;  // (a Simulation's, not a served state's)
   }
   return ReplyStatus::kBadMessage;
 }
