@@ -41,6 +41,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(cppzmq REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 # Where the workplace's shared folder (robots, QP benchmark instances) sits by default.
 set(POISE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared robots and benchmark data")

@@ -33,6 +33,8 @@ packages=(
   python3-numpy python3-pytest    # its arrays and its tests
   python3-matplotlib              # the Python examples' plots
   libzmq3-dev cppzmq-dev          # poise serve (ZeroMQ)
+  libtinyxml2-dev                 # URDF import (poise robot init robot.urdf)
+  assimp-utils                    # its COLLADA (.dae) meshes converted to STL
   python3-zmq                     # its Python client example and test
 )
 

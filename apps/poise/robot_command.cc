@@ -12,6 +12,8 @@
 #include "poise/mujoco/robot_check.h"
 #include "poise/config/robot_config.h"
 #include "poise/sim/contact_creep.h"
+#include "poise/urdf/import.h"
+#include "poise/io/files.h"
 
 namespace poise::app {
 
@@ -21,6 +23,9 @@ struct InitArgs {
   std::string model;
   std::string out;
   bool force = false;
+  std::vector<std::string> package_paths;
+  bool skip_missing_meshes = false;
+  double armature = -1;
 };
 
 int Check(const std::string& path) {
@@ -40,8 +45,65 @@ int Check(const std::string& path) {
   return kExitOk;
 }
 
+// The config as every command will load it: empty, or why it does not load.
+std::string LoadError(const std::string& yaml, const std::string& as) {
+  try {
+    const mujoco::Robot robot(config::ParseRobotConfig(yaml, as));
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// `poise robot init robot.urdf`: the scene (urdf/import.h), then its config beside it.
+int InitFromUrdf(const InitArgs& a) {
+  namespace fs = std::filesystem;
+  urdf::ImportOptions o;
+  o.urdf = a.model;
+  o.output_dir = a.out;
+  o.package_paths = a.package_paths;
+  o.skip_missing_meshes = a.skip_missing_meshes;
+  o.force = a.force;
+  o.armature = a.armature;
+  const urdf::ImportReport r = urdf::ImportUrdf(o);
+  std::string head = "# Imported from the URDF " + fs::absolute(a.model).lexically_normal().string() +
+                     " by `poise robot init`\n# (" + fs::path(r.scene).filename().string() +
+                     " beside this file is the MuJoCo scene it wrote).\n";
+  for (const std::string& n : r.notes) head += "# import: " + n + "\n";
+  for (const std::string& m : r.missing_meshes) head += "# import: mesh missing, geom left out: " + m + "\n";
+  for (const std::string& l : r.links_without_collision) {
+    head += "# import: link '" + l + "' has no collision geometry left\n";
+  }
+  std::string yaml = mujoco::InitialConfig(r.scene, fs::path(r.scene).filename().string());
+  // the first line of InitialConfig's text says what wrote it: the import's lines go after it
+  const size_t first = yaml.find('\n');
+  yaml.insert(first == std::string::npos ? 0 : first + 1, head);
+  io::WriteTextFile(r.config, yaml);
+  for (const std::string& n : r.notes) fmt::print("import: {}\n", n);
+  for (const std::string& m : r.missing_meshes) fmt::print("import: mesh missing, geom left out: {}\n", m);
+  for (const std::string& l : r.links_without_collision) {
+    fmt::print("import: link '{}' has no collision geometry left\n", l);
+  }
+  fmt::print("feet: '{}' (left) and '{}' (right), with collision geometry\n", r.left_foot, r.right_foot);
+  for (const std::string& l : r.leg_ends_without_collision) {
+    fmt::print("warning: link '{}' ends a chain of the tree and lost its collision geometry: if it "
+               "is a foot, the feet above are wrong; give it a mesh or a shape\n", l);
+  }
+  const std::string load_error = LoadError(yaml, r.config);
+  fmt::print("wrote {} and {}; check it with: poise robot check {}\n", r.scene, r.config, r.config);
+  if (load_error.empty()) return kExitOk;
+  std::fprintf(stderr, "poise: the config does not load as written, edit it: %s\n", load_error.c_str());
+  return kExitFailure;
+}
+
 int Init(const InitArgs& a) {
   namespace fs = std::filesystem;
+  io::RequireRegularFile(a.model, "model file");
+  if (urdf::IsUrdf(a.model)) return InitFromUrdf(a);
+  if (!a.package_paths.empty() || a.skip_missing_meshes || a.armature >= 0) {
+    throw std::invalid_argument("--package-path, --skip-missing-meshes and --armature are for a URDF; '" +
+                                a.model + "' is not one");
+  }
   // the model as the config will name it: relative to the config's folder
   std::string ref = fs::absolute(a.model).lexically_normal().string();
   if (!a.out.empty()) {
@@ -54,13 +116,8 @@ int Init(const InitArgs& a) {
   }
   const std::string yaml = mujoco::InitialConfig(a.model, ref);
   // the config as every command will load it: one that does not load is said so (exit 1)
-  std::string load_error;
-  try {
-    const std::string as = a.out.empty() ? (fs::current_path() / "robot.yaml").string() : a.out;
-    const mujoco::Robot robot(config::ParseRobotConfig(yaml, as));
-  } catch (const std::exception& e) {
-    load_error = e.what();
-  }
+  const std::string load_error =
+      LoadError(yaml, a.out.empty() ? (fs::current_path() / "robot.yaml").string() : a.out);
   if (a.out.empty()) {
     std::fputs(yaml.c_str(), stdout);
   } else {
@@ -107,11 +164,26 @@ void AddRobotCommand(CLI::App& app, std::function<int()>* action) {
       "init",
       "Write a first robot config for a MuJoCo model: the free joint's body as base, the "
       "first keyframe, the torque motors, and as feet the lowest collision geoms of two "
-      "separate leaf chains (left = the base's +y side). Review it, then run `poise robot "
-      "check` on it.");
-  init->add_option("model", args->model, "MuJoCo model (MJCF)")->required();
-  init->add_option("--output,-o", args->out, "write the config to this file (default: stdout)");
-  init->add_flag("--force,-f", args->force, "overwrite the output file");
+      "separate leaf chains (left = the base's +y side). Given a URDF, first write a MuJoCo "
+      "scene of it (a floating base, every link kept, torque motors from the effort limits, "
+      "collision geometry, a floor, a standing keyframe: docs/robots.md, From a URDF) into a "
+      "folder, with the config beside it. Review it, then run `poise robot check` on it.");
+  init->add_option("model", args->model, "MuJoCo model (MJCF) or URDF")->required();
+  init->add_option("--output,-o", args->out,
+                   "MJCF: write the config to this file (default: stdout); URDF: the folder for "
+                   "the scene, its meshes and the config (default: ./<the URDF's robot name>)");
+  init->add_flag("--force,-f", args->force, "overwrite the output file(s)");
+  init->add_option("--package-path", args->package_paths,
+                   "URDF: a folder where package://PKG/... meshes are looked for (as DIR/PKG/... "
+                   "or DIR/... when DIR is named PKG; repeatable), before the URDF's own folders");
+  init->add_flag("--skip-missing-meshes", args->skip_missing_meshes,
+                 "URDF: go on without the collision geoms whose mesh files are missing (each is "
+                 "named); otherwise a missing mesh is an error");
+  init->add_option("--armature", args->armature,
+                   "URDF: the armature (kg m^2) of the joints the URDF gives none; default: " +
+                       fmt::format("{:g}", urdf::kArmatureShare) +
+                       " of the legs' mean joint inertia; 0: none")
+      ->check(CLI::Range(0.0, 1e6));
   init->callback([args, action]() { *action = [args]() { return Init(*args); }; });
 }
 

@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include "poise/mujoco/model.h"
+
 namespace poise::mujoco {
 
 namespace {
@@ -213,11 +215,12 @@ SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
   return s;
 }
 
-std::string FootCollisionGeoms(const mjModel* m, int foot_body, int geom_type) {
+std::string FootCollisionGeoms(const mjModel* m, int foot_body, int geom_type, bool floor_only) {
   std::string names;
   for (int g = 0; g < m->ngeom; ++g) {
     if (!Collides(m, g) || !InSubtree(m, m->geom_bodyid[g], foot_body)) continue;
     if (geom_type >= 0 && m->geom_type[g] != geom_type) continue;
+    if (floor_only && !TouchesFloor(m, g)) continue;
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
     names += (names.empty() ? "'" : ", '") +
              (name && *name ? std::string(name) : "#" + std::to_string(g)) + "'";

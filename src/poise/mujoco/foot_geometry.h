@@ -40,8 +40,10 @@ SoleGeometry SoleAroundFrame(const mjModel* m, const mjData* d, int foot_body,
 
 // The names of the collision geoms in the foot body's subtree ('#id' when unnamed), in
 // model order, as one quoted, comma-separated list; only those of type geom_type (an
-// mjtGeom) when it is not -1. Empty when there are none.
-std::string FootCollisionGeoms(const mjModel* m, int foot_body, int geom_type = -1);
+// mjtGeom) when it is not -1, and only those that can touch the floor (TouchesFloor) when
+// floor_only. Empty when there are none.
+std::string FootCollisionGeoms(const mjModel* m, int foot_body, int geom_type = -1,
+                               bool floor_only = false);
 
 // The joints between the foot body and the collision geoms of its subtree (those of the
 // bodies below it that move against it), by name in model order, as one quoted,

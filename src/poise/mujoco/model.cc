@@ -256,6 +256,13 @@ bool HasFloorFor(const mjModel* m, const std::vector<bool>& foot_body) {
   return false;
 }
 
+bool TouchesFloor(const mjModel* m, int g) {
+  for (int w = 0; w < m->ngeom; ++w) {
+    if (m->geom_type[w] == mjGEOM_PLANE && FixedToWorld(m, w) && CanCollide(m, g, w)) return true;
+  }
+  return false;
+}
+
 std::string NoFloorMessage(const std::string& path) {
   return "model file '" + path +
          "': no floor: no plane fixed to the world collides with the feet (add a plane at "

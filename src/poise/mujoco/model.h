@@ -48,6 +48,9 @@ void CheckModelForControl(const mjModel* m, const std::string& path);
 // explicit pair.
 bool HasFloorFor(const mjModel* m, const std::vector<bool>& foot_body);
 
+// Whether geom g can touch the floor: some plane fixed to the world collides with it.
+bool TouchesFloor(const mjModel* m, int g);
+
 // The message for a model without a floor for its feet.
 std::string NoFloorMessage(const std::string& path);
 

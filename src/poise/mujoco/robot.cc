@@ -228,12 +228,19 @@ Robot::Robot(config::RobotConfig config) : config_(std::move(config)) {
     info_.contacts.push_back(ci);
   }
 
-  // the legs: the base's child limbs that carry a foot, each body tagged with its limb
+  // the legs: the limbs that carry a foot, each body tagged with its limb: the children of
+  // the feet's lowest common ancestor (the base, or a waist or pelvis body below it, as on
+  // robots whose legs hang from a waist joint)
+  int hub = foot_bodies_.empty() ? base_body_ : foot_bodies_.front();
+  for (int foot : foot_bodies_) {
+    while (hub > 0 && !InSubtree(m, foot, hub)) hub = m->body_parentid[hub];
+  }
+  if (hub <= 0 || !InSubtree(m, hub, base_body_)) hub = base_body_;
   leg_of_body_.assign(m->nbody, -1);
   for (int b = 1; b < m->nbody; ++b) {
     int limb = b;
-    while (limb > 0 && m->body_parentid[limb] != base_body_) limb = m->body_parentid[limb];
-    if (limb <= 0) continue;  // not below the base
+    while (limb > 0 && m->body_parentid[limb] != hub) limb = m->body_parentid[limb];
+    if (limb <= 0) continue;  // not below the hub
     for (int foot : foot_bodies_) {
       if (InSubtree(m, foot, limb)) leg_of_body_[b] = limb;
     }

@@ -119,7 +119,7 @@ class Robot {
   std::vector<int> foot_bodies_;
   std::vector<int> actuator_ids_;
   std::vector<int> foot_of_body_;  // (nbody) contact index whose foot subtree holds the body
-  std::vector<int> leg_of_body_;   // (nbody) the limb (base child) of a leg holding it, or -1
+  std::vector<int> leg_of_body_;   // (nbody) the limb (a child of the feet's common ancestor) of a leg holding it, or -1
   std::vector<Eigen::Vector3d> p_FC_;
   std::vector<Eigen::Matrix3d> R_FC_;
   Eigen::VectorXd standing_qpos_;

@@ -360,16 +360,16 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
                            "(friction_compensation), and at rest it holds as the model's "
                            "friction does"});
   }
-  // mesh feet: MuJoCo's mesh-plane collision gives a contact at each of a few vertices
+  // mesh feet (on the floor): MuJoCo's mesh-plane collision gives a contact at each of a few vertices
   // below the floor, so a flat mesh sole rests on about three points that change as the
   // load moves: the foot rocks slightly between them, and the ground delivers the plan
   // only roughly
   for (size_t i = 0; i < robot.foot_bodies().size(); ++i) {
-    const std::string meshes = FootCollisionGeoms(m, robot.foot_bodies()[i], mjGEOM_MESH);
+    const std::string meshes = FootCollisionGeoms(m, robot.foot_bodies()[i], mjGEOM_MESH, true);
     if (meshes.empty()) continue;
     const std::string foot = config.contacts[i].name;
     r.notes.push_back({CheckItem::kMeshSole, foot,
-                       "foot " + foot + ": its collision geometry includes the mesh " + meshes +
+                       "foot " + foot + ": its collision geometry on the floor includes the mesh " + meshes +
                            "; MuJoCo finds only a few contact points between a mesh and the "
                            "floor, so the foot rests on about three that change as the load "
                            "moves and rocks slightly under it (the bound and the plan use "
@@ -526,23 +526,7 @@ struct FootCandidate {
 
 }  // namespace
 
-std::string InitialConfig(const std::string& model_path, const std::string& model_ref) {
-  const ModelPtr model = LoadModel(model_path);
-  const mjModel* m = model.get();
-  // a config cannot mend these: no config is written for such a model
-  CheckModelForControl(m, model_path);
-  if (m->njnt < 1 || m->jnt_type[0] != mjJNT_FREE) {
-    throw std::runtime_error(model_path + ": the first joint is not a free joint: no floating base");
-  }
-  const int base = m->jnt_bodyid[0];
-  DataPtr data = MakeData(m);
-  mjData* d = data.get();
-  if (m->nkey > 0) {
-    mj_resetDataKeyframe(m, d, 0);
-  } else {
-    mj_resetData(m, d);
-  }
-  mj_forward(m, d);
+LegFeet FindFeet(const mjModel* m, const mjData* d, int base, const std::string& model_path) {
   // per body: the lowest point of its own collision geoms' bounding spheres (enough to
   // rank the bodies; the sole itself is derived from the exact shapes on load)
   std::vector<double> lowest(m->nbody, std::numeric_limits<double>::infinity());
@@ -580,6 +564,28 @@ std::string InitialConfig(const std::string& model_path, const std::string& mode
   const auto side = [&](int b) { return left_W.dot(Eigen::Vector3d(d->xpos + 3 * b) - x_WB); };
   const int left = side(first.body) > side(second.body) ? first.body : second.body;
   const int right = left == first.body ? second.body : first.body;
+  return {left, right};
+}
+
+std::string InitialConfig(const std::string& model_path, const std::string& model_ref) {
+  const ModelPtr model = LoadModel(model_path);
+  const mjModel* m = model.get();
+  // a config cannot mend these: no config is written for such a model
+  CheckModelForControl(m, model_path);
+  if (m->njnt < 1 || m->jnt_type[0] != mjJNT_FREE) {
+    throw std::runtime_error(model_path + ": the first joint is not a free joint: no floating base");
+  }
+  const int base = m->jnt_bodyid[0];
+  DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  if (m->nkey > 0) {
+    mj_resetDataKeyframe(m, d, 0);
+  } else {
+    mj_resetData(m, d);
+  }
+  mj_forward(m, d);
+  const LegFeet feet = FindFeet(m, d, base, model_path);
+  const int left = feet.left, right = feet.right;
   std::vector<bool> foot_body(m->nbody, false);
   for (int b = 1; b < m->nbody; ++b) foot_body[b] = InSubtree(m, b, left) || InSubtree(m, b, right);
   if (!HasFloorFor(m, foot_body)) throw std::runtime_error(NoFloorMessage(model_path));

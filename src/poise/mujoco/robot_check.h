@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "poise/config/robot_config.h"
 
 namespace poise::mujoco {
@@ -77,5 +79,16 @@ inline constexpr double kMinActuationShare = 0.98;
 // path as the config should write it. Throws std::runtime_error when the model does not
 // load or has no free joint or no two feet.
 std::string InitialConfig(const std::string& model_path, const std::string& model_ref);
+
+// The two feet `poise robot init` picks (body ids): on the two separate leaf chains of the
+// base's subtree whose collision geoms reach lowest at d (current kinematics), the body
+// with the lowest geom on each; left is the one on the left of the base's heading. Throws
+// std::runtime_error naming model_path when there is no collision geometry below the base
+// or no second foot.
+struct LegFeet {
+  int left = -1;
+  int right = -1;
+};
+LegFeet FindFeet(const mjModel* m, const mjData* d, int base, const std::string& model_path);
 
 }  // namespace poise::mujoco
