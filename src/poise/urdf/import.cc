@@ -301,7 +301,8 @@ void PrepareGeometry(const Tree& t, const ImportOptions& o, const fs::path& urdf
           if (ec) throw io::FileError("cannot copy mesh '" + src.string() + "' to '" + to.string() + "': " + ec.message());
         } else {
           ConvertMeshToStl(src.string(), to.string());
-          r->notes.push_back("mesh '" + uri + "' converted to STL (" + MeshConverter() + "): MuJoCo 2.2.2 reads STL and OBJ");
+          r->notes.push_back("mesh '" + uri + "' converted to binary STL (" + MeshConverter() +
+                             "): MuJoCo 2.2.2 reads binary STL and OBJ");
         }
         copy = copies.emplace(found.found, fs::absolute(to).string()).first;
       }
@@ -524,11 +525,18 @@ ImportReport ImportUrdf(const ImportOptions& o) {
   const mujoco::LegFeet feet = mujoco::FindFeet(m, data.get(), base_id, "URDF '" + o.urdf + "'");
   r.left_foot = mj_id2name(m, mjOBJ_BODY, feet.left);
   r.right_foot = mj_id2name(m, mjOBJ_BODY, feet.right);
+  // a link that lost its collision geometry at the end of a chain (below it at most
+  // massless frames, and no collision geometry): a foot, perhaps
   for (const std::string& l : r.links_without_collision) {
     const int b = mj_name2id(m, mjOBJ_BODY, l.c_str());
-    bool leaf = b > 0;
-    for (int c = 1; c < m->nbody && leaf; ++c) leaf = m->body_parentid[c] != b;
-    if (leaf) r.leg_ends_without_collision.push_back(l);
+    if (b <= 0) continue;
+    bool end = true;
+    for (int c = b + 1; c < m->nbody && end; ++c) {
+      bool below = false;
+      for (int a = m->body_parentid[c]; a > 0 && !below; a = m->body_parentid[a]) below = a == b;
+      if (below) end = m->body_mass[c] == 0 && m->body_geomnum[c] == 0;
+    }
+    if (end) r.leg_ends_without_collision.push_back(l);
   }
   std::vector<int> leg(m->nbody, 0);  // 1 left, 2 right
   {

@@ -58,8 +58,8 @@ struct ImportReport {
   // links left without any collision geometry by the skipped meshes
   std::vector<std::string> links_without_collision;
   std::string left_foot, right_foot;  // the feet's links (as `poise robot init` picks them)
-  // links without collision geometry at the end of a leg (a foot that lost its shapes:
-  // the feet found above may then be the wrong links)
+  // of those, the links at the end of a chain (below them at most massless frames): a foot
+  // that lost its shapes, perhaps, and the feet found above the wrong links
   std::vector<std::string> leg_ends_without_collision;
   std::string config;  // where the robot config goes: output_dir/<name>.yaml (not written here)
 };

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -75,7 +76,17 @@ MeshLookup FindMesh(const std::string& uri, const std::string& urdf_dir,
 
 bool MujocoReadsMesh(const std::string& path) {
   const std::string ext = Lower(fs::path(path).extension().string());
-  return ext == ".stl" || ext == ".obj" || ext == ".msh";
+  if (ext == ".obj" || ext == ".msh") return true;
+  if (ext != ".stl") return false;
+  // binary STL only: an 80-byte header, a count of triangles, 50 bytes each
+  std::ifstream in(path, std::ios::binary);
+  char header[84] = {};
+  if (!in.read(header, sizeof(header))) return false;
+  uint32_t triangles = 0;
+  std::memcpy(&triangles, header + 80, sizeof(triangles));
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  return !ec && size == 84 + 50 * static_cast<std::uintmax_t>(triangles);
 }
 
 std::string MeshConverter() {

@@ -21,7 +21,8 @@ struct MeshLookup {
 MeshLookup FindMesh(const std::string& uri, const std::string& urdf_dir,
                     const std::vector<std::string>& package_paths);
 
-// Whether MuJoCo 2.2.2 reads the file as a mesh (STL, OBJ, MSH; by extension, any case).
+// Whether MuJoCo 2.2.2 reads the file as a mesh: OBJ, MSH and binary STL (by extension, any
+// case; an STL by its size: an ASCII one is not read).
 bool MujocoReadsMesh(const std::string& path);
 
 // The converter for other formats (COLLADA .dae and the rest Open Asset Import reads):
