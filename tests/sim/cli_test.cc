@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "support/paths.h"
 #include "support/shell.h"
+#include "urdf/biped_urdf.h"
 
 namespace {
 
@@ -172,4 +174,40 @@ TEST(Cli, RobotInitWritesAConfigThatChecks) {
                  "exists");
   const Outcome check = RunPoise("robot check " + out);
   EXPECT_EQ(check.code, 0) << check.output;
+}
+
+// Given a URDF, `robot init` writes the scene and the config into a folder; `robot check`
+// passes on it; a second init into the same folder, or the URDF options on an MJCF, are
+// refused; a missing mesh names the file.
+TEST(Cli, RobotInitOnAUrdfWritesASceneAndAConfigThatCheck) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("poise-cli-urdf-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const fs::path urdf = dir / "biped.urdf";
+  poise::testing::WriteFile(urdf, poise::testing::MakeBipedUrdf({}));
+  const fs::path out = dir / "synth";
+  const Outcome init = RunPoise("robot init " + urdf.string() + " -o " + out.string());
+  EXPECT_EQ(init.code, 0) << init.output;
+  EXPECT_NE(init.output.find("floating base"), std::string::npos) << init.output;
+  EXPECT_NE(init.output.find("feet: 'left_foot' (left) and 'right_foot' (right)"), std::string::npos)
+      << init.output;
+  EXPECT_TRUE(fs::exists(out / "synth.xml"));
+  const std::string config = (out / "synth.yaml").string();
+  EXPECT_NE(poise::testing::ReadTextFile(config).find("# import: the root link 'pelvis' gets a floating base"),
+            std::string::npos);
+  const Outcome check = RunPoise("robot check " + config);
+  EXPECT_EQ(check.code, 0) << check.output;
+  ExpectBadInput("robot init " + urdf.string() + " -o " + out.string(), "exists (use --force");
+  EXPECT_EQ(RunPoise("robot init " + urdf.string() + " -o " + out.string() + " --force").code, 0);
+  ExpectBadInput("robot init " + poise::testing::SourcePath("models/dodo/dodo.xml") +
+                     " --package-path /tmp",
+                 "are for a URDF");
+  ExpectBadInput("robot init " + urdf.string() + " -o " + out.string() + " -f --armature -1",
+                 "--armature");
+  poise::testing::BipedUrdf mesh_feet;
+  mesh_feet.foot_mesh = "package://nowhere/foot.stl";
+  poise::testing::WriteFile(urdf, poise::testing::MakeBipedUrdf(mesh_feet));
+  ExpectBadInput("robot init " + urdf.string() + " -o " + out.string() + " -f",
+                 "package://nowhere/foot.stl");
+  fs::remove_all(dir);
 }
