@@ -26,6 +26,7 @@ struct InitArgs {
   std::vector<std::string> package_paths;
   bool skip_missing_meshes = false;
   double armature = -1;
+  std::vector<std::string> pose;
 };
 
 int Check(const std::string& path) {
@@ -65,6 +66,20 @@ int InitFromUrdf(const InitArgs& a) {
   o.skip_missing_meshes = a.skip_missing_meshes;
   o.force = a.force;
   o.armature = a.armature;
+  for (const std::string& p : a.pose) {
+    const size_t eq = p.find('=');
+    double value = 0;
+    size_t used = 0;
+    try {
+      value = eq == std::string::npos ? 0 : std::stod(p.substr(eq + 1), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (eq == std::string::npos || eq == 0 || used == 0 || eq + 1 + used != p.size()) {
+      throw std::invalid_argument("--pose '" + p + "': expected JOINT=VALUE (rad or m)");
+    }
+    o.pose.emplace_back(p.substr(0, eq), value);
+  }
   const urdf::ImportReport r = urdf::ImportUrdf(o);
   std::string head = "# Imported from the URDF " + fs::absolute(a.model).lexically_normal().string() +
                      " by `poise robot init`\n# (" + fs::path(r.scene).filename().string() +
@@ -90,6 +105,12 @@ int InitFromUrdf(const InitArgs& a) {
                "is a foot, the feet above are wrong; give it a mesh or a shape\n", l);
   }
   const std::string load_error = LoadError(yaml, r.config);
+  if (load_error.empty()) {
+    // how the keyframe's legs stand (poise bends straight ones: docs/robots.md, keyframe)
+    for (const mujoco::ReportLine& l : mujoco::CheckRobot(config::ParseRobotConfig(yaml, r.config)).derived) {
+      if (l.label == "legs at the keyframe") fmt::print("{}: {}\n", l.label, l.value);
+    }
+  }
   fmt::print("wrote {} and {}; check it with: poise robot check {}\n", r.scene, r.config, r.config);
   if (load_error.empty()) return kExitOk;
   std::fprintf(stderr, "poise: the config does not load as written, edit it: %s\n", load_error.c_str());
@@ -100,8 +121,8 @@ int Init(const InitArgs& a) {
   namespace fs = std::filesystem;
   io::RequireRegularFile(a.model, "model file");
   if (urdf::IsUrdf(a.model)) return InitFromUrdf(a);
-  if (!a.package_paths.empty() || a.skip_missing_meshes || a.armature >= 0) {
-    throw std::invalid_argument("--package-path, --skip-missing-meshes and --armature are for a URDF; '" +
+  if (!a.package_paths.empty() || a.skip_missing_meshes || a.armature >= 0 || !a.pose.empty()) {
+    throw std::invalid_argument("--package-path, --skip-missing-meshes, --armature and --pose are for a URDF; '" +
                                 a.model + "' is not one");
   }
   // the model as the config will name it: relative to the config's folder
@@ -184,6 +205,9 @@ void AddRobotCommand(CLI::App& app, std::function<int()>* action) {
                        fmt::format("{:g}", urdf::kArmatureShare) +
                        " of the legs' mean joint inertia; 0: none")
       ->check(CLI::Range(0.0, 1e6));
+  init->add_option("--pose", args->pose,
+                   "URDF: JOINT=VALUE (rad or m) for the standing keyframe instead of the zero "
+                   "pose (repeatable); the robot is then lowered onto the floor");
   init->callback([args, action]() { *action = [args]() { return Init(*args); }; });
 }
 

@@ -22,6 +22,9 @@ struct BipedUrdf {
   bool triangle_violated = false;  // the right shin's moments 0.01, 0.01, 0.05
   bool no_inertial_link = false;   // the right hip-yaw link without <inertial>
   double effort = 60;            // every joint's effort limit, N m (0: none given)
+  // the pelvis's visual geometry: a box, or a mesh file by this reference (which may be
+  // missing: published descriptions often ship without their visual meshes)
+  std::string pelvis_visual_mesh;
 };
 
 inline std::string BoxInertia(double m, double x, double y, double z) {
@@ -38,11 +41,14 @@ inline std::string MakeBipedUrdf(const BipedUrdf& o) {
   }
   u += fmt::format(R"(<link name="pelvis">
   <inertial><origin xyz="0 0 0.05"/><mass value="6"/>{}</inertial>
-  <visual><geometry><box size="0.2 0.26 0.14"/></geometry></visual>
+  <visual><geometry>{}</geometry></visual>
   <collision><origin xyz="0 0 0.05"/><geometry><box size="0.2 0.26 0.14"/></geometry></collision>
 </link>
 )",
-                   BoxInertia(6, 0.2, 0.26, 0.14));
+                   BoxInertia(6, 0.2, 0.26, 0.14),
+                   o.pelvis_visual_mesh.empty()
+                       ? std::string(R"(<box size="0.2 0.26 0.14"/>)")
+                       : fmt::format(R"(<mesh filename="{}"/>)", o.pelvis_visual_mesh));
   const std::string limit =
       o.effort > 0 ? fmt::format(R"(<limit lower="-1.5" upper="1.5" effort="{:g}" velocity="20"/>)", o.effort)
                    : std::string(R"(<limit lower="-1.5" upper="1.5" velocity="20"/>)");
@@ -55,7 +61,7 @@ inline std::string MakeBipedUrdf(const BipedUrdf& o) {
     const auto joint = [&](const std::string& name, const std::string& parent,
                            const std::string& child, const std::string& xyz,
                            const std::string& axis, const std::string& lim) {
-      return fmt::format(R"(<joint name="{0}_{1}" type="revolute"><parent link="{2}"/><child link="{0}_{3}"/><origin xyz="{4}"/><axis xyz="{5}"/>{6}<dynamics damping="0.05"/></joint>
+      return fmt::format(R"(<joint name="{0}_{1}" type="revolute"><parent link="{2}"/><child link="{0}_{3}"/><origin xyz="{4}"/><axis xyz="{5}"/>{6}<dynamics damping="0.05" friction="0.02"/></joint>
 )",
                          side, name, parent, child, xyz, axis, lim);
     };

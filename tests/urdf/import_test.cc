@@ -86,6 +86,7 @@ TEST(UrdfImport, ABipedWithoutAFloatingBaseBecomesAFreeStandingScene) {
     EXPECT_DOUBLE_EQ(m->actuator_ctrlrange[2 * a + 1], 60);
     const int dof = m->jnt_dofadr[m->actuator_trnid[2 * a]];
     EXPECT_DOUBLE_EQ(m->dof_damping[dof], 0.05);
+    EXPECT_DOUBLE_EQ(m->dof_frictionloss[dof], 0.02);
     EXPECT_GT(m->dof_armature[dof], 0);
   }
   // a floor, a light, elliptic cones; the keyframe on the floor
@@ -127,6 +128,59 @@ TEST(UrdfImport, TheImportedBipedBalancesAndTakesAPush) {
     const sim::PushLimitResult limit = sim::MeasurePushLimit(robot, sim::FindPreset(robot, "qp"), trial, coarse);
     EXPECT_GE(limit.share, 0.6 - 1e-9) << dir.transpose() << ": " << limit.limited_by;
   }
+}
+
+// Joints without an effort limit get unlimited motors, which the import and `robot check`
+// both say.
+TEST(UrdfImport, JointsWithoutAnEffortLimitAreSaidToBeUnlimited) {
+  testing::BipedUrdf b;
+  b.effort = 0;
+  const ImportReport r = Import(Scratch("effort"), testing::MakeBipedUrdf(b));
+  EXPECT_TRUE(HasNote(r, "12 joints without an effort limit"));
+  const mujoco::RobotReport report = mujoco::CheckRobot(ConfigOf(r));
+  bool said = false;
+  for (const mujoco::Finding& n : report.notes) said |= n.item == mujoco::CheckItem::kUnlimitedTorque;
+  EXPECT_TRUE(said);
+}
+
+// A visual mesh that is not shipped does not matter: the scene has collision geometry only.
+TEST(UrdfImport, MissingVisualMeshesAreNoError) {
+  testing::BipedUrdf b;
+  b.pelvis_visual_mesh = "package://biped_pkg/meshes/not_shipped.stl";
+  const ImportReport r = Import(Scratch("visual"), testing::MakeBipedUrdf(b));
+  EXPECT_TRUE(r.missing_meshes.empty());
+  EXPECT_EQ(mujoco::LoadModel(r.scene)->nmesh, 0);
+}
+
+// A given pose instead of the zero pose: the knees bent, lowered onto the floor; a joint
+// that does not exist or a value out of its range is refused, naming it.
+TEST(UrdfImport, AGivenPoseIsTheKeyframeOnTheFloor) {
+  ImportOptions o;
+  o.pose = {{"left_knee", 0.4}, {"right_knee", 0.4}, {"left_hip_pitch", -0.2},
+            {"right_hip_pitch", -0.2}, {"left_ankle_pitch", -0.2}, {"right_ankle_pitch", -0.2}};
+  const ImportReport r = Import(Scratch("pose"), testing::MakeBipedUrdf({}), o);
+  EXPECT_TRUE(HasNote(r, "the keyframe sets 6 joints as --pose gives"));
+  const mujoco::ModelPtr model = mujoco::LoadModel(r.scene);
+  const mjModel* m = model.get();
+  mujoco::DataPtr data = mujoco::MakeData(m);
+  mj_resetDataKeyframe(m, data.get(), 0);
+  EXPECT_DOUBLE_EQ(data->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "left_knee")]], 0.4);
+  mj_forward(m, data.get());
+  EXPECT_NEAR(mujoco::LowestCollisionPoint(m, data.get()), 0.0, 1e-9);
+  o.force = true;
+  o.pose = {{"left_elbow", 0.1}};
+  EXPECT_THROW(
+      {
+        try {
+          Import(Scratch("pose"), testing::MakeBipedUrdf({}), o);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("no revolute or prismatic joint 'left_elbow'"), std::string::npos);
+          throw;
+        }
+      },
+      std::invalid_argument);
+  o.pose = {{"left_knee", -0.5}};
+  EXPECT_THROW(Import(Scratch("pose"), testing::MakeBipedUrdf({}), o), std::invalid_argument);
 }
 
 TEST(UrdfImport, AWorldLinkWeldedToTheRootIsMadeFloating) {

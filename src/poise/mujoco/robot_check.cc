@@ -108,6 +108,7 @@ const char* ToString(CheckItem item) {
     case CheckItem::kActuationReach: return "actuation reach";
     case CheckItem::kDoesNotStand: return "does not stand";
     case CheckItem::kLegsPassThrough: return "legs pass through each other";
+    case CheckItem::kUnlimitedTorque: return "unlimited torque";
   }
   return "?";
 }
@@ -293,9 +294,23 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
   for (const int dof : info.actuated_dof) actuated[dof] = true;
   std::ostringstream& limits = line("actuated joints (" + std::to_string(info.nu) +
                                     "), torque limit = ctrlrange x gear");
+  std::string unlimited;
+  int unlimited_count = 0;
   for (int k = 0; k < info.nu; ++k) {
     const double lim = std::max(std::abs(info.ctrl_min(k)), std::abs(info.ctrl_max(k))) * std::abs(info.gear(k));
     limits << (k ? ", " : "") << info.actuator_names[k] << " " << Fmt(lim);
+    if (!std::isfinite(lim)) {
+      unlimited += (unlimited.empty() ? "" : ", ") + info.actuator_names[k];
+      ++unlimited_count;
+    }
+  }
+  if (unlimited_count > 0) {
+    r.notes.push_back({CheckItem::kUnlimitedTorque, unlimited,
+                       std::to_string(unlimited_count) +
+                           (unlimited_count == 1 ? " actuator has" : " actuators have") +
+                           " no torque limit (no " +
+                           "ctrlrange: " + unlimited + "): poise plans their torques unbounded, "
+                           "which no motor delivers; give them the motors' ctrlrange"});
   }
   std::vector<std::string> passive, springs;
   for (int j = 0; j < m->njnt; ++j) {

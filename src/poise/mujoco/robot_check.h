@@ -32,6 +32,7 @@ enum class CheckItem {
   kActuationReach,     // the torque limits hold the centre of pressure short of the soles
   kDoesNotStand,       // balanced by the default preset, the robot does not stand
   kLegsPassThrough,    // no geoms of two legs can collide: legs pass through each other
+  kUnlimitedTorque,    // actuators without a torque limit (no ctrlrange)
 };
 const char* ToString(CheckItem item);
 

@@ -725,13 +725,29 @@ ImportReport ImportUrdf(const ImportOptions& o) {
       clamped.push_back(mj_id2name(sm, mjOBJ_JOINT, j));
     }
   }
+  for (const auto& [name, value] : o.pose) {
+    const int j = mj_name2id(sm, mjOBJ_JOINT, name.c_str());
+    if (j < 0 || (sm->jnt_type[j] != mjJNT_HINGE && sm->jnt_type[j] != mjJNT_SLIDE)) {
+      throw std::invalid_argument("--pose: the URDF has no revolute or prismatic joint '" + name + "'");
+    }
+    const double lo = sm->jnt_range[2 * j], hi = sm->jnt_range[2 * j + 1];
+    if (!std::isfinite(value) || (sm->jnt_limited[j] && (value < lo || value > hi))) {
+      throw std::invalid_argument(fmt::format("--pose: {}={:g} is outside its range [{:g}, {:g}]",
+                                              name, value, lo, hi));
+    }
+    sd->qpos[sm->jnt_qposadr[j]] = value;
+  }
+  if (!o.pose.empty()) {
+    r.notes.push_back(fmt::format("the keyframe sets {} joint{} as --pose gives", o.pose.size(),
+                                  o.pose.size() == 1 ? "" : "s"));
+  }
   mj_forward(sm, sd.get());
   const double lowest = mujoco::LowestCollisionPoint(sm, sd.get());
   sd->qpos[2] -= lowest;
   if (!clamped.empty()) {
     std::string list;
     for (const std::string& c : clamped) list += (list.empty() ? "" : ", ") + c;
-    r.notes.push_back("the keyframe's joints outside their ranges at zero are at their nearest limit: " + list);
+    r.notes.push_back("the keyframe's joints whose ranges exclude zero are at their nearest limit: " + list);
   }
   XMLElement* keyframe = scene.NewElement("keyframe");
   XMLElement* key = keyframe->InsertNewChildElement("key");

@@ -16,10 +16,11 @@
 //   - elliptic friction cones (impratio 10: feet that do not creep), a floor, a light, and
 //     collisions of every link with the floor and between the two legs (not within a leg
 //     or with the trunk: a URDF's collision shapes overlap at the joints);
-//   - a standing keyframe: the URDF's zero pose (each joint within its range) with the
-//     lowest collision point on the floor.
+//   - a standing keyframe: the URDF's zero pose (each joint within its range) or a given
+//     one, with the lowest collision point on the floor.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace poise::urdf {
@@ -37,6 +38,9 @@ struct ImportOptions {
   // gives none (URDF has no such field); negative: kArmatureShare of the legs' mean joint
   // inertia at the keyframe.
   double armature = -1;
+  // The standing keyframe's joint positions (rad or m) where not the zero pose: a joint of
+  // the URDF, within its range.
+  std::vector<std::pair<std::string, double>> pose;
 };
 
 // A motor's rotor adds its inertia times the gear ratio squared to its joint: on a
