@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -65,6 +66,7 @@ int InitFromUrdf(const InitArgs& a) {
   o.package_paths = a.package_paths;
   o.skip_missing_meshes = a.skip_missing_meshes;
   o.force = a.force;
+  if (std::isnan(a.armature)) throw std::invalid_argument("--armature nan: must be a number in [0, 1e6]");
   o.armature = a.armature;
   for (const std::string& p : a.pose) {
     const size_t eq = p.find('=');

@@ -102,6 +102,23 @@ class Fixtures {
         <body name="r" pos="0 -0.1 -0.2"><joint name="rj" axis="0 1 0"/><geom type="box" size="0.05 0.05 0.01"/></body>
       </body></worldbody>
       <actuator><position joint="lj" kp="10"/><position joint="rj" kp="10"/></actuator></mujoco>)");
+    // URDFs as published ones go wrong: a cycle, a joint to a link that is not there, an
+    // inertia of NaN, a mesh nowhere, a robot with no collision geometry below its base
+    const std::string link = R"(<link name="%s"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>)";
+    const auto named = [&](const std::string& n) { return Edit(link, "%s", n); };
+    const auto joint = [](const std::string& n, const std::string& p, const std::string& c) {
+      return "<joint name=\"" + n + "\" type=\"revolute\"><parent link=\"" + p + "\"/><child link=\"" + c +
+             "\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"1\"/></joint>";
+    };
+    Write("cycle.urdf", "<robot name=\"c\">" + named("a") + named("b") + joint("ab", "a", "b") +
+                            joint("ba", "b", "a") + "</robot>");
+    Write("ghost_link.urdf", "<robot name=\"g\">" + named("a") + joint("ax", "a", "x") + "</robot>");
+    Write("nan_inertia.urdf", "<robot name=\"n\">" + Edit(named("a"), "ixx=\"0.01\"", "ixx=\"nan\"") +
+                                  named("b") + joint("ab", "a", "b") + "</robot>");
+    Write("mesh_nowhere.urdf", "<robot name=\"m\">" +
+                                   Edit(named("a"), "</link>", "<collision><geometry><mesh filename=\"package://nopkg/x.stl\"/></geometry></collision></link>") +
+                                   "</robot>");
+    Write("no_feet.urdf", "<robot name=\"f\">" + named("a") + named("b") + joint("ab", "a", "b") + "</robot>");
     // an output that is a symlink loop
     fs::create_symlink(dir_ + "/loop_b", dir_ + "/loop_a");
     fs::create_symlink(dir_ + "/loop_a", dir_ + "/loop_b");
@@ -316,6 +333,12 @@ const std::vector<Case>& Cases() {
       {"robot check {T}/floor_low.yaml", 2, "floor plane 'floor' lies at z = -1 m"},
       {"robot init {T}/motor_on_free.xml -o {T}/motor_on_free_init.yaml", 0, "wrote"},
       {"robot init {T}/servos_only.xml -o {T}/servos_only.yaml", 1, "which does not load as written"},
+      {"robot init {T}/cycle.urdf -o {T}/cycle", 2, "0 root links (a cycle)"},
+      {"robot init {T}/ghost_link.urdf -o {T}/ghost", 2, "joint 'ax' names link 'x', which does not exist"},
+      {"robot init {T}/nan_inertia.urdf -o {T}/nan_inertia", 2, "no collision geometry below the base"},
+      {"robot init {T}/mesh_nowhere.urdf -o {T}/mesh_nowhere", 2, "package://nopkg/x.stl (looked for"},
+      {"robot init {T}/no_feet.urdf -o {T}/no_feet", 2, "no collision geometry below the base"},
+      {"robot init {T}/no_feet.urdf -o {T}/no_feet --package-path {T}/none --armature nan", 2, "--armature"},
       {"run -q -r {R} -t 0x10", 2, "'0x10' is not a decimal number"},
       {"run -q -r {R} -t 0.3 --log-every 5", 2, "give --log FILE"},
       {"push-limit -r {R} -T 0.0015", 2, "not a whole number of physics steps"},

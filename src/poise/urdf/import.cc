@@ -439,6 +439,7 @@ bool IsUrdf(const std::string& path) {
 }
 
 ImportReport ImportUrdf(const ImportOptions& o) {
+  if (std::isnan(o.armature)) throw std::invalid_argument("the armature is not a number");
   ImportReport r;
   XMLDocument doc;
   ParseXml(o.urdf, "URDF", &doc);
@@ -569,7 +570,7 @@ ImportReport ImportUrdf(const ImportOptions& o) {
     }
     armature = n > 0 ? kArmatureShare * sum / n : 0;
   }
-  if (!std::isfinite(armature)) throw std::invalid_argument("the armature is not a number");
+  if (!std::isfinite(armature)) throw std::invalid_argument("the armature is not finite");
   int given = 0;
   ForEachBody(worldbody, [&](XMLElement* body) {
     for (XMLElement* j : Children(body, "joint")) {
