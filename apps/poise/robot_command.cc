@@ -86,15 +86,27 @@ int InitFromUrdf(const InitArgs& a) {
   std::string head = "# Imported from the URDF " + fs::absolute(a.model).lexically_normal().string() +
                      " by `poise robot init`\n# (" + fs::path(r.scene).filename().string() +
                      " beside this file is the MuJoCo scene it wrote).\n";
-  for (const std::string& n : r.notes) head += "# import: " + n + "\n";
-  for (const std::string& m : r.missing_meshes) head += "# import: mesh missing, geom left out: " + m + "\n";
+  // what the import did, as the config's import_notes (robot check repeats them)
+  const auto quoted = [](const std::string& text) {
+    std::string q = "\"";
+    for (const char ch : text) {
+      if (ch == '"' || ch == '\\') q += '\\';
+      q += ch;
+    }
+    return q + "\"";
+  };
+  std::string notes;
+  for (const std::string& n : r.notes) notes += "  - " + quoted(n) + "\n";
+  for (const std::string& m : r.missing_meshes) notes += "  - " + quoted("mesh missing, geom left out: " + m) + "\n";
   for (const std::string& l : r.links_without_collision) {
-    head += "# import: link '" + l + "' has no collision geometry left\n";
+    notes += "  - " + quoted("link '" + l + "' has no collision geometry left") + "\n";
   }
+  if (!notes.empty()) notes = "import_notes:\n" + notes;
   std::string yaml = mujoco::InitialConfig(r.scene, fs::path(r.scene).filename().string());
   // the first line of InitialConfig's text says what wrote it: the import's lines go after it
   const size_t first = yaml.find('\n');
   yaml.insert(first == std::string::npos ? 0 : first + 1, head);
+  yaml += notes;
   io::WriteTextFile(r.config, yaml);
   for (const std::string& n : r.notes) fmt::print("import: {}\n", n);
   for (const std::string& m : r.missing_meshes) fmt::print("import: mesh missing, geom left out: {}\n", m);

@@ -193,10 +193,13 @@ TEST(Cli, RobotInitOnAUrdfWritesASceneAndAConfigThatCheck) {
       << init.output;
   EXPECT_TRUE(fs::exists(out / "synth.xml"));
   const std::string config = (out / "synth.yaml").string();
-  EXPECT_NE(poise::testing::ReadTextFile(config).find("# import: the root link 'pelvis' gets a floating base"),
+  EXPECT_NE(poise::testing::ReadTextFile(config).find("import_notes:\n  - \"the root link 'pelvis' gets a floating base"),
             std::string::npos);
   const Outcome check = RunPoise("robot check " + config);
   EXPECT_EQ(check.code, 0) << check.output;
+  // robot check repeats what the import did
+  EXPECT_NE(check.output.find("note: import from the URDF: the root link 'pelvis' gets a floating base"),
+            std::string::npos) << check.output;
   ExpectBadInput("robot init " + urdf.string() + " -o " + out.string(), "exists (use --force");
   EXPECT_EQ(RunPoise("robot init " + urdf.string() + " -o " + out.string() + " --force").code, 0);
   ExpectBadInput("robot init " + poise::testing::SourcePath("models/dodo/dodo.xml") +

@@ -384,7 +384,7 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
   if (!root.IsMap()) r.Fail("(top level)", "expected a mapping of keys");
   r.CheckKeys(root, "",
               {"name", "model", "keyframe", "base", "actuators", "contacts", "settle",
-               "presets", "default_preset"});
+               "presets", "default_preset", "import_notes"});
 
   RobotConfig c;
   c.config_path = path;
@@ -417,6 +417,13 @@ RobotConfig ParseRoot(const std::string& text, const std::string& path) {
     }
     for (size_t i = 0; i < acts.size(); ++i) {
       c.actuators.push_back(r.String(acts[i], "actuators[" + std::to_string(i) + "]"));
+    }
+  }
+
+  if (const YAML::Node notes = root["import_notes"]) {
+    if (!notes.IsSequence()) r.Fail("import_notes", "expected a list of sentences");
+    for (size_t i = 0; i < notes.size(); ++i) {
+      c.import_notes.push_back(r.String(notes[i], "import_notes[" + std::to_string(i) + "]"));
     }
   }
 

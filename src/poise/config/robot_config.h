@@ -51,6 +51,9 @@ struct RobotConfig {
   // per preset name, the fields the config sets (they win over model-derived defaults)
   std::map<std::string, std::set<std::string>> overrides;
   std::string default_preset = control::kDefaultPreset;
+  // what `poise robot init` did to make the model from a URDF (repaired inertials, left-out
+  // meshes, stand-ins), one sentence each, for `robot check` to repeat
+  std::vector<std::string> import_notes;
 };
 
 // Reads and validates a robot config (keys, types, ranges; names are checked against the

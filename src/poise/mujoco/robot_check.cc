@@ -109,6 +109,7 @@ const char* ToString(CheckItem item) {
     case CheckItem::kDoesNotStand: return "does not stand";
     case CheckItem::kLegsPassThrough: return "legs pass through each other";
     case CheckItem::kUnlimitedTorque: return "unlimited torque";
+    case CheckItem::kImported: return "imported";
   }
   return "?";
 }
@@ -303,6 +304,9 @@ RobotReport CheckRobot(const config::RobotConfig& config) {
       unlimited += (unlimited.empty() ? "" : ", ") + info.actuator_names[k];
       ++unlimited_count;
     }
+  }
+  for (const std::string& n : config.import_notes) {
+    r.notes.push_back({CheckItem::kImported, "", "import from the URDF: " + n});
   }
   if (unlimited_count > 0) {
     r.notes.push_back({CheckItem::kUnlimitedTorque, unlimited,

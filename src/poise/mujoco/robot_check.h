@@ -33,6 +33,7 @@ enum class CheckItem {
   kDoesNotStand,       // balanced by the default preset, the robot does not stand
   kLegsPassThrough,    // no geoms of two legs can collide: legs pass through each other
   kUnlimitedTorque,    // actuators without a torque limit (no ctrlrange)
+  kImported,           // what the URDF import did (the config's import_notes)
 };
 const char* ToString(CheckItem item);
 

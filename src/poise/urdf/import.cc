@@ -279,7 +279,8 @@ void PrepareGeometry(const Tree& t, const ImportOptions& o, const fs::path& urdf
           missing.push_back(line);
           continue;
         }
-        r->missing_meshes.push_back(line);
+        r->missing_meshes.push_back("link '" + name + "': " + uri + " (not found: " +
+                                    std::to_string(found.tried.size()) + " places looked at)");
         link->DeleteChild(c);
         ++dropped;
         continue;

@@ -57,7 +57,7 @@ struct ImportReport {
   std::string scene;  // the MJCF written (output_dir/<output_dir's name>.xml)
   // what the import did that the URDF did not say, one sentence each
   std::vector<std::string> notes;
-  // skipped geoms: "link L: URI (looked for P1, P2)"
+  // skipped geoms: "link 'L': URI (not found: N places looked at)"
   std::vector<std::string> missing_meshes;
   // links left without any collision geometry by the skipped meshes
   std::vector<std::string> links_without_collision;
