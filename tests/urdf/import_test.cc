@@ -378,6 +378,57 @@ TEST(UrdfImport, BadUrdfsAreErrorsThatNameWhatIsWrong) {
   }
 }
 
+// Classes of robots the import must serve, generated: a small one and a large one (half
+// and twice the biped's size), a heavy one, one whose legs hang from a pelvis below a
+// trunk on a waist joint with arms (the legs then meet below the base), and one on mesh
+// feet scaled by the URDF. Each imports, passes `robot check`, stands 5 s and recovers
+// from 0.1 s pushes at 60% of its ankle bound along +-x and +-y.
+TEST(UrdfImport, GeneratedRobotClassesImportStandAndTakePushes) {
+  struct Variant {
+    std::string name;
+    testing::BipedUrdf urdf;
+  };
+  std::vector<Variant> variants;
+  variants.push_back({"small", {}});
+  variants.back().urdf.scale = 0.5;
+  variants.push_back({"large", {}});
+  variants.back().urdf.scale = 2.0;
+  variants.push_back({"heavy", {}});
+  variants.back().urdf.mass_scale = 2.5;
+  variants.push_back({"waist_and_arms", {}});
+  variants.back().urdf.waist = variants.back().urdf.arms = true;
+  variants.push_back({"mesh_feet", {}});
+  variants.back().urdf.scale = 1.5;
+  variants.back().urdf.foot_mesh = "package://biped_pkg/meshes/foot.stl";
+  for (const Variant& v : variants) {
+    SCOPED_TRACE(v.name);
+    const fs::path dir = Scratch("class_" + v.name) / "biped_pkg";
+    testing::WriteFile(dir / "meshes" / "foot.stl", testing::BoxStlBinary(0.18, 0.09, 0.03));
+    const ImportReport r = Import(dir, testing::MakeBipedUrdf(v.urdf));
+    EXPECT_EQ(r.left_foot, "left_foot");
+    const config::RobotConfig config = ConfigOf(r);
+    const mujoco::RobotReport report = mujoco::CheckRobot(config);
+    for (const mujoco::Finding& p : report.problems) ADD_FAILURE() << p.message;
+    const mujoco::Robot robot(config);
+    EXPECT_TRUE(robot.LegsCanCollide());
+    sim::RunOptions stand;
+    stand.duration = 5;
+    sim::Runner still(robot, sim::FindPreset(robot, "qp"), stand);
+    still.Run();
+    EXPECT_FALSE(still.Summary().fell);
+    sim::PushLimitOptions sixty;
+    sixty.step_fraction = sixty.resolution_fraction = sixty.max_factor = 0.6;
+    for (const Eigen::Vector3d& dir3 : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0),
+                                        Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0)}) {
+      sim::PushTrial trial;
+      trial.direction = dir3;
+      const sim::PushLimitResult limit =
+          sim::MeasurePushLimit(robot, sim::FindPreset(robot, "qp"), trial, sixty);
+      EXPECT_GE(limit.share, 0.6 - 1e-9) << dir3.transpose() << ": " << limit.limited_by;
+    }
+  }
+}
+
 // The public URDFs of ../shared/robots_urdf, as users bring them: each imports (the OP3 going
 // on without the five meshes its snapshot lacks), passes `robot check`, stands 20 s and
 // recovers from a 0.1 s push at 60% of its ankle bound along +-x and +-y (the README's
