@@ -311,6 +311,13 @@ void ContactScheduler::ApplyStep(control::RobotState* state, control::BalanceCon
     swing_plan_.duration =
         PlanSwingTime(*state, swing_contact_, xi, w, push_offset, 0.0,
                       steps_since_rest_ >= step_params_.max_steps, &target, &predicted);
+    if (steps_since_rest_ >= 2) {
+      // a later step whose capture point the stance sole holds need not race it
+      corners_.clear();
+      AppendCorners(SoleOf(*state, 1 - swing_contact_), &corners_);
+      math::ConvexHullInto(&corners_, &hull_);
+      if (DistanceOutside(hull_, xi) <= 0) swing_plan_.duration *= kHeldSwingSlowdown;
+    }
     swing_plan_.height = step_params_.step_height;
     steps_.back().lift_off = t;
     phase_ = StepPhase::kSwing;

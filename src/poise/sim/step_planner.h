@@ -77,6 +77,15 @@ inline constexpr double kSwingFootGainRatio = 1.3;
 inline constexpr double kEarliestTouchdownShare = 0.8;
 // The share of the swing during which the target follows the capture point.
 inline constexpr double kReplanShare = 0.7;
+// A later step (the second after a push, and on) whose capture point already lies on the
+// stance sole at lift-off is swung this many times slower than sim::SwingTime: the stance
+// sole holds the capture point, so the step need not race it, and its reaction, the
+// moment the stance sole must give to swing the leg, falls with the square of the time.
+// On Dodo pushed back and to the side (135 deg) the second step swings 0.3 m across behind
+// the stance leg; at its full speed the sole could not give that moment, the base turned
+// 48 deg and the robot fell (0.02 s: 79% of the one-step bound; 1.5x: 81%; forward and
+// backward it cost 2-3% of the capacity, docs/stepping.md).
+inline constexpr double kHeldSwingSlowdown = 1.5;
 // How far below the stance sole (m) the swing aims at touchdown: it lands pressing, not
 // hovering.
 inline constexpr double kLandingDepth = 0.002;
