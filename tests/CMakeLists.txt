@@ -18,7 +18,7 @@ function(poise_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(layer io math qp control config mujoco urdf sim api serve viewer)
+foreach(layer io math qp control config mujoco urdf sim study api serve viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -21,5 +21,7 @@ void AddRecordCommand(CLI::App& app, std::function<int()>* action);
 void AddRobotCommand(CLI::App& app, std::function<int()>* action);
 // `poise serve`.
 void AddServeCommand(CLI::App& app, std::function<int()>* action);
+// `poise study plan|run|merge|status`.
+void AddStudyCommand(CLI::App& app, std::function<int()>* action);
 
 }  // namespace poise::app

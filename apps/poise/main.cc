@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
   poise::app::AddRecordCommand(app, &action);
   poise::app::AddRobotCommand(app, &action);
   poise::app::AddServeCommand(app, &action);
+  poise::app::AddStudyCommand(app, &action);
   RefuseEmptyValues(&app);
   // name an unknown command instead of CLI11's generic "a subcommand is required"
   const std::string unknown = UnknownCommand(app, argc, argv);

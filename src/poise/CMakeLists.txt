@@ -11,7 +11,7 @@ function(poise_layer name)
   add_library(poise::${name} ALIAS poise_${name})
 endfunction()
 
-foreach(layer io math qp control config mujoco urdf sim api serve viewer)
+foreach(layer io math qp control config mujoco urdf sim study api serve viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -37,4 +37,10 @@ inline std::string WriteTempFile(const std::string& name, const std::string& tex
   return path.string();
 }
 
+// Writes text to p (binary, replacing it), making its folders.
+inline void WriteFile(const std::filesystem::path& p, const std::string& text) {
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
 }  // namespace poise::testing

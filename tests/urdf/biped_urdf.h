@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "support/paths.h"
+
 namespace poise::testing {
 
 struct BipedUrdf {
@@ -204,9 +206,5 @@ inline std::string BoxStlBinary(double x, double y, double z) {
   return s;
 }
 
-inline void WriteFile(const std::filesystem::path& p, const std::string& text) {
-  std::filesystem::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
 
 }  // namespace poise::testing
