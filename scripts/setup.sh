@@ -35,6 +35,7 @@ packages=(
   libzmq3-dev cppzmq-dev          # poise serve (ZeroMQ)
   libtinyxml2-dev                 # URDF import (poise robot init robot.urdf)
   assimp-utils                    # its COLLADA (.dae) meshes converted to STL
+  slurmctld slurmd slurm-client   # studies on Slurm: the single-node Slurm of the tests
   python3-zmq                     # its Python client example and test
 )
 

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -184,6 +185,49 @@ std::string GnuplotQuote(const std::string& s) {
 std::string GnuplotPath(const std::string& path) {
   const bool relative = path.empty() || path.front() != '/';
   return GnuplotQuote(relative ? "./" + path : path);
+}
+
+void DrawPolarPlot(const std::string& title, const std::vector<PolarCurve>& curves,
+                   const std::string& rtics_format, const std::string& png) {
+  const std::string data = png + ".dat";
+  std::string table;
+  double r_max = 0;
+  for (const PolarCurve& c : curves) {
+    table += "# " + c.title + "\n";
+    for (const auto& [angle, r] : c.points) {
+      table += fmt::format("{:.3f} {:.6g}\n", angle, r);
+      r_max = std::max(r_max, r);
+    }
+    table += "\n\n";
+  }
+  r_max = r_max > 0 ? 1.1 * r_max : 1.0;
+  io::WriteTextFile(data, table);
+  // names and paths as gnuplot text (GnuplotQuote, GnuplotPath): they may hold anything
+  std::string plots;
+  for (size_t p = 0; p < curves.size(); ++p) {
+    plots += fmt::format("{}{} index {} using 1:2 with {} title {} noenhanced", p ? ", " : "",
+                         GnuplotPath(data), p,
+                         curves[p].dashed ? "lines dt 2 lw 2 lc rgb 'black'" : "linespoints lw 2 pt 7 ps 0.8",
+                         GnuplotQuote(curves[p].title));
+  }
+  const std::string script = fmt::format(
+      "set title {} noenhanced\n"
+      "set polar\nset angles degrees\nset size square\n"
+      "unset border\nunset xtics\nunset ytics\nset border polar\n"
+      "set rrange [0:{:.4g}]\nset xrange [-{:.4g}:{:.4g}]\nset yrange [-{:.4g}:{:.4g}]\n"
+      "set grid polar 30 lt 1 lc rgb '#cccccc'\nset rtics format {} scale 0.5\n"
+      "set ttics 0,30 format '%g°' font ',10'\n"
+      "set key outside bottom center horizontal\n"
+      "plot {}\n",
+      GnuplotQuote(title), r_max, r_max, r_max, r_max, r_max, GnuplotQuote(rtics_format), plots);
+  // the data file goes whether or not the plot was drawn
+  try {
+    DrawPng("pngcairo size 900,860 font 'DejaVu Sans,11'", script, png);
+  } catch (...) {
+    std::filesystem::remove(data);
+    throw;
+  }
+  std::filesystem::remove(data);
 }
 
 }  // namespace poise::app

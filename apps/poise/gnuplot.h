@@ -8,6 +8,8 @@
 // strings, and opens '<cmd' and '|cmd' as pipes.
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace poise::app {
 
@@ -32,5 +34,19 @@ std::string GnuplotQuote(const std::string& s);
 // a relative path prefixed with "./" so that a leading '<' or '|' (a pipe), '$' (a data
 // block), '~', '-', '+' or nothing at all (the previous file) is part of the name.
 std::string GnuplotPath(const std::string& path);
+
+// One curve of a polar plot: its points (angle in degrees, radius), closed by the caller if
+// it should be, drawn as a dashed black line (a bound) or with points.
+struct PolarCurve {
+  std::string title;
+  std::vector<std::pair<double, double>> points;
+  bool dashed = false;
+};
+
+// A polar plot of the curves (radius unit in rtics_format, e.g. '%g N') to png, with the
+// radial axis to 1.1x the largest radius; its data goes through a file beside png, removed
+// afterwards. Throws what DrawPng throws.
+void DrawPolarPlot(const std::string& title, const std::vector<PolarCurve>& curves,
+                   const std::string& rtics_format, const std::string& png);
 
 }  // namespace poise::app

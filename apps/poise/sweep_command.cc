@@ -79,66 +79,29 @@ std::vector<control::Preset> FindPresets(const mujoco::Robot& robot,
 // One polar plot per duration: capacity of each preset and the bound, per direction.
 void DrawPolar(const std::vector<sim::PushLimitResult>& results,
                const std::vector<control::Preset>& presets, double T, const std::string& png) {
-  const std::string data = png + ".dat";
-  std::string table;
   const auto of_this_duration = [T](const sim::PushLimitResult& r) {
     return r.trial.duration == T || (std::isinf(r.trial.duration) && std::isinf(T));
   };
-  // the radial scale of this duration's plot only
-  double r_max = 0;
-  for (const sim::PushLimitResult& r : results) {
-    if (of_this_duration(r)) r_max = std::max({r_max, r.capacity, r.bound});
-  }
-  r_max *= 1.1;
-  // one block per preset (closed loop: first direction repeated), then the bound
-  for (size_t p = 0; p <= presets.size(); ++p) {
-    const std::string name = p < presets.size() ? presets[p].name : "bound";
-    table += "# " + name + "\n";
-    std::vector<const sim::PushLimitResult*> rows;
-    for (const sim::PushLimitResult& r : results) {
-      if (!of_this_duration(r)) continue;
-      if (r.preset != presets[p < presets.size() ? p : 0].name) continue;
-      rows.push_back(&r);
-    }
-    if (rows.empty()) continue;
-    rows.push_back(rows.front());
-    for (const sim::PushLimitResult* r : rows) {
-      const double angle = std::atan2(r->trial.direction.y(), r->trial.direction.x()) * 180 / M_PI;
-      table += fmt::format("{:.3f} {:.6g}\n", angle, p < presets.size() ? r->capacity : r->bound);
-    }
-    table += "\n\n";
-  }
-  WriteOutputFile(data, table);
-  // names and paths as gnuplot text (GnuplotQuote, GnuplotPath): they may hold anything
-  std::string plots;
+  // one curve per preset (closed loop: first direction repeated), then the bound
+  std::vector<PolarCurve> curves;
   for (size_t p = 0; p <= presets.size(); ++p) {
     const bool bound = p == presets.size();
-    plots += fmt::format("{}{} index {} using 1:2 with {} title {} noenhanced", p ? ", " : "",
-                         GnuplotPath(data), p, bound ? "lines dt 2 lw 2 lc rgb 'black'"
-                                                     : "linespoints lw 2 pt 7 ps 0.8",
-                         GnuplotQuote(bound ? "ankle-strategy bound" : presets[p].name));
+    PolarCurve c;
+    c.title = bound ? "ankle-strategy bound" : presets[p].name;
+    c.dashed = bound;
+    for (const sim::PushLimitResult& r : results) {
+      if (!of_this_duration(r) || r.preset != presets[bound ? 0 : p].name) continue;
+      const double angle = std::atan2(r.trial.direction.y(), r.trial.direction.x()) * 180 / M_PI;
+      c.points.emplace_back(angle, bound ? r.bound : r.capacity);
+    }
+    if (c.points.empty()) continue;
+    c.points.push_back(c.points.front());
+    curves.push_back(c);
   }
   const std::string title = fmt::format(
       "{}: force push capacity at the COM, duration {} (N; x forward, y left)",
       results.front().robot, std::isinf(T) ? std::string("sustained") : fmt::format("{:g} s", T));
-  const std::string script = fmt::format(
-      "set title {} noenhanced\n"
-      "set polar\nset angles degrees\nset size square\n"
-      "unset border\nunset xtics\nunset ytics\nset border polar\n"
-      "set rrange [0:{:.4g}]\nset xrange [-{:.4g}:{:.4g}]\nset yrange [-{:.4g}:{:.4g}]\n"
-      "set grid polar 30 lt 1 lc rgb '#cccccc'\nset rtics format '%g N' scale 0.5\n"
-      "set ttics 0,30 format '%g°' font ',10'\n"
-      "set key outside bottom center horizontal\n"
-      "plot {}\n",
-      GnuplotQuote(title), r_max, r_max, r_max, r_max, r_max, plots);
-  // the data file goes whether or not the plot was drawn
-  try {
-    DrawPng("pngcairo size 900,860 font 'DejaVu Sans,11'", script, png);
-  } catch (...) {
-    std::filesystem::remove(data);
-    throw;
-  }
-  std::filesystem::remove(data);
+  DrawPolarPlot(title, curves, "%g N", png);
 }
 
 struct SweepArgs {
