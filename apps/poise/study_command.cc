@@ -1,8 +1,9 @@
-// `poise study plan|run|merge|status`: robustness studies as sharded, resumable jobs
+// `poise study plan|run|merge|report|status`: robustness studies as sharded, resumable jobs
 // (src/poise/study/study.h, docs/studies.md).
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -10,7 +11,10 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cli.h"
+#include "gnuplot.h"
 #include "commands.h"
 #include "exit_codes.h"
 #include "poise/config/robot_config.h"
@@ -103,6 +107,89 @@ int Merge(const StudyArgs& a) {
   return kExitOk;
 }
 
+// A summary of results: the capacity over the bound, mean and least, over the directions.
+struct Share {
+  double sum = 0, min = 1e300;
+  int n = 0;
+  void Add(double x) {
+    sum += x;
+    min = std::min(min, x);
+    ++n;
+  }
+};
+
+std::string DurationText(const nlohmann::json& d) {
+  return d.is_string() ? d.get<std::string>() : fmt::format("{:g} s", d.get<double>());
+}
+
+int Report(const StudyArgs& a) {
+  namespace fs = std::filesystem;
+  const study::Study s = study::LoadStudy(a.study);
+  const std::string dir = JournalDir(a, s);
+  const study::Merged m = study::Merge(s, dir, a.shards);
+  const std::string prefix = a.out.empty() ? (fs::path(dir) / s.name).string() : a.out;
+  const nlohmann::json merged = nlohmann::json::parse(m.json);
+  // per robot, preset, fault, kind and duration: the share of the bound over the directions
+  std::map<std::string, Share> shares;
+  std::vector<std::string> order;
+  // per robot and duration, the force capacity curves of each preset and fault, and the
+  // nominal bound (of the first preset and fault set)
+  std::map<std::pair<std::string, std::string>, std::vector<PolarCurve>> polar;
+  std::map<std::pair<std::string, std::string>, std::string> polar_name;
+  for (const auto& row : merged["results"]) {
+    const auto& r = row["result"];
+    const std::string robot = r["robot"], preset = r["preset"], kind = r["kind"];
+    const std::string duration = DurationText(r["duration_s"]);
+    const std::string fault = row["fault"];
+    const std::string key = fmt::format("| {} | {} | {} | {} | {} |", robot, preset, fault, kind, duration);
+    if (shares.count(key) == 0) order.push_back(key);
+    shares[key].Add(r["capacity_over_bound"].get<double>());
+    if (kind != "force") continue;
+    const double angle = std::atan2(r["direction"][1].get<double>(), r["direction"][0].get<double>()) * 180 / M_PI;
+    auto& curves = polar[{robot, duration}];
+    polar_name[{robot, duration}] = fmt::format("{}_{}_{}", s.name, robot, duration);
+    const std::string title = preset + (fault == "none" ? "" : ", " + fault);
+    auto it = std::find_if(curves.begin(), curves.end(), [&](const PolarCurve& c) { return c.title == title; });
+    if (it == curves.end()) {
+      if (curves.empty()) curves.push_back({"ankle-strategy bound (no fault)", {}, true});
+      curves.push_back({title, {}, false});
+      it = curves.end() - 1;
+    }
+    it->points.emplace_back(angle, r["capacity"].get<double>());
+    if (curves.front().title == "ankle-strategy bound (no fault)" && fault == "none" &&
+        preset == s.presets.front()) {
+      curves.front().points.emplace_back(angle, r["bound"].get<double>());
+    }
+  }
+  std::string md = fmt::format("# Study {}\n\n{} searches ({} x {} x {} x {} x {} x {} directions), "
+                               "study hash {}, poise {}.\n\nCapacity over the physical bound over the "
+                               "directions (mean, least):\n\n| robot | preset | faults | kind | "
+                               "duration | mean | least |\n|---|---|---|---|---|---|---|\n",
+                               s.name, m.searches, s.robots.size(), s.presets.size(), s.faults.size(),
+                               s.kinds.size(), s.durations.size(), s.directions, s.hash, study::PoiseVersion());
+  for (const std::string& key : order) {
+    const Share& x = shares[key];
+    md += fmt::format("{} {:.0f}% | {:.0f}% |\n", key, 100 * x.sum / x.n, 100 * x.min);
+  }
+  int drawn = 0;
+  for (auto& [where, curves] : polar) {
+    for (PolarCurve& c : curves) {
+      if (!c.points.empty()) c.points.push_back(c.points.front());
+    }
+    std::string file = polar_name[where];
+    std::replace(file.begin(), file.end(), ' ', '_');
+    const std::string png = (fs::path(prefix).parent_path() / (file + ".png")).string();
+    DrawPolarPlot(fmt::format("{}: force push capacity at the COM, duration {} (N; x forward, y left)",
+                              where.first, where.second),
+                  curves, "%g N", png);
+    md += fmt::format("\n![{} {}]({})\n", where.first, where.second, fs::path(png).filename().string());
+    ++drawn;
+  }
+  io::WriteTextFile(prefix + "_report.md", md);
+  fmt::print("wrote {}_report.md and {} polar plot{}\n", prefix, drawn, drawn == 1 ? "" : "s");
+  return kExitOk;
+}
+
 int StatusCommand(const StudyArgs& a) {
   const study::Study s = study::LoadStudy(a.study);
   const std::vector<study::ShardStatus> all = study::Status(s, JournalDir(a, s), a.shards);
@@ -161,6 +248,16 @@ void AddStudyCommand(CLI::App& app, std::function<int()>* action) {
   merge->add_option("--shards", merge_args->shards, "how many shards ran")->required()->check(CLI::Range(1, 1000000));
   merge->add_option("--out,-o", merge_args->out, "output prefix (default: <dir>/<name>)");
   merge->callback([merge_args, action]() { *action = [merge_args]() { return Merge(*merge_args); }; });
+
+  auto report_args = std::make_shared<StudyArgs>();
+  CLI::App* report = study->add_subcommand(
+      "report", "Merge the N shards' journals and draw the report: a Markdown table of capacity "
+                "over bound (mean and least over the directions) per robot, preset, fault set, "
+                "kind and duration, and a polar plot (PNG) per robot and duration.");
+  common(report, report_args.get());
+  report->add_option("--shards", report_args->shards, "how many shards ran")->required()->check(CLI::Range(1, 1000000));
+  report->add_option("--out,-o", report_args->out, "output prefix (default: <dir>/<name>)");
+  report->callback([report_args, action]() { *action = [report_args]() { return Report(*report_args); }; });
 
   auto status_args = std::make_shared<StudyArgs>();
   CLI::App* status = study->add_subcommand("status", "Progress across the shards' journals, and an estimate of the time left.");

@@ -7,70 +7,18 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 poise="${POISE_BINARY:-$here/build/poise}"
-skip() {
-  echo "SKIPPED: $*"
-  exit 77
-}
-for tool in slurmctld slurmd sbatch squeue sinfo; do
-  command -v "$tool" > /dev/null || skip "no $tool (Debian's slurmctld, slurmd, slurm-client)"
-done
-plugins=$(dirname "$(find /usr/lib -name auth_none.so -path '*slurm*' 2>/dev/null | head -1)")
-[[ -f "$plugins/auth_none.so" ]] || skip "Slurm has no auth/none plugin"
-
 work="$(mktemp -d /tmp/poise-slurm.XXXXXX)"
-ctld_pid="" d_pid=""
 cleanup() {
-  [[ -n "$d_pid" ]] && kill "$d_pid" 2> /dev/null || true
-  [[ -n "$ctld_pid" ]] && kill "$ctld_pid" 2> /dev/null || true
-  wait 2> /dev/null || true
+  "$here/scripts/slurm_local.sh" stop "$work/slurm-daemons" || true
   rm -rf "$work"
 }
 trap cleanup EXIT
-mkdir -p "$work/state" "$work/spool"
-host="$(hostname -s)"
-user="$(id -un)"
-port=$((20000 + $$ % 20000))
-export SLURM_CONF="$work/slurm.conf"
-cat > "$SLURM_CONF" << CONF
-ClusterName=poisetest
-SlurmctldHost=$host
-AuthType=auth/none
-CredType=cred/none
-SlurmUser=$user
-SlurmdUser=$user
-SlurmctldPort=$port
-SlurmdPort=$((port + 1))
-StateSaveLocation=$work/state
-SlurmdSpoolDir=$work/spool
-SlurmctldPidFile=$work/ctld.pid
-SlurmdPidFile=$work/d.pid
-SlurmctldLogFile=$work/ctld.log
-SlurmdLogFile=$work/d.log
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-SchedulerType=sched/builtin
-SelectType=select/cons_tres
-SelectTypeParameters=CR_CPU
-ReturnToService=2
-MpiDefault=none
-JobCompType=jobcomp/none
-AccountingStorageType=accounting_storage/none
-NodeName=$host CPUs=$(nproc) State=UNKNOWN
-PartitionName=poise Nodes=$host Default=YES MaxTime=INFINITE State=UP
-CONF
-slurmctld -D -f "$SLURM_CONF" > "$work/ctld.out" 2>&1 &
-ctld_pid=$!
-sleep 1
-slurmd -D -f "$SLURM_CONF" -N "$host" > "$work/d.out" 2>&1 &
-d_pid=$!
-for _ in $(seq 60); do
-  sinfo -h -o '%t' 2> /dev/null | grep -q idle && break
-  sleep 0.5
-done
-if ! sinfo -h -o '%t' 2> /dev/null | grep -q idle; then
-  tail -5 "$work/ctld.out" "$work/d.out" "$work/ctld.log" "$work/d.log" 2> /dev/null || true
-  skip "the single-node Slurm did not come up (logs above)"
-fi
+set +e
+env_line="$("$here/scripts/slurm_local.sh" start "$work/slurm-daemons")"
+code=$?
+set -e
+((code == 0)) || exit "$code"  # 77: skipped, the reason printed
+eval "$env_line"
 
 cat > "$work/study.yaml" << STUDY
 name: slurmtest
