@@ -237,6 +237,12 @@ TEST(Study, TheCommandLinePlansRunsMergesAndTellsTheStatus) {
   EXPECT_EQ(merge.code, 0) << merge.output;
   EXPECT_TRUE(fs::exists(dir / "j" / "tiny.csv"));
   EXPECT_TRUE(fs::exists(dir / "j" / "tiny.json"));
+  const testing::Outcome report = testing::Shell(poise + "report " + study + " -d " + out + " --shards 2");
+  EXPECT_EQ(report.code, 0) << report.output;
+  const std::string md = Read(dir / "j" / "tiny_report.md");
+  EXPECT_NE(md.find("| dodo | qp | mass-scale=1.2 | force | 0.5 s |"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(dir / "j" / "tiny_dodo_0.1_s.png"));
+  EXPECT_TRUE(fs::exists(dir / "j" / "tiny_dodo_0.5_s.png"));
   const testing::Outcome bad = testing::Shell(poise + "run " + study + " --shard 2/2");
   EXPECT_EQ(bad.code, 2) << bad.output;
   EXPECT_NE(bad.output.find("--shard '2/2'"), std::string::npos) << bad.output;
