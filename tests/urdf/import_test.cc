@@ -63,6 +63,32 @@ config::RobotConfig ConfigOf(const ImportReport& r) {
   return config::ParseRobotConfig(yaml, r.config);
 }
 
+// The imported robot passes `robot check` (no problem), its legs can collide with each
+// other, it stands `seconds` with qp, and it recovers from 0.1 s pushes at 60% of its ankle
+// bound along +-x and +-y (issue 17's floor for imported robots).
+void ExpectChecksStandsAndTakesSixtyPercent(const ImportReport& r, double seconds) {
+  const config::RobotConfig config = ConfigOf(r);
+  const mujoco::RobotReport report = mujoco::CheckRobot(config);
+  for (const mujoco::Finding& p : report.problems) ADD_FAILURE() << p.message;
+  const mujoco::Robot robot(config);
+  EXPECT_TRUE(robot.LegsCanCollide());
+  sim::RunOptions stand;
+  stand.duration = seconds;
+  sim::Runner still(robot, sim::FindPreset(robot, "qp"), stand);
+  still.Run();
+  EXPECT_FALSE(still.Summary().fell);
+  sim::PushLimitOptions sixty;
+  sixty.step_fraction = sixty.resolution_fraction = sixty.max_factor = 0.6;
+  for (const Eigen::Vector3d& dir : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0),
+                                    Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0)}) {
+    sim::PushTrial trial;
+    trial.direction = dir;
+    const sim::PushLimitResult limit =
+        sim::MeasurePushLimit(robot, sim::FindPreset(robot, "qp"), trial, sixty);
+    EXPECT_GE(limit.share, 0.6 - 1e-9) << dir.transpose() << ": " << limit.limited_by;
+  }
+}
+
 TEST(UrdfImport, ABipedWithoutAFloatingBaseBecomesAFreeStandingScene) {
   const ImportReport r = Import(Scratch("plain"), testing::MakeBipedUrdf({}));
   const mujoco::ModelPtr model = mujoco::LoadModel(r.scene);
@@ -406,26 +432,7 @@ TEST(UrdfImport, GeneratedRobotClassesImportStandAndTakePushes) {
     testing::WriteFile(dir / "meshes" / "foot.stl", testing::BoxStlBinary(0.18, 0.09, 0.03));
     const ImportReport r = Import(dir, testing::MakeBipedUrdf(v.urdf));
     EXPECT_EQ(r.left_foot, "left_foot");
-    const config::RobotConfig config = ConfigOf(r);
-    const mujoco::RobotReport report = mujoco::CheckRobot(config);
-    for (const mujoco::Finding& p : report.problems) ADD_FAILURE() << p.message;
-    const mujoco::Robot robot(config);
-    EXPECT_TRUE(robot.LegsCanCollide());
-    sim::RunOptions stand;
-    stand.duration = 5;
-    sim::Runner still(robot, sim::FindPreset(robot, "qp"), stand);
-    still.Run();
-    EXPECT_FALSE(still.Summary().fell);
-    sim::PushLimitOptions sixty;
-    sixty.step_fraction = sixty.resolution_fraction = sixty.max_factor = 0.6;
-    for (const Eigen::Vector3d& dir3 : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0),
-                                        Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0)}) {
-      sim::PushTrial trial;
-      trial.direction = dir3;
-      const sim::PushLimitResult limit =
-          sim::MeasurePushLimit(robot, sim::FindPreset(robot, "qp"), trial, sixty);
-      EXPECT_GE(limit.share, 0.6 - 1e-9) << dir3.transpose() << ": " << limit.limited_by;
-    }
+    ExpectChecksStandsAndTakesSixtyPercent(r, 5);
   }
 }
 
@@ -453,26 +460,7 @@ TEST(SharedUrdfs, EachImportsChecksStandsAndTakesPushesOfSixtyPercentOfItsBound)
     o.skip_missing_meshes = c.skip_missing;
     const ImportReport r = ImportUrdf(o);
     EXPECT_TRUE(r.leg_ends_without_collision.empty());
-    const config::RobotConfig config = ConfigOf(r);
-    const mujoco::RobotReport report = mujoco::CheckRobot(config);
-    for (const mujoco::Finding& p : report.problems) ADD_FAILURE() << p.message;
-    const mujoco::Robot robot(config);
-    EXPECT_TRUE(robot.LegsCanCollide());
-    sim::RunOptions stand;
-    stand.duration = 20;
-    sim::Runner still(robot, sim::FindPreset(robot, "qp"), stand);
-    still.Run();
-    EXPECT_FALSE(still.Summary().fell);
-    sim::PushLimitOptions sixty;
-    sixty.step_fraction = sixty.resolution_fraction = sixty.max_factor = 0.6;
-    for (const Eigen::Vector3d& dir : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0),
-                                      Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0)}) {
-      sim::PushTrial trial;
-      trial.direction = dir;
-      const sim::PushLimitResult limit =
-          sim::MeasurePushLimit(robot, sim::FindPreset(robot, "qp"), trial, sixty);
-      EXPECT_GE(limit.share, 0.6 - 1e-9) << dir.transpose() << ": " << limit.limited_by;
-    }
+    ExpectChecksStandsAndTakesSixtyPercent(r, 20);
   }
 }
 
