@@ -87,6 +87,17 @@ struct PyController {
   poise::Status status = poise::Status::kOk;
 };
 
+// A Simulation step taking one actuator vector (named `what` in errors), read in place and
+// stepped with the GIL released.
+template <void (poise::Simulation::*step)(const Eigen::Ref<const Eigen::VectorXd>&)>
+auto StepWith(const char* what) {
+  return [what](poise::Simulation& s, const Vector& x) {
+    const auto view = View(x, what);
+    py::gil_scoped_release release;
+    (s.*step)(view);
+  };
+}
+
 }  // namespace
 
 PYBIND11_MODULE(poise, m) {
@@ -204,22 +215,10 @@ PYBIND11_MODULE(poise, m) {
            "pushes"_a = std::vector<std::string>{},
            "At the standing keyframe on the floor, t = 0; pushes as `poise run --push`.")
       .def("reset", &poise::Simulation::Reset)
-      .def(
-          "step",
-          [](poise::Simulation& s, const Vector& tau) {
-            const auto t = View(tau, "tau");
-            py::gil_scoped_release release;
-            s.Step(t);
-          },
-          "tau"_a, "One physics step with these actuator torques (nu).")
-      .def(
-          "step_controls",
-          [](poise::Simulation& s, const Vector& ctrl) {
-            const auto c = View(ctrl, "ctrl");
-            py::gil_scoped_release release;
-            s.StepControls(c);
-          },
-          "ctrl"_a, "One physics step with these MuJoCo controls (Controller.ctrl).")
+      .def("step", StepWith<&poise::Simulation::Step>("tau"), "tau"_a,
+           "One physics step with these actuator torques (nu).")
+      .def("step_controls", StepWith<&poise::Simulation::StepControls>("ctrl"), "ctrl"_a,
+           "One physics step with these MuJoCo controls (Controller.ctrl).")
       .def_property_readonly("t", &poise::Simulation::time)
       .def_property_readonly("q", [](const poise::Simulation& s) { return ToArray(s.q()); })
       .def_property_readonly("v", [](const poise::Simulation& s) { return ToArray(s.v()); })

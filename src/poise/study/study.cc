@@ -79,9 +79,16 @@ std::string Hash(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
+// A robot config's path relative to the study file: the same wherever the folder is mounted.
+std::string RobotRef(const Study& s, int robot) {
+  return fs::path(s.robots[robot])
+      .lexically_relative(fs::absolute(s.path).lexically_normal().parent_path())
+      .string();
+}
+
 std::string Canonical(const Study& s) {
   std::string c = "poise study 1\nname " + s.name + "\n";
-  for (const std::string& r : s.robots) c += "robot " + r + "\n";
+  for (size_t r = 0; r < s.robots.size(); ++r) c += "robot " + RobotRef(s, static_cast<int>(r)) + "\n";
   for (const std::string& p : s.presets) c += "preset " + p + "\n";
   for (const auto& f : s.faults) {
     c += "fault";
@@ -380,10 +387,7 @@ std::string ResultLine(const Study& study, const Search& s, const sim::PushLimit
   const std::string row = csv.substr(csv.find('\n') + 1);
   Json j;
   j["id"] = s.id;
-  // relative to the study file: the same on every node, wherever the folder is mounted
-  j["robot_config"] = fs::path(study.robots[s.robot])
-                          .lexically_relative(fs::absolute(study.path).lexically_normal().parent_path())
-                          .string();
+  j["robot_config"] = RobotRef(study, s.robot);
   j["fault"] = FaultText(study.faults[s.fault]);
   j["csv"] = fmt::format("{},{},{}", s.id, CsvQuoted(FaultText(study.faults[s.fault])),
                          row.substr(0, row.size() - 1));
