@@ -30,7 +30,7 @@ SimulationState& StateOf(Simulation& sim);  // (internal: poise/api/simulation_s
 class Simulation {
  public:
   // pushes: as `poise run --push` takes them (KIND,dir=...,mag=...,start=...,dur=...,
-  // docs/cli.md). Throws std::invalid_argument naming a bad push.
+  // README, The command line). Throws std::invalid_argument naming a bad push.
   explicit Simulation(const Robot& robot, const std::vector<std::string>& pushes = {});
   ~Simulation();
   Simulation(Simulation&&) noexcept;

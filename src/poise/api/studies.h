@@ -1,7 +1,7 @@
 #pragma once
 // poise's experiments as library calls: a whole run and a push-capacity search on a Robot,
 // answered with the JSON summaries the CLI writes (`poise run --summary`, `poise push-limit
-// --json`; docs/cli.md), so a script reads the same numbers the command line prints.
+// --json`; README, The command line), so a script reads the same numbers the command line prints.
 
 #include <string>
 #include <vector>
