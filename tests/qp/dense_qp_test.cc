@@ -473,6 +473,37 @@ TEST(DenseQpTest, InfeasibleWithWarmStart) {
   ExpectKnownOptimum(k, solver, x, false);
 }
 
+// H's strict upper triangle is never read: filled with NaN it gives bit for bit the
+// solution of the symmetric H, on a success and on a failure (whose objective uses H x).
+TEST(DenseQpTest, OnlyTheLowerTriangleOfHIsRead) {
+  std::mt19937 rng(17);
+  const KnownQp k = MakeKnownQp(6, 1, 8, 3, rng);
+  Qp upper_nan = k.qp;
+  for (int j = 1; j < 6; ++j) {
+    for (int i = 0; i < j; ++i) upper_nan.H(i, j) = std::numeric_limits<double>::quiet_NaN();
+  }
+  DenseQpSolver a(6, 1, 8);
+  DenseQpSolver b(6, 1, 8);
+  Eigen::VectorXd xa(6);
+  Eigen::VectorXd xb(6);
+  const Result ra = SolveQp(a, k.qp, &xa);
+  const Result rb = SolveQp(b, upper_nan, &xb);
+  ASSERT_EQ(ra.status, Status::kSolved);
+  EXPECT_EQ(rb.status, Status::kSolved);
+  EXPECT_EQ(VecInf(xa - xb), 0.0);
+  EXPECT_EQ(ra.objective, rb.objective);
+  SolverOptions one_step;
+  one_step.max_iterations = 1;
+  DenseQpSolver c(6, 1, 8, one_step);
+  DenseQpSolver e(6, 1, 8, one_step);
+  const Result rc = SolveQp(c, k.qp, &xa);
+  const Result re = SolveQp(e, upper_nan, &xb);
+  ASSERT_EQ(rc.status, Status::kIterationLimit);
+  EXPECT_EQ(re.status, Status::kIterationLimit);
+  EXPECT_TRUE(std::isfinite(re.objective));
+  EXPECT_EQ(rc.objective, re.objective);
+}
+
 TEST(DenseQpTest, NonFiniteInputIsInvalid) {
   std::mt19937 rng(13);
   const KnownQp k = MakeKnownQp(5, 2, 6, 2, rng);
@@ -484,8 +515,8 @@ TEST(DenseQpTest, NonFiniteInputIsInvalid) {
       Qp p = k.qp;
       switch (which) {
         case 0:
-          p.H(1, 3) = bad;
-          break;  // upper triangle: not read by the factorization
+          p.H(3, 1) = bad;  // the lower triangle, which the factorization reads
+          break;
         case 1:
           p.g[4] = bad;
           break;

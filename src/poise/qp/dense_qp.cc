@@ -14,7 +14,9 @@
 #include "poise/qp/dense_qp.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "poise/math/finite.h"
@@ -86,35 +88,64 @@ DenseQpSolver::DenseQpSolver(int n, int n_eq, int n_ineq, SolverOptions opts)
       n_eq_(std::max(n_eq, 0)),
       n_ineq_(std::max(n_ineq, 0)),
       opts_(opts),
-      llt_(n_),
-      J_(n_, n_),
-      R_(n_, n_),
-      x0_(n_),
-      x_(n_),
-      np_(n_),
-      d_(n_),
-      z_(n_),
-      r_(n_),
-      u_(n_ + 1),
-      w_(n_),
-      s_(n_ineq_),
-      hx_(n_),
-      eq_multipliers_(Eigen::VectorXd::Zero(n_eq_)),
-      ineq_multipliers_(Eigen::VectorXd::Zero(n_ineq_)),
-      active_(n_ + 1),
-      suffix_(n_),
-      rot_c_(n_),
-      rot_s_(n_),
-      nonzeros_(n_),
-      active_ineq_(n_ineq_),
-      warm_set_(n_ineq_),
-      is_active_(n_ineq_, 0),
-      eq_skipped_(n_eq_, 0),
+      doubles_(new double[DoubleCount(n_, n_eq_, n_ineq_)]),
+      ints_(new int[IntCount(n_, n_eq_, n_ineq_)]),
+      next_double_(doubles_.get()),
+      next_int_(ints_.get()),
+      L_(TakeDoubles(n_ * n_), n_, n_),
+      J_(TakeDoubles(n_ * n_), n_, n_),
+      R_(TakeDoubles(n_ * n_), n_, n_),
+      inv_diagonal_(TakeDoubles(n_), n_),
+      x0_(TakeDoubles(n_), n_),
+      x_(TakeDoubles(n_), n_),
+      np_(TakeDoubles(n_), n_),
+      d_(TakeDoubles(n_), n_),
+      z_(TakeDoubles(n_), n_),
+      r_(TakeDoubles(n_), n_),
+      u_(TakeDoubles(n_ + 1), n_ + 1),
+      w_(TakeDoubles(n_), n_),
+      s_(TakeDoubles(n_ineq_), n_ineq_),
+      hx_(TakeDoubles(n_), n_),
+      suffix_(TakeDoubles(n_), n_),
+      rot_c_(TakeDoubles(n_), n_),
+      rot_s_(TakeDoubles(n_), n_),
+      eq_multipliers_(TakeDoubles(n_eq_), n_eq_),
+      ineq_multipliers_(TakeDoubles(n_ineq_), n_ineq_),
+      active_(TakeInts(n_ + 1), n_ + 1),
+      nonzeros_(TakeInts(n_), n_),
+      active_ineq_(TakeInts(n_ineq_), n_ineq_),
+      warm_set_(TakeInts(n_ineq_), n_ineq_),
+      is_active_(TakeInts(n_ineq_), n_ineq_),
+      eq_skipped_(TakeInts(n_eq_), n_eq_),
       empty_A_(0, n_),
       empty_b_(0) {
-  // llt_ only reserves its storage with the size constructor; compute it once so that the
-  // first Solve does not size anything.
-  llt_.compute(Eigen::MatrixXd::Identity(n_, n_));
+  // the views took exactly the blocks' sizes
+  assert(next_double_ == doubles_.get() + DoubleCount(n_, n_eq_, n_ineq_));
+  assert(next_int_ == ints_.get() + IntCount(n_, n_eq_, n_ineq_));
+  eq_multipliers_.setZero();
+  ineq_multipliers_.setZero();
+}
+
+// L, J, R: n x n each; 1/L_jj x0 x np d z r w hx suffix rot_c rot_s: n each (12); u: n + 1;
+// s and the
+// inequality multipliers: n_ineq; the equality multipliers: n_eq.
+int DenseQpSolver::DoubleCount(int n, int n_eq, int n_ineq) {
+  return 3 * n * n + 13 * n + 1 + 2 * n_ineq + n_eq;
+}
+
+// active: n + 1; nonzeros: n; active_ineq, warm_set, is_active: n_ineq; eq_skipped: n_eq.
+int DenseQpSolver::IntCount(int n, int n_eq, int n_ineq) { return 2 * n + 1 + 3 * n_ineq + n_eq; }
+
+double* DenseQpSolver::TakeDoubles(int count) {
+  double* p = next_double_;
+  next_double_ += count;
+  return p;
+}
+
+int* DenseQpSolver::TakeInts(int count) {
+  int* p = next_int_;
+  next_int_ += count;
+  return p;
 }
 
 Result DenseQpSolver::Solve(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
@@ -131,30 +162,34 @@ Result DenseQpSolver::Solve(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
   if (x == nullptr) return InvalidResult(x);
   if (x->size() != n_) x->resize(n_);
 
-  // sizes, then finiteness of every input.
+  // sizes; then finiteness, checked where it is cheapest: the equalities directly, H by the
+  // factorization's pivots, g by x0, C and d by the slacks at x0 (a non-finite entry makes
+  // its product with the finite x0 non-finite, whatever x0's entries are).
   const bool sizes_ok = H.rows() == n_ && H.cols() == n_ && g.size() == n_ && A.rows() == n_eq_ &&
                         (A.cols() == n_ || n_eq_ == 0) && b.size() == n_eq_ &&
                         C.rows() == n_ineq_ && (C.cols() == n_ || n_ineq_ == 0) &&
                         d.size() == n_ineq_;
   if (!sizes_ok) return InvalidResult(x);
-  if (!AllFinite(H) || !AllFinite(g) || !AllFinite(A) || !AllFinite(b) || !AllFinite(C) ||
-      !AllFinite(d)) {
-    return InvalidResult(x);
-  }
+  if (n_eq_ > 0 && (!AllFinite(A) || !AllFinite(b))) return InvalidResult(x);
 
-  // H = L L', then the unconstrained minimizer x0 = -H^-1 g.
-  llt_.compute(H);
-  if (llt_.info() != Eigen::Success) return InvalidResult(x);
-  const double min_pivot = llt_.matrixLLT().diagonal().cwiseAbs2().minCoeff();
-  if (!(min_pivot > kMinPivotRatio * H.diagonal().maxCoeff())) return InvalidResult(x);
+  // H = L L', then the unconstrained minimizer x0 = -H^-1 g and its slacks s = C x0 - d.
+  if (!Factorize(H)) return InvalidResult(x);
   j_formed_ = false;
   x0_ = -g;
-  llt_.matrixL().solveInPlace(x0_);
-  llt_.matrixU().solveInPlace(x0_);
+  SolveWithL(x0_.data());
+  if (!AllFinite(x0_)) return InvalidResult(x);
+  if (n_ineq_ > 0) {
+    s_.noalias() = C * x0_;
+    s_ -= d;
+    if (!AllFinite(s_)) return InvalidResult(x);
+  }
 
-  // a warm attempt first if one is possible, then a cold one if that did not succeed.
+  // a warm attempt first if one is possible, then a cold one if that did not succeed. When
+  // x0 meets every inequality (and there are no equalities) it is the optimum, and the cold
+  // attempt returns it at once.
   Result result;
-  const bool warm = opts_.warm_start && warm_count_ > 0;
+  const bool x0_optimal = n_eq_ == 0 && (n_ineq_ == 0 || s_.minCoeff() >= -opts_.feasibility_tol);
+  const bool warm = opts_.warm_start && warm_count_ > 0 && !x0_optimal;
   Status status = Run(A, b, C, d, warm, &result.iterations);
   if (status == Status::kSolved && !Satisfies(A, b, C, d)) status = Status::kNumericalFailure;
   if (warm && status != Status::kSolved) {
@@ -164,7 +199,7 @@ Result DenseQpSolver::Solve(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
   result.status = status;
 
   // outputs: x (finite by construction; zeros otherwise), multipliers, active set.
-  if (!x_.allFinite()) x_.setZero();
+  if (!AllFinite(x_)) x_.setZero();
   *x = x_;
   eq_multipliers_.setZero();
   ineq_multipliers_.setZero();
@@ -190,7 +225,7 @@ Result DenseQpSolver::Solve(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
     }
     result.objective = 0.5 * (ut + g.dot(x_));
   } else {
-    hx_.noalias() = H * x_;
+    hx_.noalias() = H.selfadjointView<Eigen::Lower>() * x_;
     result.objective = 0.5 * x_.dot(hx_) + g.dot(x_);
   }
 
@@ -207,22 +242,24 @@ Result DenseQpSolver::Solve(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
 bool DenseQpSolver::Satisfies(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
                               const Eigen::MatrixXd& C, const Eigen::VectorXd& d) {
   // every row, active ones included: the dual loop only ever checks the inactive ones, and
-  // an active set whose factors lost accuracy can leave x off its own active rows
-  if (!x_.allFinite()) return false;
-  const double x_inf = x_.lpNorm<Eigen::Infinity>();
+  // an active set whose factors lost accuracy can leave x off its own active rows. The
+  // slacks s_ are those of x_ (the dual loop ends by computing them); a row within the
+  // absolute tolerance meets the scale-aware one, so only the others need their norm.
+  if (!AllFinite(x_)) return false;
   const double tol = opts_.feasibility_tol;
+  double x_inf = -1.0;  // |x|_inf, once a row needs it
   for (int i = 0; i < n_eq_; ++i) {
     const double residual = A.row(i).dot(x_) - b[i];
+    if (std::abs(residual) <= tol) continue;
+    if (x_inf < 0.0) x_inf = x_.lpNorm<Eigen::Infinity>();
     if (std::abs(residual) > EqualityTolerance(tol, A.row(i).lpNorm<1>(), x_inf, b[i])) {
       return false;
     }
   }
-  if (n_ineq_ > 0) {
-    s_.noalias() = C * x_;
-    s_ -= d;
-    for (int i = 0; i < n_ineq_; ++i) {
-      if (s_[i] < -EqualityTolerance(tol, C.row(i).lpNorm<1>(), x_inf, d[i])) return false;
-    }
+  for (int i = 0; i < n_ineq_; ++i) {
+    if (s_[i] >= -tol) continue;
+    if (x_inf < 0.0) x_inf = x_.lpNorm<Eigen::Infinity>();
+    if (s_[i] < -EqualityTolerance(tol, C.row(i).lpNorm<1>(), x_inf, d[i])) return false;
   }
   return true;
 }
@@ -244,8 +281,10 @@ Status DenseQpSolver::Run(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
   constexpr double kInf = std::numeric_limits<double>::infinity();
   q_ = 0;
   x_ = x0_;
-  std::fill(is_active_.begin(), is_active_.end(), 0);
-  std::fill(eq_skipped_.begin(), eq_skipped_.end(), 0);
+  is_active_.setZero();
+  eq_skipped_.setZero();
+  // s_ holds the slacks of x0 (Solve computed them) until x moves.
+  bool slacks_current = true;
 
   // equalities enter first and stay; one dependent on earlier ones is only checked later.
   for (int i = 0; i < n_eq_; ++i) {
@@ -273,6 +312,7 @@ Status DenseQpSolver::Run(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
   // which makes (x, active set) a valid starting pair of the dual method.
   if (q_ > 0) {
     SolveOnActiveSet(A, b, C, d);
+    slacks_current = false;
     while (warm) {
       int k = -1;
       double most_negative = 0.0;
@@ -308,8 +348,11 @@ Status DenseQpSolver::Run(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
     int p = -1;
     double s_min = -tol;
     if (n_ineq_ > 0) {
-      s_.noalias() = C * x_;
-      s_ -= d;
+      if (!slacks_current) {
+        s_.noalias() = C * x_;
+        s_ -= d;
+      }
+      slacks_current = false;
       for (int i = 0; i < n_ineq_; ++i) {
         if (!is_active_[i] && s_[i] < s_min) {
           s_min = s_[i];
@@ -375,18 +418,112 @@ Status DenseQpSolver::Run(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
   }
 }
 
+bool DenseQpSolver::Factorize(const Eigen::MatrixXd& H) {
+  // left-looking Cholesky on H's lower triangle, column by column: L(j.., j) = (H(j.., j) -
+  // sum_{k<j} L(j, k) L(j.., k)) / L_jj, each update an axpy on contiguous storage. Eigen's
+  // LLT does the same work with a dispatch per column and an L1 norm of H that nothing here
+  // uses, which costs more than the factorization itself at n = 12.
+  // A non-finite entry of the lower triangle reaches the pivot of its row (L_ij^2 is part of
+  // L_ii^2), so the pivot test also rejects them.
+  // The updates go four columns at a time, so that each entry of column j is loaded and
+  // stored once per four products rather than once per product.
+  const int n = n_;
+  if (n == 0) return true;
+  double max_diagonal = 0.0;
+  for (int j = 0; j < n; ++j) max_diagonal = std::max(max_diagonal, H(j, j));
+  const double min_pivot = kMinPivotRatio * max_diagonal;
+  double* L = L_.data();
+  double* inv_diagonal = inv_diagonal_.data();
+  const double* h = H.data();
+  for (int j = 0; j < n; ++j) {
+    double* lj = L + static_cast<std::ptrdiff_t>(j) * n;
+    const double* hj = h + static_cast<std::ptrdiff_t>(j) * n;
+    for (int i = j; i < n; ++i) lj[i] = hj[i];
+    int k = 0;
+    for (; k + 4 <= j; k += 4) {
+      const double* l0 = L + static_cast<std::ptrdiff_t>(k) * n;
+      const double* l1 = l0 + n;
+      const double* l2 = l1 + n;
+      const double* l3 = l2 + n;
+      const double a0 = l0[j];
+      const double a1 = l1[j];
+      const double a2 = l2[j];
+      const double a3 = l3[j];
+      for (int i = j; i < n; ++i) lj[i] -= (a0 * l0[i] + a1 * l1[i]) + (a2 * l2[i] + a3 * l3[i]);
+    }
+    for (; k < j; ++k) {
+      const double* lk = L + static_cast<std::ptrdiff_t>(k) * n;
+      const double a = lk[j];
+      for (int i = j; i < n; ++i) lj[i] -= a * lk[i];
+    }
+    const double pivot = lj[j];
+    if (!(pivot > min_pivot) || !std::isfinite(pivot)) return false;
+    const double l_jj = std::sqrt(pivot);
+    const double inv = 1.0 / l_jj;
+    lj[j] = l_jj;
+    inv_diagonal[j] = inv;
+    for (int i = j + 1; i < n; ++i) lj[i] *= inv;
+  }
+  return true;
+}
+
+void DenseQpSolver::SolveWithL(double* y) const {
+  // L z = y by columns (axpy), then L' y = z by rows of L' (dot products, two partial sums
+  // to shorten the chain of dependent additions), both on contiguous storage.
+  const double* L = L_.data();
+  const double* inv = inv_diagonal_.data();
+  for (int j = 0; j < n_; ++j) {
+    const double* lj = L + static_cast<std::ptrdiff_t>(j) * n_;
+    const double yj = y[j] * inv[j];
+    y[j] = yj;
+    for (int i = j + 1; i < n_; ++i) y[i] -= yj * lj[i];
+  }
+  for (int j = n_ - 1; j >= 0; --j) {
+    const double* lj = L + static_cast<std::ptrdiff_t>(j) * n_;
+    double even = 0.0;
+    double odd = 0.0;
+    int i = j + 1;
+    for (; i + 1 < n_; i += 2) {
+      even += lj[i] * y[i];
+      odd += lj[i + 1] * y[i + 1];
+    }
+    if (i < n_) even += lj[i] * y[i];
+    y[j] = (y[j] - (even + odd)) * inv[j];
+  }
+}
+
 void DenseQpSolver::FormJ() {
   // J = L^-T is upper triangular; from L' J = I, column j is
-  // J(0..j, j) = (e_j - sum_{k<j} L_jk J(0..k, k)) / L_jj, built with axpy on earlier columns.
-  const Eigen::MatrixXd& L = llt_.matrixLLT();
-  for (int j = 0; j < n_; ++j) {
-    double* y = J_.col(j).data();
-    std::fill(y, y + n_, 0.0);
-    const double inv = 1.0 / L(j, j);
-    for (int k = 0; k < j; ++k) {
-      const double a = -L(j, k) * inv;
-      if (a == 0.0) continue;
-      const double* c = J_.col(k).data();
+  // J(0..j, j) = (e_j - sum_{k<j} L_jk J(0..k, k)) / L_jj, built with axpy on earlier columns,
+  // four at a time where their lengths overlap (as in Factorize).
+  const int n = n_;
+  const double* L = L_.data();
+  const double* inv_diagonal = inv_diagonal_.data();
+  double* J = J_.data();
+  for (int j = 0; j < n; ++j) {
+    double* y = J + static_cast<std::ptrdiff_t>(j) * n;
+    std::fill(y, y + n, 0.0);
+    const double inv = inv_diagonal[j];
+    const double* row_j = L + j;  // L(j, k) = row_j[k n]
+    int k = 0;
+    for (; k + 4 <= j; k += 4) {
+      const double* c0 = J + static_cast<std::ptrdiff_t>(k) * n;
+      const double* c1 = c0 + n;
+      const double* c2 = c1 + n;
+      const double* c3 = c2 + n;
+      const double a0 = -row_j[static_cast<std::ptrdiff_t>(k) * n] * inv;
+      const double a1 = -row_j[static_cast<std::ptrdiff_t>(k + 1) * n] * inv;
+      const double a2 = -row_j[static_cast<std::ptrdiff_t>(k + 2) * n] * inv;
+      const double a3 = -row_j[static_cast<std::ptrdiff_t>(k + 3) * n] * inv;
+      // column k + l has k + l + 1 entries
+      for (int i = 0; i <= k; ++i) y[i] += (a0 * c0[i] + a1 * c1[i]) + (a2 * c2[i] + a3 * c3[i]);
+      y[k + 1] += a1 * c1[k + 1] + (a2 * c2[k + 1] + a3 * c3[k + 1]);
+      y[k + 2] += a2 * c2[k + 2] + a3 * c3[k + 2];
+      y[k + 3] += a3 * c3[k + 3];
+    }
+    for (; k < j; ++k) {
+      const double a = -row_j[static_cast<std::ptrdiff_t>(k) * n] * inv;
+      const double* c = J + static_cast<std::ptrdiff_t>(k) * n;
       for (int i = 0; i <= k; ++i) y[i] += a * c[i];
     }
     y[j] = inv;

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <vector>
+#include <memory>
 
 namespace poise::qp {
 
@@ -48,14 +47,18 @@ struct Result {
 //
 //   minimize 0.5 x'Hx + g'x   subject to   A x = b,   C x >= d.
 //
-// Shapes: H n x n symmetric positive definite (only its lower triangle is factorized), g n,
+// Shapes: H n x n symmetric positive definite (only its lower triangle is read), g n,
 // A n_eq x n, b n_eq, C n_ineq x n, d n_ineq. A zero-row block may have 0 columns. All
-// workspace is allocated by the constructor; Solve never allocates (as long as x already
-// has size n), never throws and never leaves a NaN in x. Not thread-safe: one solver per
-// thread.
+// workspace is allocated by the constructor, in two blocks; Solve never allocates (as long
+// as x already has size n), never throws and never leaves a NaN in x. Movable, not
+// copyable; not thread-safe: one solver per thread.
 class DenseQpSolver {
  public:
   DenseQpSolver(int n, int n_eq, int n_ineq, SolverOptions opts = {});
+  DenseQpSolver(DenseQpSolver&&) = default;  // the views move with the blocks they view
+  DenseQpSolver(const DenseQpSolver&) = delete;
+  DenseQpSolver& operator=(const DenseQpSolver&) = delete;
+  DenseQpSolver& operator=(DenseQpSolver&&) = delete;
 
   // Solves the QP; x receives the solution (it is resized to n first if it has another size,
   // the only case in which Solve allocates). On failure x holds the last finite iterate, or
@@ -70,8 +73,8 @@ class DenseQpSolver {
 
   // Multipliers of the last solve, sign convention H x + g - A'lambda - C'mu = 0:
   // lambda (n_eq, any sign) and mu (n_ineq, >= 0, zero for inactive inequalities).
-  const Eigen::VectorXd& eq_multipliers() const { return eq_multipliers_; }
-  const Eigen::VectorXd& ineq_multipliers() const { return ineq_multipliers_; }
+  Eigen::Ref<const Eigen::VectorXd> eq_multipliers() const { return eq_multipliers_; }
+  Eigen::Ref<const Eigen::VectorXd> ineq_multipliers() const { return ineq_multipliers_; }
 
   // Indices into C of the inequalities active after the last solve (active_count entries,
   // in the order they entered the active set).
@@ -88,7 +91,22 @@ class DenseQpSolver {
   const SolverOptions& options() const { return opts_; }
 
  private:
+  using VectorMap = Eigen::Map<Eigen::VectorXd>;
+  using IndexMap = Eigen::Map<Eigen::VectorXi>;
+
+  // sizes of the two workspace blocks, and the constructor's cursor into them
+  static int DoubleCount(int n, int n_eq, int n_ineq);
+  static int IntCount(int n, int n_eq, int n_ineq);
+  double* TakeDoubles(int count);
+  int* TakeInts(int count);
+
+  // L_ = the Cholesky factor of H's lower triangle; false if H is not positive definite
+  // to working precision or a pivot is not finite.
+  bool Factorize(const Eigen::MatrixXd& H);
+  // y <- H^-1 y with the factor L_.
+  void SolveWithL(double* y) const;
   // One attempt from the factorized H: cold when warm is false, else from warm_set_.
+  // Expects s_ to hold the slacks of x0_.
   Status Run(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::MatrixXd& C,
              const Eigen::VectorXd& d, bool warm, int* iterations);
   // J = L^-T, formed on first use.
@@ -106,10 +124,11 @@ class DenseQpSolver {
   // Solves for x and the multipliers u_ on the current active set taken as equalities.
   void SolveOnActiveSet(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
                         const Eigen::MatrixXd& C, const Eigen::VectorXd& d);
-  // Clears every output for a kInvalidInput return.
-  // Whether x_ meets every equality and inequality to the (scale-aware) tolerance.
+  // Whether x_ meets every equality and inequality to the (scale-aware) tolerance, with s_
+  // the slacks of x_.
   bool Satisfies(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::MatrixXd& C,
                  const Eigen::VectorXd& d);
+  // Clears every output for a kInvalidInput return.
   Result InvalidResult(Eigen::VectorXd* x);
 
   int n_;
@@ -117,31 +136,39 @@ class DenseQpSolver {
   int n_ineq_;
   SolverOptions opts_;
 
-  Eigen::LLT<Eigen::MatrixXd> llt_;
-  Eigen::MatrixXd J_;   // n x n, J = L^-T Q
-  Eigen::MatrixXd R_;   // n x n, upper triangle of the leading q x q block used
-  Eigen::VectorXd x0_;  // unconstrained minimizer -H^-1 g
-  Eigen::VectorXd x_;   // current iterate
-  Eigen::VectorXd np_;  // normal of the constraint being added
-  Eigen::VectorXd d_;   // J' np_
-  Eigen::VectorXd z_;   // primal step direction
-  Eigen::VectorXd r_;   // dual step direction R^-1 d_(0..q)
-  Eigen::VectorXd u_;   // multipliers of the active set, plus the candidate at index q
-  Eigen::VectorXd w_;   // R u on the active set
-  Eigen::VectorXd s_;   // slacks C x - d
-  Eigen::VectorXd hx_;  // H x for the objective
-  Eigen::VectorXd eq_multipliers_;
-  Eigen::VectorXd ineq_multipliers_;
-  Eigen::VectorXi active_;  // constraint ids of the active set (equalities first)
-  Eigen::VectorXd suffix_;  // suffix norms |d(i..n)| for the rotations
-  Eigen::VectorXd rot_c_;   // cosines and sines of the rotations of one add
-  Eigen::VectorXd rot_s_;
-  Eigen::VectorXi nonzeros_;      // positions of the nonzeros of np_
-  Eigen::VectorXi active_ineq_;   // inequality indices of the final active set
-  Eigen::VectorXi warm_set_;      // inequality indices to warm start from
-  std::vector<char> is_active_;   // per inequality: in the active set now
-  std::vector<char> eq_skipped_;  // per equality: dependent on earlier ones, not in the set
-  Eigen::MatrixXd empty_A_;       // 0 x n, for the overload without equalities
+  // all workspace: the views below point into these two blocks (so a new solver costs two
+  // allocations, not one per vector)
+  std::unique_ptr<double[]> doubles_;
+  std::unique_ptr<int[]> ints_;
+  double* next_double_;
+  int* next_int_;
+
+  Eigen::Map<Eigen::MatrixXd> L_;  // n x n, Cholesky factor of H in the lower triangle
+  Eigen::Map<Eigen::MatrixXd> J_;  // n x n, J = L^-T Q
+  Eigen::Map<Eigen::MatrixXd> R_;  // n x n, upper triangle of the leading q x q block used
+  VectorMap inv_diagonal_;         // 1 / L_jj
+  VectorMap x0_;                   // unconstrained minimizer -H^-1 g
+  VectorMap x_;                    // current iterate
+  VectorMap np_;                   // normal of the constraint being added
+  VectorMap d_;                    // J' np_
+  VectorMap z_;                    // primal step direction
+  VectorMap r_;                    // dual step direction R^-1 d_(0..q)
+  VectorMap u_;                    // multipliers of the active set, plus the candidate at q
+  VectorMap w_;                    // R u on the active set
+  VectorMap s_;                    // slacks C x - d
+  VectorMap hx_;                   // H x for the objective
+  VectorMap suffix_;               // suffix norms |d(i..n)| for the rotations
+  VectorMap rot_c_;                // cosines and sines of the rotations of one add
+  VectorMap rot_s_;
+  VectorMap eq_multipliers_;
+  VectorMap ineq_multipliers_;
+  IndexMap active_;       // constraint ids of the active set (equalities first)
+  IndexMap nonzeros_;     // positions of the nonzeros of np_
+  IndexMap active_ineq_;  // inequality indices of the final active set
+  IndexMap warm_set_;     // inequality indices to warm start from
+  IndexMap is_active_;    // per inequality: 1 while in the active set
+  IndexMap eq_skipped_;   // per equality: 1 if dependent on earlier ones, not in the set
+  Eigen::MatrixXd empty_A_;  // 0 x n, for the overload without equalities
   Eigen::VectorXd empty_b_;
   int nnz_ = 0;          // number of nonzeros of np_
   int q_ = 0;            // size of the active set
