@@ -173,10 +173,9 @@ Result DenseQpSolver::Solve(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
   if (n_eq_ > 0 && (!AllFinite(A) || !AllFinite(b))) return InvalidResult(x);
 
   // H = L L', then the unconstrained minimizer x0 = -H^-1 g and its slacks s = C x0 - d.
-  if (!Factorize(H)) return InvalidResult(x);
+  if (!Factorize(H, g)) return InvalidResult(x);
   j_formed_ = false;
-  x0_ = -g;
-  SolveWithL(x0_.data());
+  SolveWithLTranspose(x0_.data());
   if (!AllFinite(x0_)) return InvalidResult(x);
   if (n_ineq_ > 0) {
     s_.noalias() = C * x0_;
@@ -184,12 +183,23 @@ Result DenseQpSolver::Solve(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
     if (!AllFinite(s_)) return InvalidResult(x);
   }
 
-  // a warm attempt first if one is possible, then a cold one if that did not succeed. When
-  // x0 meets every inequality (and there are no equalities) it is the optimum, and the cold
-  // attempt returns it at once.
+  // x0 meeting every inequality, with no equalities, is the optimum: the commonest case of
+  // a contact QP, answered without the active-set machinery.
   Result result;
-  const bool x0_optimal = n_eq_ == 0 && (n_ineq_ == 0 || s_.minCoeff() >= -opts_.feasibility_tol);
-  const bool warm = opts_.warm_start && warm_count_ > 0 && !x0_optimal;
+  if (n_eq_ == 0 && (n_ineq_ == 0 || s_.minCoeff() >= -opts_.feasibility_tol)) {
+    q_ = 0;
+    x_ = x0_;
+    *x = x0_;
+    ineq_multipliers_.setZero();
+    active_ineq_count_ = 0;
+    warm_count_ = 0;
+    result.status = Status::kSolved;
+    result.objective = 0.5 * g.dot(x0_);
+    return result;
+  }
+
+  // a warm attempt first if one is possible, then a cold one if that did not succeed.
+  const bool warm = opts_.warm_start && warm_count_ > 0;
   Status status = Run(A, b, C, d, warm, &result.iterations);
   if (status == Status::kSolved && !Satisfies(A, b, C, d)) status = Status::kNumericalFailure;
   if (warm && status != Status::kSolved) {
@@ -418,15 +428,17 @@ Status DenseQpSolver::Run(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
   }
 }
 
-bool DenseQpSolver::Factorize(const Eigen::MatrixXd& H) {
+bool DenseQpSolver::Factorize(const Eigen::MatrixXd& H, const Eigen::VectorXd& g) {
   // left-looking Cholesky on H's lower triangle, column by column: L(j.., j) = (H(j.., j) -
-  // sum_{k<j} L(j, k) L(j.., k)) / L_jj, each update an axpy on contiguous storage. Eigen's
-  // LLT does the same work with a dispatch per column and an L1 norm of H that nothing here
-  // uses, which costs more than the factorization itself at n = 12.
+  // sum_{k<j} L(j, k) L(j.., k)) / L_jj, each update an axpy on contiguous storage, four
+  // columns at a time so that each entry of column j is loaded and stored once per four
+  // products. Row j of L, which the updates read, is also what the forward substitution
+  // y_j = (-g_j - sum_{k<j} L_jk y_k) / L_jj needs, so y = L^-1 (-g) comes along.
+  // Eigen's LLT does the same factorization with a dispatch per column and an L1 norm of H
+  // that nothing here uses; at n = 12 to 24 that overhead costs about as much as the
+  // arithmetic (shared/bench/peers, README).
   // A non-finite entry of the lower triangle reaches the pivot of its row (L_ij^2 is part of
   // L_ii^2), so the pivot test also rejects them.
-  // The updates go four columns at a time, so that each entry of column j is loaded and
-  // stored once per four products rather than once per product.
   const int n = n_;
   if (n == 0) return true;
   double max_diagonal = 0.0;
@@ -434,11 +446,13 @@ bool DenseQpSolver::Factorize(const Eigen::MatrixXd& H) {
   const double min_pivot = kMinPivotRatio * max_diagonal;
   double* L = L_.data();
   double* inv_diagonal = inv_diagonal_.data();
+  double* y = x0_.data();
   const double* h = H.data();
   for (int j = 0; j < n; ++j) {
     double* lj = L + static_cast<std::ptrdiff_t>(j) * n;
     const double* hj = h + static_cast<std::ptrdiff_t>(j) * n;
     for (int i = j; i < n; ++i) lj[i] = hj[i];
+    double yj = -g[j];
     int k = 0;
     for (; k + 4 <= j; k += 4) {
       const double* l0 = L + static_cast<std::ptrdiff_t>(k) * n;
@@ -449,11 +463,13 @@ bool DenseQpSolver::Factorize(const Eigen::MatrixXd& H) {
       const double a1 = l1[j];
       const double a2 = l2[j];
       const double a3 = l3[j];
+      yj -= (a0 * y[k] + a1 * y[k + 1]) + (a2 * y[k + 2] + a3 * y[k + 3]);
       for (int i = j; i < n; ++i) lj[i] -= (a0 * l0[i] + a1 * l1[i]) + (a2 * l2[i] + a3 * l3[i]);
     }
     for (; k < j; ++k) {
       const double* lk = L + static_cast<std::ptrdiff_t>(k) * n;
       const double a = lk[j];
+      yj -= a * y[k];
       for (int i = j; i < n; ++i) lj[i] -= a * lk[i];
     }
     const double pivot = lj[j];
@@ -462,22 +478,17 @@ bool DenseQpSolver::Factorize(const Eigen::MatrixXd& H) {
     const double inv = 1.0 / l_jj;
     lj[j] = l_jj;
     inv_diagonal[j] = inv;
+    y[j] = yj * inv;
     for (int i = j + 1; i < n; ++i) lj[i] *= inv;
   }
   return true;
 }
 
-void DenseQpSolver::SolveWithL(double* y) const {
-  // L z = y by columns (axpy), then L' y = z by rows of L' (dot products, two partial sums
-  // to shorten the chain of dependent additions), both on contiguous storage.
+void DenseQpSolver::SolveWithLTranspose(double* y) const {
+  // L' x = y by rows of L' (dot products on contiguous storage, two partial sums to shorten
+  // the chain of dependent additions), in place.
   const double* L = L_.data();
   const double* inv = inv_diagonal_.data();
-  for (int j = 0; j < n_; ++j) {
-    const double* lj = L + static_cast<std::ptrdiff_t>(j) * n_;
-    const double yj = y[j] * inv[j];
-    y[j] = yj;
-    for (int i = j + 1; i < n_; ++i) y[i] -= yj * lj[i];
-  }
   for (int j = n_ - 1; j >= 0; --j) {
     const double* lj = L + static_cast<std::ptrdiff_t>(j) * n_;
     double even = 0.0;

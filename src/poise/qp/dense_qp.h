@@ -100,11 +100,11 @@ class DenseQpSolver {
   double* TakeDoubles(int count);
   int* TakeInts(int count);
 
-  // L_ = the Cholesky factor of H's lower triangle; false if H is not positive definite
-  // to working precision or a pivot is not finite.
-  bool Factorize(const Eigen::MatrixXd& H);
-  // y <- H^-1 y with the factor L_.
-  void SolveWithL(double* y) const;
+  // L_ = the Cholesky factor of H's lower triangle and x0_ = L^-1 (-g); false if H is not
+  // positive definite to working precision or a pivot is not finite.
+  bool Factorize(const Eigen::MatrixXd& H, const Eigen::VectorXd& g);
+  // y <- L^-T y with the factor L_.
+  void SolveWithLTranspose(double* y) const;
   // One attempt from the factorized H: cold when warm is false, else from warm_set_.
   // Expects s_ to hold the slacks of x0_.
   Status Run(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::MatrixXd& C,
