@@ -1,1 +1,5 @@
 poise_bench(poise_qp_bench SOURCES qp_bench.cc DEPS poise::qp)
+# the controller's own QPs as instance files (bench/qp/controller/, scripts/qp_peers.sh)
+add_executable(poise_qp_record record_controller_qps.cc)
+target_compile_options(poise_qp_record PRIVATE ${POISE_WARNINGS})
+target_link_libraries(poise_qp_record PRIVATE poise::sim poise::qp)

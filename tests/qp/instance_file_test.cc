@@ -86,6 +86,55 @@ TEST_P(QpInstanceFileTest, MatchesReferenceOptima) {
   }
 }
 
+// The controller's own QPs (bench/qp/controller, recorded by poise_qp_record from Dodo and
+// TALOS during push recovery on two feet and on one): each family solves, cold and warm, to
+// its certified optimum, every instance a QP of the shape its set line gives.
+TEST_P(QpInstanceFileTest, ControllerFamiliesMatchTheirCertifiedOptima) {
+  const bool warm = GetParam();
+  const fs::path dir = fs::path(POISE_SOURCE_DIR) / "bench" / "qp" / "controller";
+  int families = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string packed = entry.path().string();
+    if (packed.size() < 7 || packed.substr(packed.size() - 7) != ".txt.gz") continue;
+    ++families;
+    const fs::path path = fs::temp_directory_path() /
+                          ("poise_qp_" + std::to_string(getpid()) + "_" +
+                           entry.path().stem().string());
+    const std::string unpack = "gzip -dc '" + packed + "' > '" + path.string() + "'";
+    ASSERT_EQ(std::system(unpack.c_str()), 0) << unpack;
+    const QpInstanceSet set = ReadQpInstanceFile(path.string());
+    fs::remove(path);
+    EXPECT_EQ(set.instances.size(), 480u) << packed;
+    SolverOptions opts;
+    opts.warm_start = warm;
+    DenseQpSolver solver(set.n, 0, set.m, opts);
+    Eigen::VectorXd x(set.n);
+    double max_dev = 0.0;
+    int with_active = 0;
+    int max_active = 0;
+    for (const QpInstance& inst : set.instances) {
+      const Result r = solver.Solve(inst.H, inst.g, inst.C, inst.d, &x);
+      SCOPED_TRACE(::testing::Message() << packed << " instance " << inst.index);
+      ASSERT_EQ(r.status, Status::kSolved);
+      const double scale = std::max(1.0, std::abs(inst.j_ref));
+      const double dev = std::abs(Objective(inst, x) - inst.j_ref) / scale;
+      EXPECT_LE(dev, kObjectiveRelTol);
+      EXPECT_LE(std::max(0.0, -(inst.C * x - inst.d).minCoeff()), kFeasTol);
+      max_dev = std::max(max_dev, dev);
+      with_active += r.active_count > 0 ? 1 : 0;
+      max_active = std::max(max_active, r.active_count);
+    }
+    // a family of the controller's QPs in which no row is ever active would time only the
+    // unconstrained solve
+    EXPECT_GT(with_active, 0) << packed;
+    std::printf("%-15s %s: max |J - Jref| / |Jref| = %.2e, %d of %zu with active rows "
+                "(at most %d)\n",
+                set.name.c_str(), warm ? "warm" : "cold", max_dev, with_active,
+                set.instances.size(), max_active);
+  }
+  EXPECT_EQ(families, 4) << dir;
+}
+
 INSTANTIATE_TEST_SUITE_P(ColdAndWarm, QpInstanceFileTest, ::testing::Values(false, true),
                          [](const ::testing::TestParamInfo<bool>& param) {
                            return param.param ? "Warm" : "Cold";
@@ -174,6 +223,91 @@ TEST(QpInstanceFileReadTest, MissingFileIsNamed) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
+}
+
+// Written and read back: the same doubles (17 digits round-trip), the comments and the
+// set line's extras in place, and the file as a reader of the format expects it.
+TEST(QpInstanceFileWriteTest, WhatIsWrittenReadsBackBitForBit) {
+  QpInstanceSet set;
+  set.name = "roundtrip";
+  set.n = 3;
+  set.m = 2;
+  for (int k = 0; k < 2; ++k) {
+    QpInstance inst;
+    inst.index = k;
+    inst.seq = 7;
+    inst.step = k;
+    inst.mu = 0.1 * (k + 1) + 1e-17;
+    inst.j_ref = -1.0 / 3.0 - k;
+    inst.H = Eigen::Matrix3d::Random() + 5.0 * Eigen::Matrix3d::Identity();
+    inst.g = Eigen::Vector3d::Random() * 1e-300;  // tiny and huge magnitudes too
+    inst.C = Eigen::MatrixXd::Random(2, 3) * 1e12;
+    inst.d = Eigen::Vector2d(std::nextafter(1.0, 2.0), -0.0);
+    inst.x_ref = Eigen::Vector3d(M_PI, -M_E, 1e300);
+    set.instances.push_back(inst);
+  }
+  const std::string path = WriteTemp("written", "");
+  WriteQpInstanceFile(path, set, {"first comment", "second"}, "robot dodo scenario push");
+  const QpInstanceSet back = ReadQpInstanceFile(path);
+  EXPECT_EQ(back.name, set.name);
+  EXPECT_EQ(back.n, 3);
+  EXPECT_EQ(back.m, 2);
+  ASSERT_EQ(back.instances.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    const QpInstance& a = set.instances[k];
+    const QpInstance& b = back.instances[k];
+    EXPECT_EQ(b.index, a.index);
+    EXPECT_EQ(b.seq, a.seq);
+    EXPECT_EQ(b.step, a.step);
+    EXPECT_EQ(b.mu, a.mu);
+    EXPECT_EQ(b.j_ref, a.j_ref);
+    EXPECT_EQ(b.H, a.H);
+    EXPECT_EQ(b.g, a.g);
+    EXPECT_EQ(b.C, a.C);
+    EXPECT_EQ(b.d, a.d);
+    EXPECT_EQ(b.x_ref, a.x_ref);
+  }
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "# first comment");
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  EXPECT_EQ(line, "set roundtrip n 3 m 2 count 2 robot dodo scenario push");
+  fs::remove(path);
+}
+
+// A file that cannot be written, or not completely, is an error naming it; so is an
+// instance of other shapes than the set's.
+TEST(QpInstanceFileWriteTest, FailedWritesAndWrongShapesAreErrors) {
+  QpInstanceSet set;
+  set.name = "s";
+  set.n = 2;
+  set.m = 1;
+  QpInstance inst;
+  inst.H = Eigen::Matrix2d::Identity();
+  inst.g = Eigen::Vector2d::Zero();
+  inst.C = Eigen::RowVector2d(1.0, 0.0);
+  inst.d = Eigen::VectorXd::Zero(1);
+  inst.x_ref = Eigen::Vector2d::Zero();
+  set.instances.assign(2000, inst);  // more than a stdio buffer: the write itself fails
+  const auto expect_error = [&](const std::string& path, const std::string& needle) {
+    try {
+      WriteQpInstanceFile(path, set, {}, "");
+      ADD_FAILURE() << path << ": no exception";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expect_error((fs::temp_directory_path() / "no_such_dir" / "x.txt").string(), "cannot open");
+  if (fs::exists("/dev/full")) expect_error("/dev/full", "write failed");
+  set.instances.resize(1);
+  set.instances[0].C = Eigen::MatrixXd::Zero(2, 2);
+  const std::string path = WriteTemp("shapes", "");
+  expect_error(path, "shapes");
+  fs::remove(path);
 }
 
 }  // namespace

@@ -121,6 +121,7 @@ void BalanceController::Reset() {
 void BalanceController::SetPreset(const Preset& preset) {
   ValidatePreset(preset);
   distributor_ = MakeDistributor(preset.distribution, info_);
+  distributor_->SetQpObserver(qp_observer_);
   preset_ = preset;
 }
 

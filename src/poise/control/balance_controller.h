@@ -8,6 +8,7 @@
 //            dynamics with the feet held; clamped to the actuator limits
 
 #include <memory>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -74,6 +75,12 @@ class BalanceController {
   void Reset();
   // Switches the preset live (validated as in the constructor); keeps the targets.
   void SetPreset(const Preset& preset);
+  // Hands every QP the distribution solves to observer, across preset switches (distributor.h,
+  // QpRecord); an empty function stops it. Not for the real-time loop: it is for recording.
+  void SetQpObserver(QpObserver observer) {
+    qp_observer_ = std::move(observer);
+    distributor_->SetQpObserver(qp_observer_);
+  }
 
   // A contact schedule's references (sim/stance_schedule.h): the COM target moves by
   // com_offset (W, m) from the captured one; a foot goes to its captured pose plus its
@@ -133,6 +140,7 @@ class BalanceController {
   Preset preset_;
   SettleConfig settle_;
   std::unique_ptr<WrenchDistributor> distributor_;
+  QpObserver qp_observer_;
   CapturePointLaw capture_point_;
   InverseDynamics inverse_dynamics_;
   PushObserver push_observer_;

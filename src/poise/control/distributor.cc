@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "poise/math/wrench_cone.h"
 
@@ -227,13 +229,36 @@ class QpDistributor final : public WrenchDistributor {
         ++a;
       }
     }
-    return w.solver.Solve(w.H, w.g, w.A, w.b, w.C, w.d, &w.x);
+    qp::Result result = w.solver.Solve(w.H, w.g, w.A, w.b, w.C, w.d, &w.x);
+    if (result.status == qp::Status::kInvalidInput) {
+      // H singular to working precision (the solver refuses pivots below 1e-14 of its
+      // largest diagonal entry): feet in the air make the accelerations' cost huge along a
+      // few directions (a 1e13 diagonal against 2e-2 pivots on Dodo lifted by a 3 g push).
+      // Once more with a floor under its eigenvalues; non-finite data fails again.
+      w.H.diagonal().array() += kRelativeRidge * w.H.diagonal().maxCoeff();
+      const int first_iterations = result.iterations;
+      result = w.solver.Solve(w.H, w.g, w.A, w.b, w.C, w.d, &w.x);
+      result.iterations += first_iterations;
+    }
+    if (observer_) {
+      double mu = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < m_; ++i) {
+        if (state.contacts[i].active) mu = std::min(mu, soles_[i].mu);
+      }
+      observer_(QpRecord{w.H, w.g, w.C, w.d, w.x, result.status, j, torque_rows, mu});
+    }
+    return result;
   }
+
+  void SetQpObserver(QpObserver observer) override { observer_ = std::move(observer); }
 
  private:
   // planned torques stay this far inside the actuator ranges, N m: the QP meets its rows to
   // its feasibility tolerance, and a torque on the limit must not count as clamped
   static constexpr double kTorqueSlack = 1e-6;
+  // the retry's H += kRelativeRidge max_i H_ii I: its smallest pivot is then >= 1e-12 of
+  // the largest diagonal entry, 100 times the solver's limit
+  static constexpr double kRelativeRidge = 1e-12;
   // the normal load (N) below which a foot's tangential weight stops growing: an unloaded
   // foot gets a large but finite weight
   static constexpr double kMinTangentialLoad = 1.0;
@@ -319,6 +344,7 @@ class QpDistributor final : public WrenchDistributor {
   int nu_;
   int rows_;
   std::vector<math::SoleLimits> soles_;
+  QpObserver observer_;  // empty: none
   std::vector<Workspace> work_, plain_;
   std::vector<int> dof_;
   Eigen::VectorXd tau_lo_, tau_hi_;

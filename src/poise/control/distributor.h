@@ -1,6 +1,7 @@
 #pragma once
 // Step 2: distribution of the desired COM wrench over the contacts (report eq. 8-13).
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -99,6 +100,23 @@ struct TorqueMap {
   const Eigen::VectorXd* k = nullptr;   // (6m)
 };
 
+// One QP a QP distribution handed to its solver, and the answer: minimize 0.5 x'Hx + g'x
+// subject to C x >= d (no equalities). For recording the controller's own QPs as benchmark
+// instances (bench/qp/record_controller_qps.cc); the references live until the callback
+// returns.
+struct QpRecord {
+  const Eigen::MatrixXd& H;
+  const Eigen::VectorXd& g;
+  const Eigen::MatrixXd& C;
+  const Eigen::VectorXd& d;
+  const Eigen::VectorXd& x;  // the solver's solution (meaningful when status is kSolved)
+  qp::Status status;
+  int contacts;      // active contacts (6 variables each)
+  bool torque_rows;  // the actuators' torque-limit rows are part of C
+  double mu;         // the smallest friction coefficient of the active contacts' rows
+};
+using QpObserver = std::function<void(const QpRecord&)>;
+
 // One interface, one implementation per Distribution. Distribute() does not allocate
 // or throw; everything is sized at construction for the robot's contacts.
 class WrenchDistributor {
@@ -113,6 +131,9 @@ class WrenchDistributor {
                   DistributionResult* out) {
     Distribute(F_d, G, state, nullptr, out);
   }
+  // Called with every QP solved from now on (an empty function: none). The pseudo-inverse
+  // solves none.
+  virtual void SetQpObserver(QpObserver observer) { static_cast<void>(observer); }
 };
 
 std::unique_ptr<WrenchDistributor> MakeDistributor(const DistributionParams& params,

@@ -1,6 +1,7 @@
 #include "poise/qp/instance_file.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -120,6 +121,16 @@ class HeaderLine {
   std::vector<std::string> tokens_;
 };
 
+// a row of numbers, space-separated, 17 significant digits (shortest round trip of a double
+// is not guaranteed by fewer).
+template <typename Row>
+void WriteRow(std::FILE* f, const Row& row) {
+  for (Eigen::Index i = 0; i < row.size(); ++i) {
+    std::fprintf(f, i == 0 ? "%.17g" : " %.17g", static_cast<double>(row[i]));
+  }
+  std::fputc('\n', f);
+}
+
 }  // namespace
 
 QpInstanceSet ReadQpInstanceFile(const std::string& path) {
@@ -174,6 +185,39 @@ QpInstanceSet ReadQpInstanceFile(const std::string& path) {
   if (reader.Next())
     reader.Fail("unexpected content after " + std::to_string(count) + " instances");
   return set;
+}
+
+void WriteQpInstanceFile(const std::string& path, const QpInstanceSet& set,
+                         const std::vector<std::string>& comments,
+                         const std::string& set_extras) {
+  const int n = set.n;
+  const int m = set.m;
+  for (const QpInstance& inst : set.instances) {
+    if (inst.H.rows() != n || inst.H.cols() != n || inst.g.size() != n || inst.C.rows() != m ||
+        (m > 0 && inst.C.cols() != n) || inst.d.size() != m || inst.x_ref.size() != n) {
+      throw std::runtime_error(path + ": instance " + std::to_string(inst.index) +
+                               " does not have the set's shapes (n " + std::to_string(n) +
+                               ", m " + std::to_string(m) + ")");
+    }
+  }
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+  for (const std::string& c : comments) std::fprintf(f, "# %s\n", c.c_str());
+  std::fprintf(f, "set %s n %d m %d count %zu%s%s\n", set.name.c_str(), n, m,
+               set.instances.size(), set_extras.empty() ? "" : " ", set_extras.c_str());
+  for (const QpInstance& inst : set.instances) {
+    std::fprintf(f, "instance %d seq %d step %d mu %.17g Jref %.17g\n", inst.index, inst.seq,
+                 inst.step, inst.mu, inst.j_ref);
+    for (int i = 0; i < n; ++i) WriteRow(f, inst.H.row(i));
+    WriteRow(f, inst.g);
+    for (int i = 0; i < m; ++i) WriteRow(f, inst.C.row(i));
+    if (m > 0) WriteRow(f, inst.d);
+    WriteRow(f, inst.x_ref);
+  }
+  const bool write_failed = std::ferror(f) != 0;
+  if (std::fclose(f) != 0 || write_failed) {
+    throw std::runtime_error(path + ": write failed (disk full or not writable?)");
+  }
 }
 
 }  // namespace poise::qp

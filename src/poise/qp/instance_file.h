@@ -35,4 +35,12 @@ struct QpInstanceSet {
 // Throws std::runtime_error naming the file and line if the file is missing or malformed.
 QpInstanceSet ReadQpInstanceFile(const std::string& path);
 
+// Writes `set` in that format: `comments` as '#' lines first, then the set line with
+// `set_extras` ("key value ..." pairs, may be empty) after its count, then the instances,
+// every number to 17 significant digits (reading the file back gives the same doubles).
+// Throws std::runtime_error naming the file if it cannot be written completely, or if an
+// instance's shapes are not the set's.
+void WriteQpInstanceFile(const std::string& path, const QpInstanceSet& set,
+                         const std::vector<std::string>& comments, const std::string& set_extras);
+
 }  // namespace poise::qp
