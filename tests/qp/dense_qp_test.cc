@@ -504,6 +504,24 @@ TEST(DenseQpTest, OnlyTheLowerTriangleOfHIsRead) {
   EXPECT_EQ(rc.objective, re.objective);
 }
 
+// A solver moved into another object (as into a growing std::vector) keeps its workspace,
+// its warm-start set and its answers.
+TEST(DenseQpTest, AMovedSolverSolvesAsBefore) {
+  std::mt19937 rng(19);
+  const KnownQp k = MakeKnownQp(7, 1, 9, 3, rng);
+  SolverOptions opts;
+  opts.warm_start = true;
+  DenseQpSolver original(7, 1, 9, opts);
+  Eigen::VectorXd x(7);
+  ASSERT_EQ(SolveQp(original, k.qp, &x).status, Status::kSolved);
+  DenseQpSolver moved(std::move(original));
+  Eigen::VectorXd y(7);
+  const Result r = SolveQp(moved, k.qp, &y);
+  ASSERT_EQ(r.status, Status::kSolved);
+  EXPECT_EQ(r.iterations, 0);  // warm from the set the original found
+  ExpectKnownOptimum(k, moved, y, true);
+}
+
 TEST(DenseQpTest, NonFiniteInputIsInvalid) {
   std::mt19937 rng(13);
   const KnownQp k = MakeKnownQp(5, 2, 6, 2, rng);
