@@ -42,6 +42,47 @@ double Objective(const QpInstance& inst, const Eigen::VectorXd& x) {
 
 class QpInstanceFileTest : public ::testing::TestWithParam<bool> {};
 
+// What solving every instance of a set in order (one solver, warm-started or not) gave.
+struct SetSolved {
+  double max_dev = 0.0;   // |J - Jref| / max(1, |Jref|)
+  double max_viol = 0.0;  // max constraint violation
+  double max_dx = 0.0;    // |x - xref|_inf
+  double mean_iterations = 0.0;
+  int with_active = 0;    // instances whose optimum has an active row
+  int max_active = 0;
+};
+
+// Solves the set's instances in sequence, expecting each solved to its Jref (the objective
+// the solver reports too) without violating a row beyond the feasibility tolerance.
+SetSolved SolveEveryInstance(const QpInstanceSet& set, bool warm, const std::string& where) {
+  SolverOptions opts;
+  opts.warm_start = warm;
+  DenseQpSolver solver(set.n, 0, set.m, opts);
+  Eigen::VectorXd x(set.n);
+  SetSolved out;
+  long iterations = 0;
+  for (const QpInstance& inst : set.instances) {
+    const Result r = solver.Solve(inst.H, inst.g, inst.C, inst.d, &x);
+    SCOPED_TRACE(::testing::Message() << where << " instance " << inst.index);
+    EXPECT_EQ(r.status, Status::kSolved);
+    if (r.status != Status::kSolved) break;
+    const double scale = std::max(1.0, std::abs(inst.j_ref));
+    const double dev = std::abs(Objective(inst, x) - inst.j_ref) / scale;
+    EXPECT_LE(dev, kObjectiveRelTol);
+    EXPECT_LE(std::abs(r.objective - inst.j_ref) / scale, kObjectiveRelTol);
+    const double viol = std::max(0.0, -(inst.C * x - inst.d).minCoeff());
+    EXPECT_LE(viol, kFeasTol);
+    out.max_dev = std::max(out.max_dev, dev);
+    out.max_viol = std::max(out.max_viol, viol);
+    out.max_dx = std::max(out.max_dx, (x - inst.x_ref).lpNorm<Eigen::Infinity>());
+    out.with_active += r.active_count > 0 ? 1 : 0;
+    out.max_active = std::max(out.max_active, r.active_count);
+    iterations += r.iterations;
+  }
+  out.mean_iterations = static_cast<double>(iterations) / set.instances.size();
+  return out;
+}
+
 TEST_P(QpInstanceFileTest, MatchesReferenceOptima) {
   const bool warm = GetParam();
   const std::string dir = QpDir();
@@ -54,35 +95,14 @@ TEST_P(QpInstanceFileTest, MatchesReferenceOptima) {
     ASSERT_TRUE(fs::exists(path)) << path;
     const QpInstanceSet set = ReadQpInstanceFile(path);
     ASSERT_EQ(set.instances.size(), 480u) << path;
-    SolverOptions opts;
-    opts.warm_start = warm;
-    DenseQpSolver solver(set.n, 0, set.m, opts);
-    Eigen::VectorXd x(set.n);
-    double max_dev = 0.0;
-    double max_viol = 0.0;
-    double max_dx = 0.0;
-    long iterations = 0;
-    for (const QpInstance& inst : set.instances) {
-      const Result r = solver.Solve(inst.H, inst.g, inst.C, inst.d, &x);
-      SCOPED_TRACE(::testing::Message() << path << " instance " << inst.index);
-      ASSERT_EQ(r.status, Status::kSolved);
-      const double scale = std::max(1.0, std::abs(inst.j_ref));
-      const double dev = std::abs(Objective(inst, x) - inst.j_ref) / scale;
-      EXPECT_LE(dev, kObjectiveRelTol);
-      EXPECT_LE(std::abs(r.objective - inst.j_ref) / scale, kObjectiveRelTol);
-      const double viol = std::max(0.0, -(inst.C * x - inst.d).minCoeff());
-      EXPECT_LE(viol, kFeasTol);
-      max_dev = std::max(max_dev, dev);
-      max_viol = std::max(max_viol, viol);
-      max_dx = std::max(max_dx, (x - inst.x_ref).lpNorm<Eigen::Infinity>());
-      iterations += r.iterations;
-    }
+    const SetSolved s = SolveEveryInstance(set, warm, path);
     std::printf(
         "%-13s %s: max |J - Jref| / |Jref| = %.2e, max violation = %.2e, "
         "max |x - xref| = %.2e, mean iterations %.2f\n",
-        set.name.c_str(), warm ? "warm" : "cold", max_dev, max_viol, max_dx,
-        static_cast<double>(iterations) / set.instances.size());
-    RecordProperty(set.name + (warm ? "_warm" : "_cold") + "_max_rel_dev", std::to_string(max_dev));
+        set.name.c_str(), warm ? "warm" : "cold", s.max_dev, s.max_viol, s.max_dx,
+        s.mean_iterations);
+    RecordProperty(set.name + (warm ? "_warm" : "_cold") + "_max_rel_dev",
+                   std::to_string(s.max_dev));
   }
 }
 
@@ -105,32 +125,14 @@ TEST_P(QpInstanceFileTest, ControllerFamiliesMatchTheirCertifiedOptima) {
     const QpInstanceSet set = ReadQpInstanceFile(path.string());
     fs::remove(path);
     EXPECT_EQ(set.instances.size(), 480u) << packed;
-    SolverOptions opts;
-    opts.warm_start = warm;
-    DenseQpSolver solver(set.n, 0, set.m, opts);
-    Eigen::VectorXd x(set.n);
-    double max_dev = 0.0;
-    int with_active = 0;
-    int max_active = 0;
-    for (const QpInstance& inst : set.instances) {
-      const Result r = solver.Solve(inst.H, inst.g, inst.C, inst.d, &x);
-      SCOPED_TRACE(::testing::Message() << packed << " instance " << inst.index);
-      ASSERT_EQ(r.status, Status::kSolved);
-      const double scale = std::max(1.0, std::abs(inst.j_ref));
-      const double dev = std::abs(Objective(inst, x) - inst.j_ref) / scale;
-      EXPECT_LE(dev, kObjectiveRelTol);
-      EXPECT_LE(std::max(0.0, -(inst.C * x - inst.d).minCoeff()), kFeasTol);
-      max_dev = std::max(max_dev, dev);
-      with_active += r.active_count > 0 ? 1 : 0;
-      max_active = std::max(max_active, r.active_count);
-    }
+    const SetSolved s = SolveEveryInstance(set, warm, packed);
     // a family of the controller's QPs in which no row is ever active would time only the
     // unconstrained solve
-    EXPECT_GT(with_active, 0) << packed;
+    EXPECT_GT(s.with_active, 0) << packed;
     std::printf("%-15s %s: max |J - Jref| / |Jref| = %.2e, %d of %zu with active rows "
                 "(at most %d)\n",
-                set.name.c_str(), warm ? "warm" : "cold", max_dev, with_active,
-                set.instances.size(), max_active);
+                set.name.c_str(), warm ? "warm" : "cold", s.max_dev, s.with_active,
+                set.instances.size(), s.max_active);
   }
   EXPECT_EQ(families, 4) << dir;
 }
