@@ -1,5 +1,5 @@
-// Cross-checks DenseQpSolver objectives on seeded random problems against Ipopt, an
-// interior-point solver used only here.
+// Cross-checks DenseQpSolver objectives on seeded random problems, and the certified optima
+// of the controller's QP families, against Ipopt, an interior-point solver used only here.
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <random>
+#include <string>
+
+#include <unistd.h>
 
 #include "poise/qp/dense_qp.h"
+#include "poise/qp/instance_file.h"
 #include "qp/qp_test_problems.h"
 
 namespace poise::qp {
@@ -175,6 +181,50 @@ TEST(QpReferenceSolverTest, ObjectivesMatchIpopt) {
     }
   }
   std::printf("%d problems, max relative objective deviation from Ipopt %.2e\n", count, max_dev);
+}
+
+// The controller's own QP families (bench/qp/controller): their certified optima, which
+// poise's solver produced and the KKT conditions checked, agree with Ipopt's, an
+// independent method, on every 40th instance of each.
+TEST(QpReferenceSolverTest, ControllerFamiliesOptimaMatchIpopt) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeIpopt();
+  ASSERT_EQ(app->Initialize(), Ipopt::Solve_Succeeded);
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(POISE_SOURCE_DIR) / "bench" / "qp" / "controller";
+  int count = 0;
+  double max_dev = 0.0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string packed = entry.path().string();
+    if (packed.size() < 7 || packed.substr(packed.size() - 7) != ".txt.gz") continue;
+    const fs::path path = fs::temp_directory_path() /
+                          ("poise_ipopt_" + std::to_string(getpid()) + "_" +
+                           entry.path().stem().string());
+    const std::string unpack = "gzip -dc '" + packed + "' > '" + path.string() + "'";
+    ASSERT_EQ(std::system(unpack.c_str()), 0) << unpack;
+    const QpInstanceSet set = ReadQpInstanceFile(path.string());
+    fs::remove(path);
+    for (size_t k = 0; k < set.instances.size(); k += 40) {
+      const QpInstance& inst = set.instances[k];
+      testing::Qp p;
+      p.H = inst.H;
+      p.g = inst.g;
+      p.A.resize(0, set.n);
+      p.b.resize(0);
+      p.C = inst.C;
+      p.d = inst.d;
+      Ipopt::SmartPtr<QpNlp> nlp = new QpNlp(p);
+      SCOPED_TRACE(::testing::Message() << packed << " instance " << inst.index);
+      ASSERT_EQ(app->OptimizeTNLP(nlp), Ipopt::Solve_Succeeded);
+      const double dev =
+          std::abs(inst.j_ref - nlp->objective()) / std::max(1.0, std::abs(inst.j_ref));
+      EXPECT_LE(dev, kObjectiveRelTol);
+      max_dev = std::max(max_dev, dev);
+      ++count;
+    }
+  }
+  EXPECT_EQ(count, 48);
+  std::printf("%d controller QPs, max relative deviation of Jref from Ipopt's optimum %.2e\n",
+              count, max_dev);
 }
 
 TEST(QpReferenceSolverTest, NeitherSolvesAnInfeasibleProblem) {
