@@ -17,6 +17,7 @@
 #include <string>
 
 #include "poise/qp/dense_qp.h"
+#include "qp/controller_families.h"
 
 namespace poise::qp {
 namespace {
@@ -111,30 +112,19 @@ TEST_P(QpInstanceFileTest, MatchesReferenceOptima) {
 // its certified optimum, every instance a QP of the shape its set line gives.
 TEST_P(QpInstanceFileTest, ControllerFamiliesMatchTheirCertifiedOptima) {
   const bool warm = GetParam();
-  const fs::path dir = fs::path(POISE_SOURCE_DIR) / "bench" / "qp" / "controller";
-  int families = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string packed = entry.path().string();
-    if (packed.size() < 7 || packed.substr(packed.size() - 7) != ".txt.gz") continue;
-    ++families;
-    const fs::path path = fs::temp_directory_path() /
-                          ("poise_qp_" + std::to_string(getpid()) + "_" +
-                           entry.path().stem().string());
-    const std::string unpack = "gzip -dc '" + packed + "' > '" + path.string() + "'";
-    ASSERT_EQ(std::system(unpack.c_str()), 0) << unpack;
-    const QpInstanceSet set = ReadQpInstanceFile(path.string());
-    fs::remove(path);
-    EXPECT_EQ(set.instances.size(), 480u) << packed;
-    const SetSolved s = SolveEveryInstance(set, warm, packed);
+  const std::vector<QpInstanceSet> sets = testing::ReadControllerFamilies();
+  EXPECT_EQ(sets.size(), 4u);
+  for (const QpInstanceSet& set : sets) {
+    EXPECT_EQ(set.instances.size(), 480u) << set.name;
+    const SetSolved s = SolveEveryInstance(set, warm, set.name);
     // a family of the controller's QPs in which no row is ever active would time only the
     // unconstrained solve
-    EXPECT_GT(s.with_active, 0) << packed;
+    EXPECT_GT(s.with_active, 0) << set.name;
     std::printf("%-15s %s: max |J - Jref| / |Jref| = %.2e, %d of %zu with active rows "
                 "(at most %d)\n",
                 set.name.c_str(), warm ? "warm" : "cold", s.max_dev, s.with_active,
                 set.instances.size(), s.max_active);
   }
-  EXPECT_EQ(families, 4) << dir;
 }
 
 INSTANTIATE_TEST_SUITE_P(ColdAndWarm, QpInstanceFileTest, ::testing::Values(false, true),

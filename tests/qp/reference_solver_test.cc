@@ -8,15 +8,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <random>
-#include <string>
-
-#include <unistd.h>
 
 #include "poise/qp/dense_qp.h"
 #include "poise/qp/instance_file.h"
+#include "qp/controller_families.h"
 #include "qp/qp_test_problems.h"
 
 namespace poise::qp {
@@ -189,20 +185,9 @@ TEST(QpReferenceSolverTest, ObjectivesMatchIpopt) {
 TEST(QpReferenceSolverTest, ControllerFamiliesOptimaMatchIpopt) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeIpopt();
   ASSERT_EQ(app->Initialize(), Ipopt::Solve_Succeeded);
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(POISE_SOURCE_DIR) / "bench" / "qp" / "controller";
   int count = 0;
   double max_dev = 0.0;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string packed = entry.path().string();
-    if (packed.size() < 7 || packed.substr(packed.size() - 7) != ".txt.gz") continue;
-    const fs::path path = fs::temp_directory_path() /
-                          ("poise_ipopt_" + std::to_string(getpid()) + "_" +
-                           entry.path().stem().string());
-    const std::string unpack = "gzip -dc '" + packed + "' > '" + path.string() + "'";
-    ASSERT_EQ(std::system(unpack.c_str()), 0) << unpack;
-    const QpInstanceSet set = ReadQpInstanceFile(path.string());
-    fs::remove(path);
+  for (const QpInstanceSet& set : testing::ReadControllerFamilies()) {
     for (size_t k = 0; k < set.instances.size(); k += 40) {
       const QpInstance& inst = set.instances[k];
       testing::Qp p;
@@ -213,7 +198,7 @@ TEST(QpReferenceSolverTest, ControllerFamiliesOptimaMatchIpopt) {
       p.C = inst.C;
       p.d = inst.d;
       Ipopt::SmartPtr<QpNlp> nlp = new QpNlp(p);
-      SCOPED_TRACE(::testing::Message() << packed << " instance " << inst.index);
+      SCOPED_TRACE(::testing::Message() << set.name << " instance " << inst.index);
       ASSERT_EQ(app->OptimizeTNLP(nlp), Ipopt::Solve_Succeeded);
       const double dev =
           std::abs(inst.j_ref - nlp->objective()) / std::max(1.0, std::abs(inst.j_ref));
