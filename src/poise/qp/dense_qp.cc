@@ -126,9 +126,8 @@ DenseQpSolver::DenseQpSolver(int n, int n_eq, int n_ineq, SolverOptions opts)
   ineq_multipliers_.setZero();
 }
 
-// L, J, R: n x n each; 1/L_jj x0 x np d z r w hx suffix rot_c rot_s: n each (12); u: n + 1;
-// s and the
-// inequality multipliers: n_ineq; the equality multipliers: n_eq.
+// L, J, R: n x n each; 1/L_jj, x0, x, np, d, z, r, w, hx, suffix, rot_c, rot_s: n each (12);
+// u: n + 1; s and the inequality multipliers: n_ineq; the equality multipliers: n_eq.
 int DenseQpSolver::DoubleCount(int n, int n_eq, int n_ineq) {
   return 3 * n * n + 13 * n + 1 + 2 * n_ineq + n_eq;
 }
