@@ -61,8 +61,7 @@ void SimulationState::Step() {
   pushes.Apply(d);
   mj_step2(m, d);
   r.MeasureContactWrenches(d, &wrenches);
-  ground.setZero();
-  for (Eigen::Index i = 0; i < wrenches.size() / 6; ++i) ground += wrenches.segment<3>(6 * i);
+  ground = mujoco::Robot::TotalForce(wrenches);
   Settle();
   if (!(d->time > before)) diverged = true;
 }

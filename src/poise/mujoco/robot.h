@@ -104,6 +104,12 @@ class Robot {
   // *contact_points (m), how many contact points each foot has.
   void MeasureContactWrenches(const mjData* d, Eigen::VectorXd* wrenches,
                               Eigen::VectorXi* contact_points = nullptr) const;
+  // The total ground force (W, N) of MeasureContactWrenches' stacked wrenches.
+  static Eigen::Vector3d TotalForce(const Eigen::VectorXd& wrenches) {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    for (Eigen::Index i = 0; i + 6 <= wrenches.size(); i += 6) f += wrenches.segment<3>(i);
+    return f;
+  }
 
  private:
   // The model's size at the keyframe (d) for the derived gains.

@@ -184,10 +184,7 @@ void Runner::Step() {
   // the feet's ground forces of the last step (the simulator's force sensors), for the
   // push observer
   state_.has_measured_ground_force = true;
-  state_.measured_ground_force.setZero();
-  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(state_.contacts.size()); ++i) {
-    state_.measured_ground_force += measured_.segment<3>(6 * i);
-  }
+  state_.measured_ground_force = mujoco::Robot::TotalForce(measured_);
   scheduler_.Apply(&state_, &controller_, command_.push_estimate);
   controller_.Compute(state_, &command_);
   robot_.ApplyControls(sensors_.Actuate(command_.ctrl), d);
